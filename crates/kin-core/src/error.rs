@@ -1,5 +1,6 @@
 //! The error type of kin-core: every check of caller input names the value and the valid range.
 
+use crate::input::{self, InputError, Sci};
 use thiserror::Error;
 
 /// An input that kin-core cannot work with.
@@ -9,38 +10,11 @@ use thiserror::Error;
 #[derive(Debug, Clone, PartialEq, Error)]
 #[non_exhaustive]
 pub enum KinError {
-    /// A value that must be finite is NaN or infinite.
-    #[error("{name} must be finite, got {value}")]
-    NonFinite {
-        /// What the value is (for example `"phi_F (rad)"`).
-        name: &'static str,
-        /// The value given.
-        value: f64,
-    },
-    /// A value lies outside its valid closed interval.
-    #[error("{name} = {value} is outside the valid range [{min}, {max}]")]
-    OutOfRange {
-        /// What the value is.
-        name: &'static str,
-        /// The value given.
-        value: f64,
-        /// Smallest valid value.
-        min: f64,
-        /// Largest valid value.
-        max: f64,
-    },
-    /// A size or count that must be positive (or within limits) is not.
-    #[error("{name} = {value} is invalid: {reason}")]
-    InvalidCount {
-        /// What the count is.
-        name: &'static str,
-        /// The count given.
-        value: usize,
-        /// Why it is rejected.
-        reason: &'static str,
-    },
+    /// Caller input that is non-finite, out of range or an invalid count.
+    #[error(transparent)]
+    Input(#[from] InputError),
     /// Lower and upper bounds are crossed.
-    #[error("bounds of unknown {index} are crossed: lower {lower} > upper {upper}")]
+    #[error("bounds of unknown {index} are crossed: lower {} > upper {}", Sci(*lower), Sci(*upper))]
     CrossedBounds {
         /// Index of the unknown.
         index: usize,
@@ -50,7 +24,7 @@ pub enum KinError {
         upper: f64,
     },
     /// An iterative solver did not converge.
-    #[error("{what} did not converge in {iterations} iterations (residual {residual:e})")]
+    #[error("{what} did not converge in {iterations} iterations (residual {})", Sci(*residual))]
     NotConverged {
         /// Which solver.
         what: &'static str,
@@ -58,6 +32,12 @@ pub enum KinError {
         iterations: usize,
         /// The final residual.
         residual: f64,
+    },
+    /// A residual evaluated at the starting point is NaN or infinite.
+    #[error("the residual at the initial guess is not finite (|r|^2 = {})", Sci(*value))]
+    NonFiniteResidual {
+        /// The squared residual norm.
+        value: f64,
     },
     /// A geometric construction is degenerate (coincident points, zero-length axis, ...).
     #[error("degenerate geometry: {0}")]
@@ -67,7 +47,7 @@ pub enum KinError {
 /// Result alias of kin-core.
 pub type Result<T, E = KinError> = core::result::Result<T, E>;
 
-/// Checks that `value` is finite.
+/// Checks that `value` is finite ([`input::finite`] as a [`KinError`]).
 ///
 /// ```
 /// assert!(kin_core::check_finite("l1 (m)", 0.3).is_ok());
@@ -76,28 +56,23 @@ pub type Result<T, E = KinError> = core::result::Result<T, E>;
 /// ```
 #[inline]
 pub fn check_finite(name: &'static str, value: f64) -> Result<f64> {
-    if value.is_finite() { Ok(value) } else { Err(KinError::NonFinite { name, value }) }
+    Ok(input::finite(name, value)?)
 }
 
-/// Checks that `value` is finite and inside `[min, max]`.
+/// Checks that `value` is finite and inside `[min, max]` ([`input::in_range`] as a [`KinError`]).
 ///
 /// ```
 /// use kin_core::{check_range, KinError};
 /// assert_eq!(check_range("theta (rad)", 0.5, 0.0, 1.0), Ok(0.5));
-/// assert!(matches!(check_range("theta (rad)", 2.0, 0.0, 1.0), Err(KinError::OutOfRange { .. })));
+/// assert!(matches!(check_range("theta (rad)", 2.0, 0.0, 1.0), Err(KinError::Input(_))));
 /// ```
 #[inline]
 pub fn check_range(name: &'static str, value: f64, min: f64, max: f64) -> Result<f64> {
-    check_finite(name, value)?;
-    if value < min || value > max { Err(KinError::OutOfRange { name, value, min, max }) } else { Ok(value) }
+    Ok(input::in_range(name, value, min, max)?)
 }
 
-/// Checks that every entry of a slice is finite; the error names the entry's index in `name`'s place
-/// only through `name`, so pass something like `"joint angle (rad)"`.
+/// Checks that every entry of a slice is finite; the error names the first bad index.
 #[inline]
 pub fn check_all_finite(name: &'static str, values: &[f64]) -> Result<()> {
-    for &v in values {
-        check_finite(name, v)?;
-    }
-    Ok(())
+    Ok(input::finite_all(name, values)?)
 }

@@ -12,7 +12,8 @@
 //! | [`spherical`] | every assembly of a three-leg spherical parallel wrist, and a Newton tracker | Innocenti and Parenti-Castelli 1993; used by both parallel mechanisms |
 //! | [`fd`] | central finite differences, for checking analytic derivatives | |
 //! | [`tol`] | the named tolerances tests use | |
-//! | [`error`] | [`KinError`] and the input checks | |
+//! | [`input`] | [`InputError`], the one input-error type of the workspace, and its checks | |
+//! | [`error`] | [`KinError`]: input errors and failed constructions of this crate | |
 //!
 //! ## Conventions (the invariants)
 //! * Radians and the papers' length units inside; degrees only at input and output, labelled `_deg`.
@@ -31,6 +32,7 @@ pub mod angle;
 pub mod dh;
 pub mod error;
 pub mod fd;
+pub mod input;
 pub mod lm;
 pub mod poly;
 pub mod rotation;
@@ -40,3 +42,4 @@ pub mod tol;
 
 pub use angle::{angle_distance, deg_to_rad, rad_to_deg, wrap_to_pi};
 pub use error::{KinError, Result, check_all_finite, check_finite, check_range};
+pub use input::InputError;

@@ -11,6 +11,7 @@
 use nalgebra::{SMatrix, SVector};
 
 use crate::error::{KinError, Result};
+use crate::input::{At, InputError};
 
 /// A nonlinear least-squares problem `min ½ |r(x)|²`, `r: R^N -> R^M`.
 pub trait LeastSquares<const M: usize, const N: usize> {
@@ -37,10 +38,20 @@ impl<const N: usize> Bounds<N> {
     pub fn new(lower: SVector<f64, N>, upper: SVector<f64, N>) -> Result<Self> {
         for i in 0..N {
             if lower[i].is_nan() {
-                return Err(KinError::NonFinite { name: "lower bound", value: lower[i] });
+                return Err(InputError::NonFinite {
+                    name: "lower bound",
+                    index: At(Some(i)),
+                    value: lower[i],
+                }
+                .into());
             }
             if upper[i].is_nan() {
-                return Err(KinError::NonFinite { name: "upper bound", value: upper[i] });
+                return Err(InputError::NonFinite {
+                    name: "upper bound",
+                    index: At(Some(i)),
+                    value: upper[i],
+                }
+                .into());
             }
             if lower[i] > upper[i] {
                 return Err(KinError::CrossedBounds { index: i, lower: lower[i], upper: upper[i] });
@@ -148,15 +159,13 @@ pub fn solve<const M: usize, const N: usize>(
     params: &LmParams,
 ) -> Result<LmReport<N>> {
     for i in 0..N {
-        if !x0[i].is_finite() {
-            return Err(KinError::NonFinite { name: "initial guess", value: x0[i] });
-        }
+        crate::input::finite_at("initial guess", i, x0[i])?;
     }
     let mut x = bounds.project(x0);
     let mut r = problem.residual(&x);
     let mut cost = r.norm_squared();
     if !cost.is_finite() {
-        return Err(KinError::NonFinite { name: "residual at the initial guess", value: cost });
+        return Err(KinError::NonFiniteResidual { value: cost });
     }
     let mut j = problem.jacobian(&x);
     let mut jtj = j.transpose() * j;

@@ -8,6 +8,7 @@
 use nalgebra::Complex;
 
 use crate::error::{KinError, Result};
+use crate::input::InputError;
 
 /// The largest degree [`roots`] accepts.
 pub const MAX_DEGREE: usize = 16;
@@ -94,11 +95,13 @@ pub fn roots(coeffs: &[f64]) -> Result<Roots> {
     }
     let degree = n - 1;
     if degree > MAX_DEGREE {
-        return Err(KinError::InvalidCount {
+        return Err(InputError::InvalidCount {
             name: "polynomial degree",
             value: degree,
-            reason: "at most kin_core::poly::MAX_DEGREE (16)",
-        });
+            min: 0,
+            max: MAX_DEGREE,
+        }
+        .into());
     }
     let c = &coeffs[..n];
     let mut out = Roots { roots: [Complex::new(0.0, 0.0); MAX_DEGREE], len: degree, iterations: 0 };

@@ -8,7 +8,11 @@
 use core::f64::consts::{PI, TAU};
 use nalgebra::{Quaternion, Rotation3, UnitQuaternion};
 
-use crate::error::{KinError, Result};
+use crate::error::Result;
+use crate::input::InputError;
+
+/// The largest number of cells an [`So3Grid`] may have (2^40), per angle and in all.
+pub const MAX_GRID_CELLS: usize = 1 << 40;
 use crate::rotation::{rot_y, rot_z};
 
 /// SplitMix64 (Steele, Lea and Flood 2014): a tiny, well-mixed 64-bit generator, used here to
@@ -117,20 +121,18 @@ impl So3Grid {
     pub fn new(n_alpha: usize, n_beta: usize, n_gamma: usize) -> Result<Self> {
         for (name, n) in [("n_alpha", n_alpha), ("n_beta", n_beta), ("n_gamma", n_gamma)] {
             if n == 0 {
-                return Err(KinError::InvalidCount {
-                    name,
-                    value: n,
-                    reason: "a grid needs at least one cell per angle",
-                });
+                return Err(InputError::InvalidCount { name, value: n, min: 1, max: MAX_GRID_CELLS }.into());
             }
         }
         let total = (n_alpha as u128) * (n_beta as u128) * (n_gamma as u128);
-        if total > (1u128 << 40) {
-            return Err(KinError::InvalidCount {
+        if total > MAX_GRID_CELLS as u128 {
+            return Err(InputError::InvalidCount {
                 name: "n_alpha * n_beta * n_gamma",
-                value: usize::MAX,
-                reason: "more than 2^40 samples",
-            });
+                value: usize::try_from(total).unwrap_or(usize::MAX),
+                min: 1,
+                max: MAX_GRID_CELLS,
+            }
+            .into());
         }
         Ok(Self { n_alpha, n_beta, n_gamma })
     }
