@@ -83,9 +83,7 @@ pub fn eval_real(coeffs: &[f64], x: f64) -> f64 {
 /// assert!((s[2].re - 1.0).abs() < 1e-12 && (s[3].re - 2.0).abs() < 1e-12);
 /// ```
 pub fn roots(coeffs: &[f64]) -> Result<Roots> {
-    for &c in coeffs {
-        crate::check_finite("polynomial coefficient", c)?;
-    }
+    crate::input::finite_all("polynomial coefficient", coeffs)?;
     let mut n = coeffs.len();
     while n > 0 && coeffs[n - 1] == 0.0 {
         n -= 1;

@@ -98,13 +98,27 @@ pub fn super_fibonacci(index: usize, n: usize) -> WeightedRotation {
 /// `1 / len`. Sums of weights over a set estimate the set's Haar fraction; the error is confined
 /// to cells cut by the set's boundary.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(try_from = "So3GridCounts")]
 pub struct So3Grid {
-    /// Cells in α.
-    pub n_alpha: usize,
-    /// Cells in cos β.
-    pub n_beta: usize,
-    /// Cells in γ.
-    pub n_gamma: usize,
+    n_alpha: usize,
+    n_beta: usize,
+    n_gamma: usize,
+}
+
+/// The serialised form of an [`So3Grid`], checked by [`So3Grid::new`] when read.
+#[derive(serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+struct So3GridCounts {
+    n_alpha: usize,
+    n_beta: usize,
+    n_gamma: usize,
+}
+
+impl TryFrom<So3GridCounts> for So3Grid {
+    type Error = crate::KinError;
+    fn try_from(c: So3GridCounts) -> Result<Self> {
+        So3Grid::new(c.n_alpha, c.n_beta, c.n_gamma)
+    }
 }
 
 /// One sample of a grid or random set: the rotation and its Haar measure weight.
@@ -142,6 +156,21 @@ impl So3Grid {
     pub fn with_about(n: usize) -> Result<Self> {
         let nb = ((n as f64 / 4.0).cbrt().round() as usize).max(1);
         Self::new(2 * nb, nb, 2 * nb)
+    }
+
+    /// Cells in α.
+    pub fn n_alpha(&self) -> usize {
+        self.n_alpha
+    }
+
+    /// Cells in cos β.
+    pub fn n_beta(&self) -> usize {
+        self.n_beta
+    }
+
+    /// Cells in γ.
+    pub fn n_gamma(&self) -> usize {
+        self.n_gamma
     }
 
     /// Number of samples.

@@ -21,7 +21,10 @@
 use nalgebra::{Matrix3, Rotation3, Unit, Vector3};
 
 use crate::error::{KinError, Result};
+use crate::input;
 use crate::poly;
+
+mod univariate;
 use crate::rotation::rotation_distance;
 
 /// The geometry of a three-leg spherical wrist.
@@ -76,6 +79,10 @@ impl Assemblies {
             .map(|(i, a)| (i, rotation_distance(&a.rotation, r)))
             .min_by(|a, b| a.1.total_cmp(&b.1))
     }
+    fn empty() -> Self {
+        let empty = Assembly { rotation: Rotation3::identity(), residual: f64::INFINITY };
+        Self { items: [empty; 8], len: 0, complex_roots: 0, rejected_roots: 0, univariate: [0.0; 9] }
+    }
     fn push(&mut self, a: Assembly) -> bool {
         if self.len < 8 && self.as_slice().iter().all(|b| rotation_distance(&a.rotation, &b.rotation) > 1e-7)
         {
@@ -100,6 +107,39 @@ pub struct TrackParams {
     pub max_step: f64,
     /// A converged pose whose leg Jacobian's Hadamard ratio is below this is flagged near-singular.
     pub min_conditioning: f64,
+}
+
+/// Largest coordinate or leg length accepted (in the caller's length unit): far beyond any
+/// mechanism, small enough that squared lengths and the octic's coefficients (degree 8 in
+/// squared lengths' products) stay finite.
+pub const MAX_LENGTH: f64 = 1e9;
+
+/// Largest `TrackParams::max_iters`.
+pub const MAX_TRACK_ITERS: usize = 10_000;
+
+/// The error of a point's coordinate check, with the leg's index in place of the coordinate's.
+fn at_leg(e: crate::InputError, leg: usize) -> crate::InputError {
+    match e {
+        crate::InputError::NonFinite { name, value, .. } => {
+            crate::InputError::NonFinite { name, index: input::At(Some(leg)), value }
+        }
+        crate::InputError::OutOfRange { name, value, min, max, .. } => {
+            crate::InputError::OutOfRange { name, index: input::At(Some(leg)), value, min, max }
+        }
+        other => other,
+    }
+}
+
+impl TrackParams {
+    /// Checks the settings: `max_iters` in `[1, MAX_TRACK_ITERS]`, `tol` in `(0, 1]`, `max_step`
+    /// in `[0, π]`, `min_conditioning` in `[0, 1]`.
+    pub fn check(&self) -> crate::input::Result<()> {
+        input::count("max_iters", self.max_iters, 1, MAX_TRACK_ITERS)?;
+        input::positive("tol (length unit)", self.tol, 1.0)?;
+        input::in_range("max_step (rad)", self.max_step, 0.0, core::f64::consts::PI)?;
+        input::in_range("min_conditioning", self.min_conditioning, 0.0, 1.0)?;
+        Ok(())
+    }
 }
 
 impl Default for TrackParams {
@@ -136,49 +176,26 @@ pub fn hadamard_ratio(j: &Matrix3<f64>) -> f64 {
 }
 
 #[inline]
-fn rot(axis: &Vector3<f64>, angle: f64) -> Rotation3<f64> {
+pub(crate) fn rot(axis: &Vector3<f64>, angle: f64) -> Rotation3<f64> {
     Rotation3::from_axis_angle(&Unit::new_unchecked(*axis), angle)
 }
 
 /// A unit vector perpendicular to the unit vector `f`.
-fn perpendicular(f: &Vector3<f64>) -> Vector3<f64> {
+pub(crate) fn perpendicular(f: &Vector3<f64>) -> Vector3<f64> {
     let t = if f.x.abs() < 0.9 { Vector3::x() } else { Vector3::y() };
     f.cross(&t).normalize()
-}
-
-type Quad = [f64; 3];
-
-fn mul(a: &Quad, b: &Quad) -> [f64; 5] {
-    let mut out = [0.0; 5];
-    for i in 0..3 {
-        for j in 0..3 {
-            out[i + j] += a[i] * b[j];
-        }
-    }
-    out
-}
-
-fn sub5(a: &[f64; 5], b: &[f64; 5]) -> [f64; 5] {
-    core::array::from_fn(|i| a[i] - b[i])
-}
-
-fn square(a: &[f64; 5]) -> [f64; 9] {
-    let mut out = [0.0; 9];
-    for i in 0..5 {
-        for j in 0..5 {
-            out[i + j] += a[i] * a[j];
-        }
-    }
-    out
 }
 
 impl ThreeLegSpherical {
     /// A wrist from its attachment points; all finite, and leg 1's points away from the centre.
     pub fn new(base: [Vector3<f64>; 3], platform: [Vector3<f64>; 3]) -> Result<Self> {
-        for v in base.iter().chain(platform.iter()) {
-            for &c in v.iter() {
-                crate::check_finite("attachment point coordinate", c)?;
-            }
+        for (i, v) in base.iter().enumerate() {
+            input::bounded_all("base attachment point (length unit)", v.as_slice(), MAX_LENGTH)
+                .map_err(|e| at_leg(e, i))?;
+        }
+        for (i, v) in platform.iter().enumerate() {
+            input::bounded_all("platform attachment point (length unit)", v.as_slice(), MAX_LENGTH)
+                .map_err(|e| at_leg(e, i))?;
         }
         if base[0].norm() < 1e-12 || platform[0].norm() < 1e-12 {
             return Err(KinError::Degenerate("leg 1 is attached at the rotation centre"));
@@ -208,8 +225,8 @@ impl ThreeLegSpherical {
     }
 
     fn check_lengths(lengths: &[f64; 3]) -> Result<()> {
-        for &l in lengths {
-            crate::check_range("leg length", l, 0.0, f64::MAX)?;
+        for (i, &l) in lengths.iter().enumerate() {
+            input::in_range_at("leg length (length unit)", i, l, 0.0, MAX_LENGTH)?;
         }
         Ok(())
     }
@@ -272,83 +289,17 @@ impl ThreeLegSpherical {
     /// ```
     pub fn solve_all(&self, lengths: [f64; 3]) -> Result<Assemblies> {
         Self::check_lengths(&lengths)?;
-        let (b, p) = (&self.base, &self.platform);
-        let k: [f64; 3] =
-            core::array::from_fn(|i| 0.5 * (p[i].norm_squared() + b[i].norm_squared() - lengths[i].powi(2)));
-        let empty = Assembly { rotation: Rotation3::identity(), residual: f64::INFINITY };
-        let mut out = Assemblies {
-            items: [empty; 8],
-            len: 0,
-            complex_roots: 0,
-            rejected_roots: 0,
-            univariate: [0.0; 9],
-        };
-        let (nb, np) = (b[0].norm(), p[0].norm());
-        let cos_beta = k[0] / (nb * np);
-        if !(-1.0 - 1e-12..=1.0 + 1e-12).contains(&cos_beta) {
+        let mut out = Assemblies::empty();
+        // Step 1: leg 1 fixes the tilt β between the axes e and f.
+        let Some(leg1) = univariate::LegOne::new(self, &lengths) else {
             return Ok(out); // leg 1 alone cannot reach
-        }
-        let beta = cos_beta.clamp(-1.0, 1.0).acos();
-        let e = b[0] / nb;
-        let f = p[0] / np;
-        let r0 = Rotation3::rotation_between(&f, &e)
-            .unwrap_or_else(|| rot(&perpendicular(&f), core::f64::consts::PI));
-        let m = r0 * rot(&perpendicular(&f), beta);
-
-        // Build the univariate for a shift α = α_off + α'; pick a shift whose leading
-        // coefficient (α' = π) is well away from zero.
-        let build = |m_eff: &Rotation3<f64>| -> ([Quad; 2], [Quad; 2], [Quad; 2], [f64; 9], f64) {
-            let mut a = [[0.0; 3]; 2];
-            let mut bq = [[0.0; 3]; 2];
-            let mut c = [[0.0; 3]; 2];
-            for (n, i) in [1usize, 2].into_iter().enumerate() {
-                let w = b[i];
-                let u = [e * e.dot(&w), w - e * e.dot(&w), -e.cross(&w)];
-                let pi = p[i];
-                let pp = [f * f.dot(&pi), pi - f * f.dot(&pi), f.cross(&pi)];
-                let kk = Matrix3::from_fn(|ai, bi| u[ai].dot(&(m_eff * pp[bi])));
-                // (1 + x²)·{1, cos α, sin α} = {1 + x², 1 - x², 2x}
-                let basis = |col: usize, konst: f64| -> Quad {
-                    let (c0, c1, c2) = (kk[(0, col)] - konst, kk[(1, col)], kk[(2, col)]);
-                    [c0 + c1, 2.0 * c2, c0 - c1]
-                };
-                a[n] = basis(1, 0.0);
-                bq[n] = basis(2, 0.0);
-                c[n] = basis(0, k[i]);
-            }
-            let pp = sub5(&mul(&bq[0], &c[1]), &mul(&c[0], &bq[1]));
-            let qq = sub5(&mul(&a[1], &c[0]), &mul(&a[0], &c[1]));
-            let dd = sub5(&mul(&a[0], &bq[1]), &mul(&bq[0], &a[1]));
-            let (p2, q2, d2) = (square(&pp), square(&qq), square(&dd));
-            let poly: [f64; 9] = core::array::from_fn(|i| p2[i] + q2[i] - d2[i]);
-            let scale = p2.iter().chain(q2.iter()).chain(d2.iter()).fold(0.0f64, |s, v| s.max(v.abs()));
-            (a, bq, c, poly, scale)
         };
-        let mut best = None;
-        for &off in &[0.0, 1.1, 2.3, -0.7, 0.45, -1.9] {
-            let m_eff = rot(&e, off) * m;
-            let built = build(&m_eff);
-            let ratio =
-                built.3[8].abs() / built.3.iter().fold(0.0f64, |s, v| s.max(v.abs())).max(f64::MIN_POSITIVE);
-            let better = best.as_ref().is_none_or(|(r, _, _)| ratio > *r);
-            if better {
-                best = Some((ratio, m_eff, built));
-            }
-            if ratio > 1e-6 {
-                break;
-            }
-        }
-        let Some((_, m_eff, (a, bq, c, poly, scale))) = best else {
-            return Err(KinError::Degenerate("no univariate could be built"));
-        };
-        out.univariate = poly;
-        let pmax = poly.iter().fold(0.0f64, |s, v| s.max(v.abs()));
-        if pmax <= 1e-13 * scale || scale == 0.0 {
-            return Err(KinError::Degenerate(
-                "the eighth-degree univariate vanishes identically: a continuum of assemblies",
-            ));
-        }
-        let roots = poly::roots(&poly)?;
+        // Step 2: the octic in x = tan(α/2), for a shift of α that keeps its degree.
+        let octic = univariate::Octic::with_good_shift(self, &leg1)?;
+        out.univariate = octic.poly;
+        octic.check_not_identically_zero()?;
+        // Steps 3 and 4: each real root gives γ from legs 2 and 3, then Newton certifies it.
+        let roots = poly::roots(&octic.poly)?;
         let length_scale = lengths.iter().fold(1.0f64, |s, &l| s.max(l));
         let tol = crate::tol::ASSEMBLY_RESIDUAL * length_scale;
         for z in roots.as_slice() {
@@ -356,40 +307,35 @@ impl ThreeLegSpherical {
                 out.complex_roots += 1;
                 continue;
             }
-            let x = z.re;
-            let alpha = 2.0 * x.atan();
-            let ev = |q: &Quad| q[0] + x * (q[1] + x * q[2]);
-            let (a1, b1, c1) = (ev(&a[0]), ev(&bq[0]), ev(&c[0]));
-            let (a2, b2, c2) = (ev(&a[1]), ev(&bq[1]), ev(&c[1]));
-            let det = a1 * b2 - b1 * a2;
-            let mut gammas = [f64::NAN; 2];
-            let norm = (a1.abs() + b1.abs()) * (a2.abs() + b2.abs());
-            if det.abs() > 1e-9 * norm && norm > 0.0 {
-                gammas[0] = (a2 * c1 - a1 * c2).atan2(b1 * c2 - c1 * b2)
-                    + if det < 0.0 { core::f64::consts::PI } else { 0.0 };
-            } else {
-                // Legs 2 and 3 give parallel conditions here: solve leg 2 for both γ.
-                let h = a1.hypot(b1);
-                if h > 0.0 {
-                    let base = b1.atan2(a1);
-                    let d = (-c1 / h).clamp(-1.0, 1.0).acos();
-                    gammas = [base + d, base - d];
-                }
-            }
-            let mut found = false;
-            for g in gammas.into_iter().filter(|g| g.is_finite()) {
-                let r = rot(&e, alpha) * m_eff * rot(&f, g);
-                let (r, _, residual) = self.newton(r, &lengths, 6, 0.1 * tol);
-                if residual <= tol {
-                    out.push(Assembly { rotation: r, residual });
-                    found = true;
-                }
-            }
-            if !found {
+            if !self.certify_root(&leg1, &octic, z.re, &lengths, tol, &mut out) {
                 out.rejected_roots += 1;
             }
         }
         Ok(out)
+    }
+
+    /// Step 4 of [`Self::solve_all`]: the rotations of the real root `x`, polished by Newton and
+    /// kept when their residual is at most `tol`. Returns whether any was kept.
+    fn certify_root(
+        &self,
+        leg1: &univariate::LegOne,
+        octic: &univariate::Octic,
+        x: f64,
+        lengths: &[f64; 3],
+        tol: f64,
+        out: &mut Assemblies,
+    ) -> bool {
+        let alpha = 2.0 * x.atan();
+        let mut found = false;
+        for g in octic.gammas(x).into_iter().filter(|g| g.is_finite()) {
+            let r = rot(&leg1.e, alpha) * octic.m_eff * rot(&leg1.f, g);
+            let (r, _, residual) = self.newton(r, lengths, 6, 0.1 * tol);
+            if residual <= tol {
+                out.push(Assembly { rotation: r, residual });
+                found = true;
+            }
+        }
+        found
     }
 
     /// Follows the assembly of `previous` to the new lengths by Newton's method.
@@ -403,8 +349,12 @@ impl ThreeLegSpherical {
         params: &TrackParams,
     ) -> Result<TrackStep> {
         Self::check_lengths(&lengths)?;
+        params.check()?;
+        input::finite_all("previous rotation", previous.matrix().as_slice())?;
         let (r, iterations, residual) = self.newton(*previous, &lengths, params.max_iters, params.tol);
-        if residual > params.tol.max(1e-12) * 10.0 {
+        // A NaN residual fails: only a residual at or below the bound converges.
+        let converged = residual <= params.tol.max(1e-12) * 10.0;
+        if !converged || !r.matrix().iter().all(|x| x.is_finite()) {
             return Err(KinError::NotConverged { what: "spherical-wrist tracker", iterations, residual });
         }
         let conditioning = hadamard_ratio(&self.jacobian(&r));
