@@ -107,7 +107,7 @@ impl BodyModel {
         };
         let point = |body: &str, p: &FramePointSpec| -> Result<(usize, Vector3<f64>)> {
             let v = Vector3::from(p.point);
-            crate::error::check_vector(&format!("strut end in frame `{}` of body `{body}`", p.frame), &v)?;
+            crate::error::check_vector("strut end point", &v)?;
             Ok((frame_index(body, &p.frame)?, v))
         };
         let mut bodies: Vec<Body> = Vec::with_capacity(spec.bodies.len());
@@ -213,7 +213,7 @@ impl BodyModel {
             return Err(CollisionError::PoseCount { given: poses.len(), needed: self.frames.len() });
         }
         for (pose, name) in poses.iter().zip(&self.frames) {
-            check_pose(name, pose)?;
+            check_pose("frame pose translation", name, pose)?;
         }
         Ok(())
     }
@@ -474,9 +474,9 @@ mod tests {
         assert_eq!(e, CollisionError::PoseCount { given: 1, needed: 2 });
         let nan = Isometry3::translation(0.0, f64::NAN, 0.0);
         let e = m.pair_distances(&[Isometry3::identity(), nan]).unwrap_err();
-        assert_eq!(e.to_string(), "platform must be finite, got NaN");
+        assert_eq!(e.to_string(), "frame pose translation[1] must be finite, got NaN");
         let far = Isometry3::translation(0.0, 1e12, 0.0);
-        assert!(matches!(m.is_collision_free(&[far, far], 0.0), Err(CollisionError::TooLarge { .. })));
+        assert!(matches!(m.is_collision_free(&[far, far], 0.0), Err(CollisionError::Input(_))));
         let mut q = Isometry3::identity();
         q.rotation = nalgebra::UnitQuaternion::new_unchecked(nalgebra::Quaternion::new(2.0, 0.0, 0.0, 0.0));
         assert!(matches!(m.meets_clearances(&[q, q]), Err(CollisionError::NonUnitRotation { .. })));

@@ -122,11 +122,11 @@ pub struct OffsetSpec {
 
 impl OffsetSpec {
     /// The isometry, after checking finiteness.
-    pub fn isometry(&self, body: &str) -> Result<Isometry3<f64>> {
+    pub fn isometry(&self, _body: &str) -> Result<Isometry3<f64>> {
         let t = Vector3::from(self.translation);
         let r = Vector3::from(self.rotation_scaled_axis_rad);
-        crate::error::check_vector(&format!("offset translation of body `{body}`"), &t)?;
-        crate::error::check_vector(&format!("offset rotation of body `{body}`"), &r)?;
+        crate::error::check_vector("offset translation", &t)?;
+        crate::error::check_vector("offset rotation", &r)?;
         Ok(Isometry3::from_parts(Translation3::from(t), UnitQuaternion::from_scaled_axis(r)))
     }
 }
@@ -204,9 +204,6 @@ pub(crate) fn name_body(e: CollisionError, name: &str) -> CollisionError {
         }
         CollisionError::DegenerateShape { reason, .. } => {
             CollisionError::DegenerateShape { body: name.to_string(), reason }
-        }
-        CollisionError::NonFinite { what, value } => {
-            CollisionError::NonFinite { what: format!("{what} of body `{name}`"), value }
         }
         other => other,
     }

@@ -1,5 +1,6 @@
 //! The error type of the collision crate: every rejected input names the value and the valid range.
 
+use kin_core::input::{self, InputError, Sci};
 use thiserror::Error;
 
 /// An input the collision queries cannot work with.
@@ -9,26 +10,12 @@ use thiserror::Error;
 #[derive(Debug, Clone, PartialEq, Error)]
 #[non_exhaustive]
 pub enum CollisionError {
-    /// A coordinate, angle or length that must be finite is NaN or infinite.
-    #[error("{what} must be finite, got {value}")]
-    NonFinite {
-        /// What the value is (for example `"segment a, end 0"`).
-        what: String,
-        /// The first non-finite value found.
-        value: f64,
-    },
-    /// A coordinate or length is finite but so large that squared lengths could overflow.
-    #[error("{what} = {value} is outside the valid range [-{max}, {max}]")]
-    TooLarge {
-        /// What the value is.
-        what: String,
-        /// The value given.
-        value: f64,
-        /// The largest magnitude accepted ([`crate::MAX_COORDINATE`]).
-        max: f64,
-    },
+    /// A coordinate or length that is NaN, infinite or beyond [`crate::MAX_COORDINATE`] (so large
+    /// that squared lengths could overflow).
+    #[error(transparent)]
+    Input(#[from] InputError),
     /// A pose's rotation quaternion is not of unit length.
-    #[error("the rotation of {what} has quaternion norm {norm}, not 1 (within 1e-6)")]
+    #[error("the rotation of {what} has quaternion norm {}, not 1 (within 1e-6)", Sci(*norm))]
     NonUnitRotation {
         /// Which pose.
         what: String,
@@ -36,7 +23,7 @@ pub enum CollisionError {
         norm: f64,
     },
     /// A radius, half-height or semi-axis is negative (or zero where a solid needs extent).
-    #[error("{what} of body `{body}` = {value} is invalid: must be {requirement}")]
+    #[error("{what} of body `{body}` = {} is invalid: must be {requirement}", Sci(*value))]
     InvalidDimension {
         /// The body the dimension belongs to (empty for a bare shape).
         body: String,
@@ -82,7 +69,7 @@ pub enum CollisionError {
         needed: usize,
     },
     /// A clearance must be finite and non-negative.
-    #[error("clearance = {value} is invalid: must be >= 0 and finite")]
+    #[error("clearance = {} is invalid: must be >= 0 and finite", Sci(*value))]
     InvalidClearance {
         /// The value given.
         value: f64,
@@ -108,21 +95,10 @@ pub type Result<T, E = CollisionError> = core::result::Result<T, E>;
 /// stay finite.
 pub const MAX_COORDINATE: f64 = 1e9;
 
-/// Checks one value: finite and within `[-MAX_COORDINATE, MAX_COORDINATE]`.
-#[inline]
-pub(crate) fn check_value(what: &str, value: f64) -> Result<()> {
-    if !value.is_finite() {
-        Err(CollisionError::NonFinite { what: what.to_string(), value })
-    } else if value.abs() > MAX_COORDINATE {
-        Err(CollisionError::TooLarge { what: what.to_string(), value, max: MAX_COORDINATE })
-    } else {
-        Ok(())
-    }
-}
-
 /// Checks that all three coordinates of `v` are finite and within [`MAX_COORDINATE`]; `what`
-/// names the vector in the error.
+/// names the vector in the error, with the coordinate's index.
 #[inline]
-pub(crate) fn check_vector(what: &str, v: &nalgebra::Vector3<f64>) -> Result<()> {
-    v.iter().try_for_each(|&x| check_value(what, x))
+pub(crate) fn check_vector(what: &'static str, v: &nalgebra::Vector3<f64>) -> Result<()> {
+    input::bounded_all(what, v.as_slice(), MAX_COORDINATE)?;
+    Ok(())
 }

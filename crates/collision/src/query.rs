@@ -14,17 +14,15 @@ use crate::error::{CollisionError, Result, check_vector};
 use crate::segment::segment_segment;
 use crate::shape::Shape;
 
-/// Checks that an isometry has a finite translation within [`crate::MAX_COORDINATE`] and a finite
-/// unit rotation quaternion; `what` names it in the error.
-pub(crate) fn check_pose(what: &str, pose: &Isometry3<f64>) -> Result<()> {
-    check_vector(what, &pose.translation.vector)?;
-    for &q in pose.rotation.coords.iter() {
-        if !q.is_finite() {
-            return Err(CollisionError::NonFinite { what: what.to_string(), value: q });
-        }
-    }
+/// Checks that an isometry has a finite translation within [`crate::MAX_COORDINATE`] (an input
+/// error named `translation`, with the coordinate's index) and a finite unit rotation quaternion
+/// (a NaN or non-unit one is [`CollisionError::NonUnitRotation`] naming `what`).
+pub(crate) fn check_pose(translation: &'static str, what: &str, pose: &Isometry3<f64>) -> Result<()> {
+    check_vector(translation, &pose.translation.vector)?;
     let norm = pose.rotation.coords.norm();
-    if (norm - 1.0).abs() > 1e-6 {
+    // NaN fails: only a norm within 1e-6 of one passes.
+    let unit = (norm - 1.0).abs() <= 1e-6;
+    if !unit {
         return Err(CollisionError::NonUnitRotation { what: what.to_string(), norm });
     }
     Ok(())
@@ -176,8 +174,8 @@ pub fn swept_segment_signed_distance(
     pos2: &Isometry3<f64>,
     s2: &Shape,
 ) -> Option<f64> {
-    check_pose("pose 1", pos1).ok()?;
-    check_pose("pose 2", pos2).ok()?;
+    check_pose("pose 1 translation", "pose 1", pos1).ok()?;
+    check_pose("pose 2 translation", "pose 2", pos2).ok()?;
     match relation(&Placed::new(pos1, s1), &Placed::new(pos2, s2), false) {
         Relation::Swept { signed, .. } => Some(signed),
         Relation::Gjk => None,
@@ -204,8 +202,8 @@ pub fn swept_segment_signed_distance(
 /// assert!((d.unwrap() - (0.3 - 0.10 - 0.04)).abs() < 1e-15);
 /// ```
 pub fn distance(pos1: &Isometry3<f64>, s1: &Shape, pos2: &Isometry3<f64>, s2: &Shape) -> Result<f64> {
-    check_pose("pose 1", pos1)?;
-    check_pose("pose 2", pos2)?;
+    check_pose("pose 1 translation", "pose 1", pos1)?;
+    check_pose("pose 2 translation", "pose 2", pos2)?;
     Ok(placed_distance(&Placed::new(pos1, s1), &Placed::new(pos2, s2)))
 }
 
@@ -244,8 +242,8 @@ pub struct Proximity {
 /// assert!(q.in_contact && q.distance == 0.0 && q.closest_points.is_none());
 /// ```
 pub fn proximity(pos1: &Isometry3<f64>, s1: &Shape, pos2: &Isometry3<f64>, s2: &Shape) -> Result<Proximity> {
-    check_pose("pose 1", pos1)?;
-    check_pose("pose 2", pos2)?;
+    check_pose("pose 1 translation", "pose 1", pos1)?;
+    check_pose("pose 2 translation", "pose 2", pos2)?;
     Ok(placed_proximity(&Placed::new(pos1, s1), &Placed::new(pos2, s2)))
 }
 
@@ -426,7 +424,7 @@ mod tests {
         let bad = Isometry3::translation(f64::NAN, 0.0, 0.0);
         let e = distance(&Isometry3::identity(), &b, &bad, &b).unwrap_err();
         assert!(in_contact(&bad, &b, &bad, &b).is_err());
-        assert_eq!(e.to_string(), "pose 2 must be finite, got NaN");
+        assert_eq!(e.to_string(), "pose 2 translation[0] must be finite, got NaN");
         assert!(proximity(&bad, &b, &Isometry3::identity(), &b).is_err());
     }
 }

@@ -15,7 +15,7 @@
 //! Both functions are total for finite input and allocation-free: no branch divides by zero
 //! (parallel and zero-length segments have their own branches), and the results satisfy
 //! `0 <= s, t <= 1` exactly. NaN input yields a NaN distance (no panic); the `try_` variants check
-//! finiteness first and return [`CollisionError::NonFinite`](crate::CollisionError::NonFinite). Coordinates must stay below about
+//! finiteness first and return [`CollisionError::Input`](crate::CollisionError::Input). Coordinates must stay below about
 //! `1e150` in magnitude so that squared lengths do not overflow.
 
 use nalgebra::Vector3;
@@ -204,7 +204,7 @@ pub fn point_segment(p: &Vector3<f64>, b0: &Vector3<f64>, b1: &Vector3<f64>) -> 
 /// use nalgebra::Vector3;
 /// let bad = Vector3::new(f64::NAN, 0.0, 0.0);
 /// let err = collision::try_segment_segment(&bad, &Vector3::x(), &Vector3::y(), &Vector3::z());
-/// assert!(matches!(err, Err(collision::CollisionError::NonFinite { .. })));
+/// assert!(matches!(err, Err(collision::CollisionError::Input(_))));
 /// ```
 pub fn try_segment_segment(
     a0: &Vector3<f64>,
@@ -400,7 +400,7 @@ mod tests {
         assert!(point_segment(&nan, &x, &y).distance.is_nan());
         assert!(point_segment(&x, &nan, &y).distance.is_nan());
         let err = try_point_segment(&x, &y, &v(0.0, f64::INFINITY, 0.0)).unwrap_err();
-        assert_eq!(err.to_string(), "segment, end 1 must be finite, got inf");
+        assert_eq!(err.to_string(), "segment, end 1[1] must be finite, got inf");
         assert!(try_segment_segment(&x, &y, &x, &y).is_ok());
     }
 

@@ -35,12 +35,9 @@ pub(crate) fn check_dimension(body: &str, what: &'static str, value: f64) -> Res
 /// ellipse and `h sign(d_z)` along the axis.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct EllipticCylinder {
-    /// Semi-axis along local x.
-    pub semi_axis_x: f64,
-    /// Semi-axis along local y.
-    pub semi_axis_y: f64,
-    /// Half of the height along local z.
-    pub half_height: f64,
+    semi_axis_x: f64,
+    semi_axis_y: f64,
+    half_height: f64,
 }
 
 /// Most steps of the segment search: bisection alone shrinks the bracket below 1e-18 of the
@@ -68,6 +65,36 @@ impl Sample {
 const SEGMENT_TOL: f64 = 1e-14;
 
 impl EllipticCylinder {
+    /// A cylinder with these semi-axes and half height, each finite and in `[0, MAX_COORDINATE]`.
+    ///
+    /// ```
+    /// use collision::EllipticCylinder;
+    /// assert!(EllipticCylinder::new(0.3, 0.1, 0.5).is_ok());
+    /// assert!(EllipticCylinder::new(0.3, 0.1, -0.5).is_err());
+    /// ```
+    pub fn new(semi_axis_x: f64, semi_axis_y: f64, half_height: f64) -> Result<Self> {
+        Ok(Self {
+            semi_axis_x: check_dimension("", "semi-axis x", semi_axis_x)?,
+            semi_axis_y: check_dimension("", "semi-axis y", semi_axis_y)?,
+            half_height: check_dimension("", "half height", half_height)?,
+        })
+    }
+
+    /// Semi-axis along local x.
+    pub fn semi_axis_x(&self) -> f64 {
+        self.semi_axis_x
+    }
+
+    /// Semi-axis along local y.
+    pub fn semi_axis_y(&self) -> f64 {
+        self.semi_axis_y
+    }
+
+    /// Half of the height along local z.
+    pub fn half_height(&self) -> f64 {
+        self.half_height
+    }
+
     /// The point of the solid closest to `p` (local coordinates; `p` itself when inside).
     ///
     /// The solid is an ellipse times an interval, so the foot point is the 2-D foot on the
@@ -290,11 +317,7 @@ impl Shape {
 
     /// Korayem's elliptical-cylinder body: semi-axes along local x and y, axis along local z.
     pub fn elliptic_cylinder(semi_axis_x: f64, semi_axis_y: f64, half_height: f64) -> Result<Self> {
-        Ok(Self::EllipticCylinder(EllipticCylinder {
-            semi_axis_x: check_dimension("", "semi-axis x", semi_axis_x)?,
-            semi_axis_y: check_dimension("", "semi-axis y", semi_axis_y)?,
-            half_height: check_dimension("", "half height", half_height)?,
-        }))
+        Ok(Self::EllipticCylinder(EllipticCylinder::new(semi_axis_x, semi_axis_y, half_height)?))
     }
 
     /// The shape as an exact elliptical cylinder (a circular cylinder is one with equal
@@ -352,7 +375,7 @@ mod tests {
 
     #[test]
     fn elliptic_support_maximises_the_dot_product() {
-        let e = EllipticCylinder { semi_axis_x: 0.3, semi_axis_y: 0.1, half_height: 0.5 };
+        let e = EllipticCylinder::new(0.3, 0.1, 0.5).unwrap();
         let mut rng = kin_core::so3::SplitMix64::new(5);
         for _ in 0..200 {
             let d = Vector3::new(rng.next_f64() - 0.5, rng.next_f64() - 0.5, rng.next_f64() - 0.5);
