@@ -56,11 +56,11 @@ fn one_assembly_in_the_workspace_at_minus_pi_over_3() {
     // Sec. 5: "within the imposed orientation limits and for the selected starting angle
     // φ_R0 = -π/3, we can find only one solution"; and at most eight assemblies.
     let m = Design::default().build().unwrap();
-    let t = parallel_shoulder::direct::tally_workspace(&m, 500, 11);
+    let t = parallel_shoulder::direct::tally_workspace(&m, 500, 11).unwrap();
     assert_eq!(t.errors, 0);
     assert_eq!(t.found, 500, "every pose is among the solutions of its own lengths");
-    for (real, row) in t.by_real.iter().enumerate() {
-        assert_eq!(row[0] + row[2], 0, "{real} real assemblies: {row:?}");
+    for (real, c) in t.by_real.iter().enumerate() {
+        assert_eq!(c.none + c.several, 0, "{real} real assemblies: {c:?}");
     }
 }
 

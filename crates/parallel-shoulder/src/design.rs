@@ -8,15 +8,26 @@
 //! units of the shoulder size h, as the paper reports them; [`Design::physical_model`] sets
 //! `h = 0.17` m, the size of the paper's physical model (Sec. 5, Fig. 9), so lengths are in metres.
 
-use core::f64::consts::{FRAC_PI_2, PI};
+use core::f64::consts::{FRAC_PI_2, PI, TAU};
+use kin_core::input::in_range;
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
-use crate::error::{Result, ShoulderError, finite};
-use crate::workspace::WorkspaceLimits;
+use crate::error::{Result, ShoulderError};
 
 /// The shoulder size of the paper's physical model, h = 17 cm (Sec. 5), in metres.
 pub const PHYSICAL_MODEL_H_M: f64 = 0.17;
+
+/// The valid range of [`Design::h`] (length unit): wide enough for metres, millimetres or units
+/// of h, narrow enough that no squared length overflows or underflows.
+pub const H_RANGE: (f64, f64) = (1e-6, 1e6);
+/// The valid range of the size ratios [`Design::r_b_over_h`] and [`Design::r_p_over_h`] (and
+/// the lower end of [`Design::d_over_h`], whose upper end is 1).
+pub const RATIO_RANGE: (f64, f64) = (1e-6, 1e3);
+/// The smallest angle limit accepted (rad): s_max, φ_max and the workspace inclination.
+pub const MIN_ANGLE: f64 = 1e-6;
+/// The largest double below π/2: s_max and φ_max must be less than a right angle.
+const BELOW_RIGHT_ANGLE: f64 = FRAC_PI_2.next_down();
 
 /// The input parameters of the parallel shoulder (Tb. 4), the starting angle φ_R0 and the
 /// workspace limits.
@@ -78,11 +89,52 @@ impl Design {
 
     /// Validates the design and derives a, l0min, l0max and the attachment points.
     ///
-    /// Errors: non-finite values; `h`, `d`, `r_B`, `r_P` not positive; `s_max` not in (0, π/2);
-    /// `φ_max` not above `s_max` or not below π/2; `d >= h` or `l0max <= l0min` (no stroke for the
-    /// central leg); an empty workspace range.
+    /// Errors ([`ShoulderError::Input`] unless named): a non-finite value; `h` outside
+    /// [`H_RANGE`]; `d/h` outside [1e-6, 1]; `r_B/h` or `r_P/h` outside [`RATIO_RANGE`]; `s_max`
+    /// or `φ_max` outside [[`MIN_ANGLE`], π/2); `φ_R0` outside [-2π, 2π];
+    /// [`ShoulderError::InclinationLimits`] when `φ_max <= s_max`;
+    /// [`ShoulderError::CentralLegRange`] when `l0max <= l0min` (no stroke for the central leg);
+    /// a workspace limit out of range or an empty rotation range
+    /// ([`WorkspaceLimits`]).
     pub fn build(&self) -> Result<Mechanism> {
         Mechanism::new(*self)
+    }
+}
+
+/// The workspace limits, a table of the design file (our reading of "the workspace"; see
+/// [`crate::workspace`]).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct WorkspaceLimits {
+    /// Largest inclination φ (rad); `None` means φ_max of the design.
+    pub inclination_max_rad: Option<f64>,
+    /// Smallest φ_R - φ_R0 (rad); default -π/10 (Tb. 3, lower limit of s_R).
+    pub rotation_min_rad: f64,
+    /// Largest φ_R - φ_R0 (rad); default π/30 (Tb. 3, upper limit of s_R).
+    pub rotation_max_rad: f64,
+}
+
+impl Default for WorkspaceLimits {
+    fn default() -> Self {
+        Self { inclination_max_rad: None, rotation_min_rad: -PI / 10.0, rotation_max_rad: PI / 30.0 }
+    }
+}
+
+impl WorkspaceLimits {
+    /// Errors: the inclination limit outside [[`MIN_ANGLE`], φ_max]; a rotation limit outside
+    /// [-2π, 2π]; `min >= max` or a range of 2π or more
+    /// ([`ShoulderError::EmptyRotationRange`]).
+    fn validate(&self, phi_max: f64) -> Result<()> {
+        if let Some(v) = self.inclination_max_rad {
+            in_range("workspace.inclination_max_rad", v, MIN_ANGLE, phi_max)?;
+        }
+        let (min, max) = (self.rotation_min_rad, self.rotation_max_rad);
+        in_range("workspace.rotation_min_rad", min, -TAU, TAU)?;
+        in_range("workspace.rotation_max_rad", max, -TAU, TAU)?;
+        if !(min < max && max - min < TAU) {
+            return Err(ShoulderError::EmptyRotationRange { min, max });
+        }
+        Ok(())
     }
 }
 
@@ -97,14 +149,6 @@ pub struct Mechanism {
     platform: [Vector3<f64>; 3],
 }
 
-fn positive(name: &'static str, value: f64, max: f64) -> Result<f64> {
-    finite(name, value)?;
-    if value <= 0.0 || value >= max {
-        return Err(ShoulderError::DesignOutOfRange { name, value, min: 0.0, max });
-    }
-    Ok(value)
-}
-
 /// The three attachment directions of Eqs. (8)-(10) (Fig. 5): at 90°, 210° and 330° about z.
 fn attachment_directions() -> [Vector3<f64>; 3] {
     let c = 3f64.sqrt() / 2.0;
@@ -113,16 +157,18 @@ fn attachment_directions() -> [Vector3<f64>; 3] {
 
 impl Mechanism {
     fn new(design: Design) -> Result<Self> {
-        let h = positive("h", design.h, f64::INFINITY)?;
-        let s_max = positive("s_max_rad", design.s_max_rad, FRAC_PI_2)?;
-        let phi_max = positive("phi_max_rad", design.phi_max_rad, FRAC_PI_2)?;
-        if phi_max <= s_max {
+        let h = in_range("h", design.h, H_RANGE.0, H_RANGE.1)?;
+        let s_max = in_range("s_max_rad", design.s_max_rad, MIN_ANGLE, BELOW_RIGHT_ANGLE)?;
+        let phi_max = in_range("phi_max_rad", design.phi_max_rad, MIN_ANGLE, BELOW_RIGHT_ANGLE)?;
+        // Written so that NaN fails it (the inputs are checked finite above anyway).
+        let ordered = phi_max > s_max;
+        if !ordered {
             return Err(ShoulderError::InclinationLimits { s_max, phi_max });
         }
-        let d = positive("d_over_h", design.d_over_h, 1.0)? * h;
-        let r_b = positive("r_b_over_h", design.r_b_over_h, f64::INFINITY)? * h;
-        let r_p = positive("r_p_over_h", design.r_p_over_h, f64::INFINITY)? * h;
-        finite("phi_r0_rad", design.phi_r0_rad)?;
+        let d = in_range("d_over_h", design.d_over_h, RATIO_RANGE.0, 1.0)? * h;
+        let r_b = in_range("r_b_over_h", design.r_b_over_h, RATIO_RANGE.0, RATIO_RANGE.1)? * h;
+        let r_p = in_range("r_p_over_h", design.r_p_over_h, RATIO_RANGE.0, RATIO_RANGE.1)? * h;
+        in_range("phi_r0_rad", design.phi_r0_rad, -TAU, TAU)?;
         design.workspace.validate(phi_max)?;
         // Eq. (4), with the printed 4/5 h read as d (Tb. 4 gives d = 4/5 h).
         let a = d * s_max.sin() / phi_max.sin();
@@ -130,7 +176,8 @@ impl Mechanism {
         let l0_min = d * (phi_max - s_max).sin() / phi_max.sin();
         // Eq. (6).
         let l0_max = h - a;
-        if l0_max <= l0_min {
+        let stroke = l0_max > l0_min;
+        if !stroke {
             return Err(ShoulderError::CentralLegRange { l0_min, l0_max });
         }
         let dirs = attachment_directions();
@@ -191,51 +238,6 @@ impl Mechanism {
     #[inline]
     pub fn platform_points(&self) -> &[Vector3<f64>; 3] {
         &self.platform
-    }
-
-    /// The distance |OG| from the base centre O to the platform centre G = C + R (0, 0, a), for a
-    /// central leg `l0` and a platform inclination `phi` (rad) (triangle O-C-G of Fig. 4).
-    ///
-    /// By construction it is h at φ = 0 with l0 = l0max and d at φ = φ_max with l0 = l0min.
-    #[inline]
-    pub fn og_distance(&self, l0: f64, phi: f64) -> f64 {
-        (l0 * l0 + self.a * self.a + 2.0 * l0 * self.a * phi.cos()).sqrt()
-    }
-
-    /// The inclination s (rad) of the shoulder link O-G about z for a platform inclination `phi`
-    /// (rad) under the control law of Eq. (13); s = s_max at φ = φ_max (Fig. 4).
-    #[inline]
-    pub fn link_inclination(&self, phi: f64) -> f64 {
-        let l0 = self.central_length(phi);
-        (self.a * phi.sin()).atan2(l0 + self.a * phi.cos())
-    }
-
-    /// The platform inclination φ (rad, in [0, φ_max]) whose link inclination
-    /// [`Mechanism::link_inclination`] is `s` (rad), by bisection (s(φ) increases on [0, φ_max]).
-    ///
-    /// Errors: `s` non-finite or outside [0, s_max].
-    pub fn inclination_from_link(&self, s: f64) -> Result<f64> {
-        let s_max = self.link_inclination(self.phi_max());
-        finite("link inclination s (rad)", s)?;
-        if !(0.0..=s_max).contains(&s) {
-            return Err(ShoulderError::OutOfRange {
-                name: "link inclination s (rad)",
-                value: s,
-                min: 0.0,
-                max: s_max,
-            });
-        }
-        let (mut lo, mut hi) = (0.0, self.phi_max());
-        // 60 halvings bring the bracket of width < π/2 below 1e-18 rad.
-        for _ in 0..60 {
-            let mid = 0.5 * (lo + hi);
-            if self.link_inclination(mid) < s {
-                lo = mid;
-            } else {
-                hi = mid;
-            }
-        }
-        Ok(0.5 * (lo + hi))
     }
 }
 

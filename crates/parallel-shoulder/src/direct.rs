@@ -17,7 +17,9 @@ use kin_core::spherical::{ThreeLegSpherical, TrackParams, TrackStep};
 use nalgebra::{Rotation3, Vector3};
 
 use crate::design::Mechanism;
-use crate::error::{Result, ShoulderError, finite};
+use kin_core::input::{finite_all, in_range, in_range_at, positive};
+
+use crate::error::{Result, ShoulderError};
 use crate::inverse::PlatformAngles;
 
 /// Slack (rad) on the workspace limits when marking an assembly as inside: assemblies are
@@ -105,13 +107,28 @@ pub struct TrackedPose {
 }
 
 impl Mechanism {
-    /// The three-leg spherical wrist about C = (0, 0, `l0`): base points `b_i - C`, platform points
-    /// `p_i`. Errors: `l0` not finite and positive.
-    pub fn wrist(&self, l0: f64) -> Result<ThreeLegSpherical> {
-        finite("l0", l0)?;
-        if l0 <= 0.0 {
-            return Err(ShoulderError::OutOfRange { name: "l0", value: l0, min: 0.0, max: f64::INFINITY });
+    /// The longest leg length the direct kinematics accepts: 1000 times h + r_B + r_P, far
+    /// beyond any assembly (a leg is at most |C| + r_B + r_P long), so that squared lengths stay
+    /// finite.
+    #[inline]
+    pub fn max_leg_length(&self) -> f64 {
+        1e3 * (self.h() + self.base_points()[0].norm() + self.platform_points()[0].norm())
+    }
+
+    /// Checks the actuator lengths `[l0, l1, l2, l3]`: each finite, positive and at most
+    /// [`Mechanism::max_leg_length`].
+    fn check_actuators(&self, actuators: &[f64; 4]) -> Result<()> {
+        let max = self.max_leg_length();
+        for (i, &l) in actuators.iter().enumerate() {
+            in_range_at("actuator length [l0, l1, l2, l3]", i, l, f64::MIN_POSITIVE, max)?;
         }
+        Ok(())
+    }
+
+    /// The three-leg spherical wrist about C = (0, 0, `l0`): base points `b_i - C`, platform points
+    /// `p_i`. Errors: `l0` not finite, positive and at most [`Mechanism::max_leg_length`].
+    pub fn wrist(&self, l0: f64) -> Result<ThreeLegSpherical> {
+        positive("l0", l0, self.max_leg_length())?;
         let c = Vector3::new(0.0, 0.0, l0);
         Ok(ThreeLegSpherical::new(self.base_points().map(|b| b - c), *self.platform_points())?)
     }
@@ -125,8 +142,8 @@ impl Mechanism {
     /// Every assembly for the actuator lengths `[l0, l1, l2, l3]`, each marked inside the
     /// workspace or not and checked against the control law.
     ///
-    /// Errors: a length not finite, or not positive. Lengths that cannot be assembled give an
-    /// empty result.
+    /// Errors: a length not finite, not positive or above [`Mechanism::max_leg_length`]. Lengths
+    /// that cannot be assembled give an empty result.
     ///
     /// ```
     /// use parallel_shoulder::{design::Design, inverse::PlatformAngles};
@@ -138,6 +155,7 @@ impl Mechanism {
     /// # Ok::<(), parallel_shoulder::ShoulderError>(())
     /// ```
     pub fn direct(&self, actuators: [f64; 4]) -> Result<DirectKinematics> {
+        self.check_actuators(&actuators)?;
         let [l0, l1, l2, l3] = actuators;
         let wrist = self.wrist(l0)?;
         let all = wrist.solve_all([l1, l2, l3])?;
@@ -165,61 +183,158 @@ impl Mechanism {
     /// Follows the assembly of `previous` to new actuator lengths by Newton's method (kin-core's
     /// tracker), flagging a suspected branch switch or a near-singular pose.
     ///
-    /// Errors: bad lengths, or no convergence (then call [`Mechanism::direct`]).
+    /// Errors: bad lengths (as [`Mechanism::direct`]); a `previous` rotation that is not finite
+    /// or not orthonormal (to 1e-6); parameters out of range ([`check_track_params`]); no
+    /// convergence, a NaN residual included ([`ShoulderError::TrackerNotConverged`]; then call
+    /// [`Mechanism::direct`]).
     pub fn track(
         &self,
         actuators: [f64; 4],
         previous: &Rotation3<f64>,
         params: &TrackParams,
     ) -> Result<TrackedPose> {
+        self.check_actuators(&actuators)?;
+        check_rotation("previous rotation", previous)?;
+        check_track_params(params)?;
         let [l0, l1, l2, l3] = actuators;
         let step = self.wrist(l0)?.track([l1, l2, l3], previous, params)?;
+        // NaN fails this test: a broken-down iteration is not convergence.
+        let converged = step.residual <= params.tol.max(1e-12) * 10.0;
+        if !converged || check_rotation("tracked rotation", &step.rotation).is_err() {
+            return Err(ShoulderError::TrackerNotConverged {
+                iterations: step.iterations,
+                residual: step.residual,
+            });
+        }
         let (angles, in_workspace, control_law_residual) = self.classify(step.rotation, l0);
+        finite_all("tracked pose", &[step.step_angle, step.conditioning, control_law_residual])?;
         Ok(TrackedPose { step, angles, in_workspace, control_law_residual })
     }
+}
+
+/// How many of a set of poses' assemblies lie in the workspace: none, exactly one, several.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct InWorkspaceCounts {
+    /// Poses none of whose assemblies lies in the workspace.
+    pub none: usize,
+    /// Poses with exactly one assembly in the workspace (the paper's "only one solution").
+    pub one: usize,
+    /// Poses with several assemblies in the workspace.
+    pub several: usize,
+}
+
+impl InWorkspaceCounts {
+    /// All poses counted.
+    pub fn total(&self) -> usize {
+        self.none + self.one + self.several
+    }
+
+    fn add(&mut self, inside: usize) {
+        match inside {
+            0 => self.none += 1,
+            1 => self.one += 1,
+            _ => self.several += 1,
+        }
+    }
+
+    fn merge(&mut self, later: &Self) {
+        self.none += later.none;
+        self.one += later.one;
+        self.several += later.several;
+    }
+}
+
+/// What the direct kinematics gave for one pose of [`tally_workspace`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct PoseOutcome {
+    /// Real assemblies.
+    pub real: usize,
+    /// Of those, assemblies in the workspace.
+    pub in_workspace: usize,
+    /// Whether the pose's own rotation is among them (within 1e-8 rad).
+    pub found: bool,
+}
+
+/// The most Newton iterations a [`TrackParams`] may ask for.
+pub const MAX_TRACK_ITERATIONS: usize = 1000;
+
+/// Checks tracker settings: `max_iters` in [1, [`MAX_TRACK_ITERATIONS`]], `tol` in [1e-15, 1],
+/// `max_step` in [0, π] (rad), `min_conditioning` in [0, 1].
+pub fn check_track_params(p: &TrackParams) -> Result<()> {
+    kin_core::input::count("tracker max_iters", p.max_iters, 1, MAX_TRACK_ITERATIONS)?;
+    in_range("tracker tol (length unit)", p.tol, 1e-15, 1.0)?;
+    in_range("tracker max_step (rad)", p.max_step, 0.0, core::f64::consts::PI)?;
+    in_range("tracker min_conditioning", p.min_conditioning, 0.0, 1.0)?;
+    Ok(())
+}
+
+/// Checks that `r` is finite and orthonormal to 1e-6 (`|RᵀR - I|` in the Frobenius norm).
+fn check_rotation(name: &'static str, r: &Rotation3<f64>) -> Result<()> {
+    finite_all(name, r.matrix().as_slice())?;
+    let err = (r.matrix().transpose() * r.matrix() - nalgebra::Matrix3::identity()).norm();
+    in_range("rotation orthonormality error |R^T R - I|", err, 0.0, 1e-6)?;
+    Ok(())
 }
 
 /// Direct-kinematics statistics over workspace poses (the `lenarcic_dk_counts` figure).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct DirectTally {
-    /// `by_real[k][j]`: poses with k real assemblies of which none (j = 0), exactly one (j = 1)
-    /// or several (j = 2) lie in the workspace.
-    pub by_real: [[usize; 3]; 9],
+    /// `by_real[k]`: the poses with k real assemblies (k = 0..=8), by how many of those lie in
+    /// the workspace.
+    pub by_real: [InWorkspaceCounts; 9],
     /// Poses whose own rotation is among the solutions (within 1e-8 rad).
     pub found: usize,
     /// Poses whose solve returned an error.
     pub errors: usize,
 }
 
-impl workspace_sweep::sweep::Reduce<Option<(usize, usize, bool)>> for DirectTally {
-    fn add(&mut self, _index: usize, item: &Option<(usize, usize, bool)>) {
+impl DirectTally {
+    /// Poses with exactly one assembly in the workspace, whatever their number of real ones.
+    pub fn one_in_workspace(&self) -> usize {
+        self.by_real.iter().map(|c| c.one).sum()
+    }
+
+    /// Poses tallied (solved or failed).
+    pub fn poses(&self) -> usize {
+        self.by_real.iter().map(InWorkspaceCounts::total).sum::<usize>() + self.errors
+    }
+}
+
+impl workspace_sweep::sweep::Reduce<Option<PoseOutcome>> for DirectTally {
+    fn add(&mut self, _index: usize, item: &Option<PoseOutcome>) {
         match item {
-            Some((real, inside, found)) => {
-                self.by_real[(*real).min(8)][(*inside).min(2)] += 1;
-                self.found += usize::from(*found);
+            Some(o) => {
+                self.by_real[o.real.min(8)].add(o.in_workspace);
+                self.found += usize::from(o.found);
             }
             None => self.errors += 1,
         }
     }
     fn merge(&mut self, later: Self) {
-        for (a, b) in self.by_real.iter_mut().flatten().zip(later.by_real.iter().flatten()) {
-            *a += b;
+        for (a, b) in self.by_real.iter_mut().zip(&later.by_real) {
+            a.merge(b);
         }
         self.found += later.found;
         self.errors += later.errors;
     }
 }
 
+/// The most poses of [`tally_workspace`] (each a complete direct kinematics, a few µs).
+pub const MAX_TALLY_POSES: usize = 1 << 17;
+
 /// Solves the direct kinematics from the lengths of `n` seeded random workspace poses
 /// ([`crate::workspace::random_pose`]) and tallies the assemblies (parallel, deterministic).
-pub fn tally_workspace(m: &Mechanism, n: usize, seed: u64) -> DirectTally {
-    workspace_sweep::sweep::reduce(n, DirectTally::default, |i| {
+///
+/// Errors: `n` outside [1, [`MAX_TALLY_POSES`]].
+pub fn tally_workspace(m: &Mechanism, n: usize, seed: u64) -> Result<DirectTally> {
+    kin_core::input::count("direct-kinematics poses", n, 1, MAX_TALLY_POSES)?;
+    Ok(workspace_sweep::sweep::reduce(n, DirectTally::default, |i| {
         let p = crate::workspace::random_pose(m, seed, i as u64);
         let legs = m.inverse(&p).ok()?;
         let dk = m.direct(legs.actuators()).ok()?;
         let found = dk.nearest(&legs.rotation).is_some_and(|(_, angle)| angle < 1e-8);
-        Some((dk.len(), dk.in_workspace_count(), found))
-    })
+        Some(PoseOutcome { real: dk.len(), in_workspace: dk.in_workspace_count(), found })
+    }))
 }
 
 #[cfg(test)]
@@ -250,10 +365,11 @@ mod tests {
     #[test]
     fn tally_counts_every_pose() {
         let m = Design::default().build().unwrap();
-        let t = tally_workspace(&m, 64, 1);
-        assert_eq!(t.by_real.iter().flatten().sum::<usize>() + t.errors, 64);
+        let t = tally_workspace(&m, 64, 1).unwrap();
+        assert_eq!(t.poses(), 64);
         assert_eq!((t.found, t.errors), (64, 0));
-        assert_eq!(t.by_real.iter().map(|r| r[1]).sum::<usize>(), 64, "{t:?}");
+        assert_eq!(t.one_in_workspace(), 64, "{t:?}");
+        assert!(tally_workspace(&m, 0, 1).is_err() && tally_workspace(&m, usize::MAX, 1).is_err());
     }
 
     #[test]
@@ -285,14 +401,18 @@ mod tests {
         let params = TrackParams { max_iters: 60, tol: 1e-10, ..TrackParams::default() };
         match m.track(m.inverse(&p).unwrap().actuators(), &prev, &params) {
             Ok(t) => assert!(t.step.near_singular, "{t:?}"),
-            Err(e) => assert!(matches!(e, ShoulderError::Kin(_)), "{e}"),
+            Err(e) => assert!(matches!(e, ShoulderError::TrackerNotConverged { .. }), "{e}"),
         }
     }
 
     #[test]
     fn bad_lengths_are_errors() {
         let m = Design::default().build().unwrap();
-        assert!(m.direct([f64::NAN, 1.0, 1.0, 1.0]).is_err());
+        // One condition, one variant: the central length is checked here, the outer ones in
+        // kin-core, and both are `Input`.
+        let a = m.direct([f64::NAN, 1.0, 1.0, 1.0]).unwrap_err();
+        let b = m.direct([1.0, f64::NAN, 1.0, 1.0]).unwrap_err();
+        assert!(matches!((&a, &b), (ShoulderError::Input(_), ShoulderError::Input(_))), "{a:?} {b:?}");
         assert!(m.direct([-0.5, 1.0, 1.0, 1.0]).is_err());
         assert!(m.direct([0.5, -1.0, 1.0, 1.0]).is_err());
         // Far too short to assemble: no solution, no error.

@@ -1,26 +1,39 @@
-//! The error type of parallel-shoulder: every variant names the offending value and its valid range.
+//! The error type of parallel-shoulder: every variant says what happened and names the offending
+//! values (floats in short form, [`kin_core::input::Sci`]).
+//!
+//! Caller input that is non-finite, out of range or an invalid count is one variant,
+//! [`ShoulderError::Input`], whichever check found it: the crate's own checks and kin-core's
+//! (through `From<KinError>`, which maps `KinError::Input(e)` to `Input(e)`), so `direct([NaN, 1,
+//! 1, 1])` and `direct([1, NaN, 1, 1])` fail the same way.
+//!
+//! ```
+//! use parallel_shoulder::{ShoulderError, design::Design};
+//! let m = Design::default().build()?;
+//! let a = m.direct([f64::NAN, 1.0, 1.0, 1.0]).unwrap_err();
+//! let b = m.direct([0.5, f64::NAN, 1.0, 1.0]).unwrap_err();
+//! assert!(matches!(a, ShoulderError::Input(_)) && matches!(b, ShoulderError::Input(_)));
+//! # Ok::<(), ShoulderError>(())
+//! ```
 
+use kin_core::KinError;
+use kin_core::input::{InputError, Sci};
 use thiserror::Error;
 
 /// An input the parallel shoulder cannot work with, or a computation that cannot succeed.
 #[derive(Debug, Clone, PartialEq, Error)]
 #[non_exhaustive]
 pub enum ShoulderError {
-    /// A design parameter is outside its valid range.
-    #[error("design parameter {name} = {value} is outside the valid range ({min}, {max})")]
-    DesignOutOfRange {
-        /// The parameter (with its unit).
-        name: &'static str,
-        /// The value given.
-        value: f64,
-        /// Exclusive lower bound.
-        min: f64,
-        /// Exclusive upper bound.
-        max: f64,
-    },
+    /// Caller input that is non-finite, out of range or an invalid count (parameter, index, value
+    /// and valid range).
+    #[error(transparent)]
+    Input(#[from] InputError),
     /// The platform inclination limit does not exceed the shoulder-link inclination limit, so
     /// Eqs. (4)-(5) give no mechanism (Fig. 4 needs φ_max > s_max).
-    #[error("phi_max = {phi_max} rad must exceed s_max = {s_max} rad (Fig. 4, Eqs. 4-5)")]
+    #[error(
+        "no mechanism for these limits: phi_max = {} rad must exceed s_max = {} rad (Fig. 4, Eqs. 4-5)",
+        Sci(*phi_max),
+        Sci(*s_max)
+    )]
     InclinationLimits {
         /// The shoulder-link inclination limit s_max (rad).
         s_max: f64,
@@ -28,70 +41,75 @@ pub enum ShoulderError {
         phi_max: f64,
     },
     /// The central leg's derived stroke is empty: l0max = h - a must exceed l0min (Eqs. 5-6).
-    #[error("central leg range is empty: l0min = {l0_min} >= l0max = {l0_max} (Eqs. 5-6); reduce d or s_max")]
+    #[error(
+        "no stroke for the central leg: l0min = {} >= l0max = {} (Eqs. 5-6); reduce d or s_max",
+        Sci(*l0_min),
+        Sci(*l0_max)
+    )]
     CentralLegRange {
         /// Eq. (5).
         l0_min: f64,
         /// Eq. (6).
         l0_max: f64,
     },
-    /// A range given as `[min, max]` has `min >= max`.
-    #[error("range {name} = [{min}, {max}] is empty or crossed")]
-    EmptyRange {
-        /// The range.
-        name: &'static str,
-        /// Its lower end.
+    /// The workspace's range of φ_R - φ_R0 is empty, crossed or a full turn or more.
+    #[error(
+        "empty workspace rotation range [{}, {}] rad: need min < max and max - min < 2 pi",
+        Sci(*min),
+        Sci(*max)
+    )]
+    EmptyRotationRange {
+        /// Its lower end (rad).
         min: f64,
-        /// Its upper end.
-        max: f64,
-    },
-    /// A value that must be finite is NaN or infinite.
-    #[error("{name} must be finite, got {value}")]
-    NonFinite {
-        /// What the value is.
-        name: &'static str,
-        /// The value given.
-        value: f64,
-    },
-    /// A leg length is outside the range for which the requested map exists.
-    #[error("{name} = {value} is outside the valid range [{min}, {max}]")]
-    OutOfRange {
-        /// What the value is.
-        name: &'static str,
-        /// The value given.
-        value: f64,
-        /// Smallest valid value.
-        min: f64,
-        /// Largest valid value.
+        /// Its upper end (rad).
         max: f64,
     },
     /// The Jacobian is singular (to working precision) at the given pose.
-    #[error("Jacobian is singular: smallest singular value {sigma_min} is below {threshold}")]
+    #[error(
+        "no angular velocity: the Jacobian is singular (smallest singular value {} below {})",
+        Sci(*sigma_min),
+        Sci(*threshold)
+    )]
     Singular {
         /// The smallest singular value of J.
         sigma_min: f64,
         /// The threshold below which J is treated as singular.
         threshold: f64,
     },
-    /// A sample count is zero or too large.
-    #[error("{name} = {value} is invalid: {reason}")]
-    InvalidCount {
-        /// What the count is.
-        name: &'static str,
-        /// The count given.
-        value: usize,
-        /// Why it is rejected.
-        reason: &'static str,
+    /// The direct-kinematics tracker did not reach the given lengths from the previous pose.
+    #[error(
+        "the direct-kinematics tracker did not converge in {iterations} iterations (length residual {}); \
+         solve all assemblies with `direct` instead",
+        Sci(*residual)
+    )]
+    TrackerNotConverged {
+        /// Newton iterations taken.
+        iterations: usize,
+        /// The final largest leg-length error (NaN when the iteration broke down).
+        residual: f64,
     },
-    /// An error of kin-core (direct kinematics, input checks).
-    #[error(transparent)]
-    Kin(#[from] kin_core::KinError),
+    /// The three-leg wrist about C is degenerate (kin-core's diagnosis).
+    #[error("degenerate three-leg wrist about C: {0}")]
+    DegenerateWrist(&'static str),
+    /// Another failure inside kin-core's spherical-wrist solver.
+    #[error("the spherical-wrist solver failed: {0}")]
+    Wrist(KinError),
+}
+
+impl From<KinError> for ShoulderError {
+    /// `KinError::Input(e)` becomes [`ShoulderError::Input`] (one condition, one variant); the
+    /// tracker's non-convergence and a degenerate wrist get their own variants.
+    fn from(e: KinError) -> Self {
+        match e {
+            KinError::Input(e) => Self::Input(e),
+            KinError::NotConverged { iterations, residual, .. } => {
+                Self::TrackerNotConverged { iterations, residual }
+            }
+            KinError::Degenerate(what) => Self::DegenerateWrist(what),
+            other => Self::Wrist(other),
+        }
+    }
 }
 
 /// Result alias of this crate.
 pub type Result<T, E = ShoulderError> = core::result::Result<T, E>;
-
-/// Checks that `value` is finite.
-pub(crate) fn finite(name: &'static str, value: f64) -> Result<f64> {
-    if value.is_finite() { Ok(value) } else { Err(ShoulderError::NonFinite { name, value }) }
-}

@@ -19,6 +19,8 @@ use workspace_sweep::figure::{
 };
 use workspace_sweep::sweep::{design_sweep, linspace};
 
+use kin_core::input::count;
+
 use crate::design::{Design, Mechanism};
 use crate::survey::WorkspaceSurvey;
 use crate::workspace::WorkspaceGrid;
@@ -63,11 +65,11 @@ pub const FULL_PHI_R0_VALUES: usize = 46;
 /// The workspace grid of Figs. 6-8 at full resolution: 25 inclinations x 64 azimuths x 64
 /// rotations = 102 400 orientations per φ_R0.
 pub fn full_grid() -> WorkspaceGrid {
-    WorkspaceGrid { n_inclination: 25, n_azimuth: 64, n_rotation: 64 }
+    WorkspaceGrid::from_valid_counts(25, 64, 64)
 }
 
 fn snapshot_grid() -> WorkspaceGrid {
-    WorkspaceGrid { n_inclination: 6, n_azimuth: 12, n_rotation: 6 }
+    WorkspaceGrid::from_valid_counts(6, 12, 6)
 }
 
 fn mechanism(ctx: &FigureContext, design: &Design) -> Result<Mechanism, FigureError> {
@@ -84,13 +86,25 @@ struct PhiR0Sweep {
     design: Design,
 }
 
+/// The most φ_R0 values of [`phi_r0_sweep`] (a quarter degree apart over [-π/2, 0]).
+pub const MAX_PHI_R0_VALUES: usize = 361;
+
+/// The most poses of one [`phi_r0_sweep`] (values times grid size): 2^23, 1.8 times the full
+/// resolution of Figs. 6-8 (46 x 102 400).
+pub const MAX_SWEEP_POSES: usize = 1 << 23;
+
 /// Surveys the workspace of `design` over `grid` at `n_values` evenly spaced φ_R0 from -π/2 to 0
 /// (both included), in order; each survey is parallel inside, so the result is thread-count free.
+///
+/// Errors: `n_values` outside [2, [`MAX_PHI_R0_VALUES`]], `n_values * grid.len()` above
+/// [`MAX_SWEEP_POSES`], or a design that does not build at some φ_R0.
 pub fn phi_r0_sweep(
     design: &Design,
     grid: &WorkspaceGrid,
     n_values: usize,
 ) -> crate::Result<Vec<(f64, WorkspaceSurvey)>> {
+    count("phi_R0 values", n_values, 2, MAX_PHI_R0_VALUES)?;
+    count("phi_R0 sweep poses", n_values.saturating_mul(grid.len()), 1, MAX_SWEEP_POSES)?;
     let values = linspace(-FRAC_PI_2, 0.0, n_values);
     let mechanisms =
         values.iter().map(|&v| design.with_phi_r0(v).build()).collect::<crate::Result<Vec<_>>>()?;
@@ -269,7 +283,8 @@ fn dk_counts(ctx: &FigureContext) -> Result<Figure, FigureError> {
     let design: Design = ctx.design_or(Design::default)?;
     let m = mechanism(ctx, &design)?;
     let n = ctx.resolution.pick(200, 20_000);
-    let tally = crate::direct::tally_workspace(&m, n, 2026);
+    let tally =
+        crate::direct::tally_workspace(&m, n, 2026).map_err(|e| FigureError::Compute(e.to_string()))?;
     let mut table = Table::new(vec![
         Column::new("real_assemblies", "1", 0),
         Column::new("poses", "1", 0),
@@ -277,14 +292,13 @@ fn dk_counts(ctx: &FigureContext) -> Result<Figure, FigureError> {
         Column::new("one_in_workspace", "1", 0),
         Column::new("several_in_workspace", "1", 0),
     ]);
-    for (k, row) in tally.by_real.iter().enumerate() {
-        let poses: usize = row.iter().sum();
-        if poses > 0 {
-            table.push(vec![k.into(), poses.into(), row[0].into(), row[1].into(), row[2].into()])?;
+    for (k, c) in tally.by_real.iter().enumerate() {
+        if c.total() > 0 {
+            table.push(vec![k.into(), c.total().into(), c.none.into(), c.one.into(), c.several.into()])?;
         }
     }
-    let unique = tally.by_real.iter().map(|r| r[1]).sum::<usize>();
-    let max_real = tally.by_real.iter().rposition(|r| r.iter().sum::<usize>() > 0).unwrap_or(0);
+    let unique = tally.one_in_workspace();
+    let max_real = tally.by_real.iter().rposition(|c| c.total() > 0).unwrap_or(0);
     let headlines = vec![
         Headline::new("poses", n as f64, "1", "seeded random workspace poses (seed 2026)"),
         Headline::new("largest number of real assemblies", max_real as f64, "1", "").with_paper(

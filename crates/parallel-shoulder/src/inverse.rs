@@ -1,12 +1,12 @@
 //! Inverse kinematics, Eqs. (7)-(14): platform orientation to the four leg lengths.
 
-use core::f64::consts::FRAC_PI_2;
 use kin_core::rotation::{EulerXyz, lenarcic_platform};
 use nalgebra::{Rotation3, Vector3};
 use serde::{Deserialize, Serialize};
 
 use crate::design::Mechanism;
-use crate::error::{Result, ShoulderError, finite};
+use crate::error::Result;
+use kin_core::input::finite;
 
 /// The platform's external coordinates (φ_F, φ_A, φ_R) of Eq. (11), in radians:
 /// `R = T_F T_A T_R = Rx(φ_F) Ry(φ_A) Rz(φ_R)` ([`lenarcic_platform`]).
@@ -96,29 +96,6 @@ impl Legs {
 }
 
 impl Mechanism {
-    /// The central leg length of the control law, Eq. (13):
-    /// `l0 = l0min + (l0max - l0min) cos(π/2 · φ/φ_max)`.
-    ///
-    /// It is l0max at φ = 0 and l0min at φ = φ_max, with zero slope at φ = 0 ("a smooth motion
-    /// through the initial position").
-    #[inline]
-    pub fn central_length(&self, phi: f64) -> f64 {
-        self.l0_min() + (self.l0_max() - self.l0_min()) * (FRAC_PI_2 * phi / self.phi_max()).cos()
-    }
-
-    /// The inverse of Eq. (13) on [0, φ_max]: the inclination φ (rad) that the control law pairs
-    /// with a central leg length `l0`.
-    ///
-    /// Errors: `l0` non-finite or outside [l0min, l0max].
-    pub fn inclination_from_central_length(&self, l0: f64) -> Result<f64> {
-        finite("l0", l0)?;
-        let (lo, hi) = (self.l0_min(), self.l0_max());
-        if !(lo..=hi).contains(&l0) {
-            return Err(ShoulderError::OutOfRange { name: "l0", value: l0, min: lo, max: hi });
-        }
-        Ok(self.phi_max() / FRAC_PI_2 * ((l0 - lo) / (hi - lo)).clamp(0.0, 1.0).acos())
-    }
-
     /// Inverse kinematics, Eqs. (7)-(14): the leg vectors and the four lengths of a pose.
     ///
     /// Allocation-free. Errors: a non-finite angle.

@@ -156,9 +156,7 @@ impl Mechanism {
         leg_rates: &Vector3<f64>,
         form: CentralLeg,
     ) -> Result<Vector3<f64>> {
-        for &r in leg_rates.iter() {
-            crate::error::finite("leg rate", r)?;
-        }
+        kin_core::input::finite_all("leg rate", leg_rates.as_slice())?;
         let (_, j) = self.jacobian(angles, form)?;
         const THRESHOLD: f64 = 1e-12;
         let c = Conditioning::of(&j);

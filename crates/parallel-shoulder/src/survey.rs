@@ -67,7 +67,7 @@ impl Mechanism {
     /// ```
     pub fn survey(&self, grid: &WorkspaceGrid) -> WorkspaceSurvey {
         let stats: [Stats; K] =
-            reduce(grid.len(), || [Stats::default(); K], |i| evaluate(self, &grid.sample(self, i)));
+            reduce(grid.len(), || [Stats::default(); K], |i| evaluate(self, &grid.sample_unchecked(self, i)));
         let min = |k: usize| stats[k].min;
         let norms = |k: usize| SensitivityNorms { delta_f: min(k), delta_a: min(k + 1), delta_r: min(k + 2) };
         WorkspaceSurvey {
@@ -143,7 +143,7 @@ mod tests {
         let mut min_dr = f64::INFINITY;
         let mut max_l2: f64 = 0.0;
         for i in 0..g.len() {
-            let v = evaluate(&m, &g.sample(&m, i));
+            let v = evaluate(&m, &g.sample(&m, i).unwrap());
             min_dr = min_dr.min(v[2]);
             max_l2 = max_l2.max(v[8]);
         }

@@ -9,58 +9,14 @@
 //! [`WorkspaceGrid`] samples it in (inclination, azimuth of the platform normal, rotation),
 //! including both ends of every range, so extrema on the boundary are sampled exactly.
 
-use core::f64::consts::{PI, TAU};
-use serde::{Deserialize, Serialize};
+use core::f64::consts::TAU;
+use kin_core::input::count;
+
+pub use crate::design::WorkspaceLimits;
 
 use crate::design::Mechanism;
-use crate::error::{Result, ShoulderError, finite};
+use crate::error::Result;
 use crate::inverse::PlatformAngles;
-
-/// The workspace limits (our reading; see the module documentation).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
-pub struct WorkspaceLimits {
-    /// Largest inclination φ (rad); `None` means φ_max of the design.
-    pub inclination_max_rad: Option<f64>,
-    /// Smallest φ_R - φ_R0 (rad); default -π/10 (Tb. 3, lower limit of s_R).
-    pub rotation_min_rad: f64,
-    /// Largest φ_R - φ_R0 (rad); default π/30 (Tb. 3, upper limit of s_R).
-    pub rotation_max_rad: f64,
-}
-
-impl Default for WorkspaceLimits {
-    fn default() -> Self {
-        Self { inclination_max_rad: None, rotation_min_rad: -PI / 10.0, rotation_max_rad: PI / 30.0 }
-    }
-}
-
-impl WorkspaceLimits {
-    pub(crate) fn validate(&self, phi_max: f64) -> Result<()> {
-        if let Some(v) = self.inclination_max_rad {
-            finite("workspace.inclination_max_rad", v)?;
-            if v <= 0.0 || v > phi_max {
-                return Err(ShoulderError::DesignOutOfRange {
-                    name: "workspace.inclination_max_rad",
-                    value: v,
-                    min: 0.0,
-                    max: phi_max,
-                });
-            }
-        }
-        finite("workspace.rotation_min_rad", self.rotation_min_rad)?;
-        finite("workspace.rotation_max_rad", self.rotation_max_rad)?;
-        if self.rotation_min_rad >= self.rotation_max_rad
-            || self.rotation_max_rad - self.rotation_min_rad >= TAU
-        {
-            return Err(ShoulderError::EmptyRange {
-                name: "workspace.rotation_[min, max]_rad",
-                min: self.rotation_min_rad,
-                max: self.rotation_max_rad,
-            });
-        }
-        Ok(())
-    }
-}
 
 /// The inclination (rad) and azimuth (rad) of the platform normal to Eq. (11)'s (φ_F, φ_A):
 /// the normal `(s_A, -s_F c_A, c_F c_A)` is `(sin φ cos ψ, sin φ sin ψ, cos φ)`.
@@ -110,60 +66,87 @@ pub fn random_pose(m: &Mechanism, seed: u64, index: u64) -> PlatformAngles {
     tilt_to_angles(inclination, azimuth, lo + (hi - lo) * g.next_f64())
 }
 
+/// The largest [`WorkspaceGrid`]: 2^22 poses (41 times the full grid of Figs. 6-8), a survey of
+/// about a second.
+pub const MAX_GRID_SAMPLES: usize = 1 << 22;
+
 /// A grid over the workspace: `n_inclination` values of φ from 0 to the limit (both included),
 /// `n_azimuth` azimuths of the normal in [0, 2π) and `n_rotation` values of φ_R over its range
 /// (both ends included). Sample order: rotation fastest, then azimuth, then inclination.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+///
+/// Fields are private: a grid exists only through [`WorkspaceGrid::new`], so its counts are
+/// valid and its size is capped.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct WorkspaceGrid {
-    /// Inclination values (>= 2).
-    pub n_inclination: usize,
-    /// Azimuth values (>= 1).
-    pub n_azimuth: usize,
-    /// Rotation values (>= 2).
-    pub n_rotation: usize,
+    n_inclination: usize,
+    n_azimuth: usize,
+    n_rotation: usize,
 }
 
 impl WorkspaceGrid {
-    /// A grid; `n_inclination` and `n_rotation` must be at least 2, `n_azimuth` at least 1, and
-    /// the product at most 2^32.
+    /// A grid; `n_inclination` and `n_rotation` must be at least 2 (both ends of the range),
+    /// `n_azimuth` at least 1, and the product at most [`MAX_GRID_SAMPLES`].
+    ///
+    /// ```
+    /// use parallel_shoulder::workspace::WorkspaceGrid;
+    /// assert_eq!(WorkspaceGrid::new(5, 16, 9)?.len(), 720);
+    /// assert!(WorkspaceGrid::new(5, 0, 9).is_err());
+    /// # Ok::<(), parallel_shoulder::ShoulderError>(())
+    /// ```
     pub fn new(n_inclination: usize, n_azimuth: usize, n_rotation: usize) -> Result<Self> {
-        for (name, n, min) in
-            [("n_inclination", n_inclination, 2), ("n_azimuth", n_azimuth, 1), ("n_rotation", n_rotation, 2)]
-        {
-            if n < min {
-                return Err(ShoulderError::InvalidCount {
-                    name,
-                    value: n,
-                    reason: "too few samples (need both ends of the range)",
-                });
-            }
-        }
-        let total = n_inclination as u128 * n_azimuth as u128 * n_rotation as u128;
-        if total > 1 << 32 {
-            return Err(ShoulderError::InvalidCount {
-                name: "grid size",
-                value: usize::MAX,
-                reason: "more than 2^32 samples",
-            });
-        }
+        let max = MAX_GRID_SAMPLES;
+        count("grid inclinations", n_inclination, 2, max)?;
+        count("grid azimuths", n_azimuth, 1, max)?;
+        count("grid rotations", n_rotation, 2, max)?;
+        let total = n_inclination.checked_mul(n_azimuth).and_then(|n| n.checked_mul(n_rotation));
+        count("grid samples", total.unwrap_or(usize::MAX), 4, max)?;
         Ok(Self { n_inclination, n_azimuth, n_rotation })
     }
 
-    /// Number of samples.
+    /// A grid from counts the caller knows to be valid (the figures' fixed grids).
+    pub(crate) const fn from_valid_counts(n_inclination: usize, n_azimuth: usize, n_rotation: usize) -> Self {
+        Self { n_inclination, n_azimuth, n_rotation }
+    }
+
+    /// Inclination values (>= 2).
+    #[inline]
+    pub fn n_inclination(&self) -> usize {
+        self.n_inclination
+    }
+
+    /// Azimuth values (>= 1).
+    #[inline]
+    pub fn n_azimuth(&self) -> usize {
+        self.n_azimuth
+    }
+
+    /// Rotation values (>= 2).
+    #[inline]
+    pub fn n_rotation(&self) -> usize {
+        self.n_rotation
+    }
+
+    /// Number of samples (at most [`MAX_GRID_SAMPLES`]).
     #[inline]
     pub fn len(&self) -> usize {
         self.n_inclination * self.n_azimuth * self.n_rotation
     }
 
-    /// Never true for a grid built by [`WorkspaceGrid::new`].
+    /// Never true: a grid has at least four samples.
     #[inline]
     pub fn is_empty(&self) -> bool {
         self.len() == 0
     }
 
-    /// Sample `index` of the workspace of `m`.
+    /// Sample `index` of the workspace of `m`. Errors: `index >= len()`.
+    pub fn sample(&self, m: &Mechanism, index: usize) -> Result<PlatformAngles> {
+        count("grid sample index", index, 0, self.len() - 1)?;
+        Ok(self.sample_unchecked(m, index))
+    }
+
+    /// [`WorkspaceGrid::sample`] for an index known to be below `len()` (the sweeps).
     #[inline]
-    pub fn sample(&self, m: &Mechanism, index: usize) -> PlatformAngles {
+    pub(crate) fn sample_unchecked(&self, m: &Mechanism, index: usize) -> PlatformAngles {
         let k = index % self.n_rotation;
         let j = (index / self.n_rotation) % self.n_azimuth;
         let i = index / (self.n_rotation * self.n_azimuth);
@@ -200,14 +183,15 @@ mod tests {
         let g = WorkspaceGrid::new(5, 8, 4).unwrap();
         let mut max_inc: f64 = 0.0;
         for i in 0..g.len() {
-            let p = g.sample(&m, i);
+            let p = g.sample(&m, i).unwrap();
             assert!(m.in_workspace(&p, 1e-12), "{p:?}");
             max_inc = max_inc.max(p.inclination());
         }
         assert_relative_eq!(max_inc, m.phi_max(), epsilon = tol::EXACT);
         let (lo, hi) = m.workspace_rotation_range();
-        assert_relative_eq!(g.sample(&m, 0).phi_r, lo);
-        assert_relative_eq!(g.sample(&m, 3).phi_r, hi, epsilon = tol::EXACT);
+        assert_relative_eq!(g.sample(&m, 0).unwrap().phi_r, lo);
+        assert!(g.sample(&m, g.len()).is_err());
+        assert_relative_eq!(g.sample(&m, 3).unwrap().phi_r, hi, epsilon = tol::EXACT);
         assert!(!m.in_workspace(&PlatformAngles::new(0.0, 0.0, m.phi_r0() + 0.2), 0.0));
         assert!(!m.in_workspace(&PlatformAngles::new(0.6, 0.0, m.phi_r0()), 0.0));
         assert!(WorkspaceGrid::new(1, 8, 4).is_err());
@@ -227,7 +211,10 @@ mod tests {
     fn workspace_limits_are_validated() {
         let d = Design::default();
         let w = WorkspaceLimits { rotation_min_rad: 0.1, rotation_max_rad: 0.0, ..Default::default() };
-        assert!(matches!(Design { workspace: w, ..d }.build(), Err(ShoulderError::EmptyRange { .. })));
+        assert!(matches!(
+            Design { workspace: w, ..d }.build(),
+            Err(crate::ShoulderError::EmptyRotationRange { .. })
+        ));
         let w = WorkspaceLimits { inclination_max_rad: Some(1.0), ..Default::default() };
         assert!(Design { workspace: w, ..d }.build().is_err());
         let w = WorkspaceLimits { inclination_max_rad: Some(0.3), ..Default::default() };

@@ -25,7 +25,9 @@ use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
 use crate::design::Mechanism;
-use crate::error::{Result, ShoulderError, finite};
+use kin_core::input::{self, finite};
+
+use crate::error::Result;
 use crate::inverse::PlatformAngles;
 use crate::workspace::tilt_to_angles;
 
@@ -48,11 +50,7 @@ pub const G_F_RANGE: (f64, f64) = (-9.0 * PI / 10.0, 9.0 * PI / 30.0);
 pub const S_T_MIN_RATIO: f64 = 4.0 / 5.0;
 
 fn in_range(name: &'static str, v: f64, (min, max): (f64, f64)) -> Result<f64> {
-    finite(name, v)?;
-    if v < min || v > max {
-        return Err(ShoulderError::OutOfRange { name, value: v, min, max });
-    }
-    Ok(v)
+    Ok(input::in_range(name, v, min, max)?)
 }
 
 /// Tb. 1: the range of s_A (rad) at humeral elevation `e_a` (rad): `[e_A / 6, π/6]`.
@@ -89,8 +87,13 @@ pub fn sagittal_s_r(g_f: f64) -> Result<f64> {
     Ok(g_f / 9.0)
 }
 
+/// The largest number of samples per range of [`Mechanism::human_coverage`] (its box has n³
+/// poses: 100 gives 10⁶, a fraction of a second).
+pub const MAX_COVERAGE_SAMPLES: usize = 100;
+
 /// The human shoulder angles of Fig. 1 (rad).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct HumanAngles {
     /// Flexion-extension s_F, about the vertical x.
     pub s_f: f64,
@@ -175,20 +178,14 @@ impl Mechanism {
 
     /// The coverage of the human ranges (Tbs. 1-3) by the workspace, each range sampled at `n`
     /// evenly spaced values (ends included; the combined box at `n³`).
-    /// Errors: `n < 2`.
+    /// Errors: `n` outside [2, [`MAX_COVERAGE_SAMPLES`]].
     pub fn human_coverage(
         &self,
         mount: &BaseMounting,
         mapping: HumanMapping,
         n: usize,
     ) -> Result<HumanCoverage> {
-        if n < 2 {
-            return Err(ShoulderError::InvalidCount {
-                name: "n",
-                value: n,
-                reason: "need both ends of each range",
-            });
-        }
+        input::count("human coverage samples per range", n, 2, MAX_COVERAGE_SAMPLES)?;
         let at = |(lo, hi): (f64, f64), k: usize| lo + (hi - lo) * k as f64 / (n - 1) as f64;
         let inside = |h: HumanAngles| {
             self.platform_from_human(&h, mount, mapping).is_ok_and(|p| self.in_workspace(&p, 1e-12))
