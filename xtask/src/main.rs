@@ -4,6 +4,8 @@
 //!   regenerates every registered figure: `DIR/ID.csv`, `DIR/ID.svg` and `DIR/summary.json`.
 //! * `cargo xtask figures --list` lists the figure ids with their paper and description.
 //! * `cargo xtask urdf MODEL [--design FILE]` prints the URDF of a serial chain (`korayem`).
+//! * `cargo xtask mjcf MODEL [--design FILE] [--out FILE] [--poses N --reference FILE]` writes the
+//!   MuJoCo model of `lenarcic`, `suh` or `korayem` (and the reference data of `sim/`).
 
 use xtask::{plot, registry};
 
@@ -53,6 +55,23 @@ enum Command {
         #[arg(long)]
         design: Option<PathBuf>,
     },
+    /// Write the MuJoCo MJCF model of a mechanism (`lenarcic`, `suh`, `korayem`).
+    Mjcf {
+        /// The mechanism: `lenarcic`, `suh` or `korayem`.
+        model: String,
+        /// A user's design (TOML or JSON) of that mechanism instead of the paper's.
+        #[arg(long)]
+        design: Option<PathBuf>,
+        /// Output file (default: target/mjcf/<model>.xml).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Also write this many reference poses (states for korayem) from our kinematics.
+        #[arg(long, default_value_t = 0)]
+        poses: usize,
+        /// The reference data's file (default: the model's path with `.json`).
+        #[arg(long)]
+        reference: Option<PathBuf>,
+    },
 }
 
 fn project_root() -> PathBuf {
@@ -80,6 +99,9 @@ fn main() -> ExitCode {
             }
         }
         Command::Urdf { model, design } => urdf(&model, design.as_deref()),
+        Command::Mjcf { model, design, out, poses, reference } => {
+            mjcf(&model, design.as_deref(), out, poses, reference)
+        }
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -202,5 +224,26 @@ fn urdf(model: &str, design: Option<&Path>) -> Result<(), String> {
     let design = design.map(read_design).transpose()?;
     let text = serial_arm_dh::urdf::cli_urdf(model, design.as_ref())?;
     print!("{text}");
+    Ok(())
+}
+
+fn mjcf(
+    model: &str,
+    design: Option<&Path>,
+    out: Option<PathBuf>,
+    poses: usize,
+    reference: Option<PathBuf>,
+) -> Result<(), String> {
+    let design = design.map(read_design).transpose()?;
+    let export = xtask::mjcf::export(model, design.as_ref(), poses)?;
+    let out = out.unwrap_or_else(|| project_root().join("target/mjcf").join(format!("{model}.xml")));
+    xtask::mjcf::write_atomic(&out, &export.mjcf)?;
+    eprintln!("{model}: {}", out.display());
+    if let Some(data) = export.reference {
+        let path = reference.unwrap_or_else(|| out.with_extension("json"));
+        let text = serde_json::to_string(&data).map_err(|e| format!("reference data: {e}"))?;
+        xtask::mjcf::write_atomic(&path, &(text + "\n"))?;
+        eprintln!("{model}: reference data -> {}", path.display());
+    }
     Ok(())
 }

@@ -1,0 +1,247 @@
+//! Korayem's arm as MJCF: the serial chain of the matrices (3-1) with de Leva's inertias
+//! (`serial_arm_dh::anthropometry`) and the ranges (4-1).
+//!
+//! **Frames.** As in the URDF export, body `link_k` carries the *joint frame* J_k of
+//! `serial_arm_dh::dynamics` (z = joint k's axis through its origin) and each DH frame
+//! F_k = J_k · post_k is a site `dh_frame_k` (`dh_frame_6` is the wrist). The body placements are
+//! the relative joint frames at q = 0, `J_{k-1}(0)⁻¹ J_k(0)` with `J_k(0) = F_k(0) post_k⁻¹`, so the
+//! hinge `joint_k`'s value is θ_k itself. Korayem's base z points along the hanging arm (gravity
+//! +z, docs/errata.md): the `base` body is turned by π about x under a z-up world whose gravity
+//! is (0, 0, −g), which is +z·g in the base.
+//!
+//! **Comparable dynamics.** No armature, damping, friction loss or joint stiffness is written, so
+//! `mj_inverse` is RNEA and MuJoCo's `qM` is the CRBA mass matrix, with the joint limits' constraints
+//! disabled for the comparison (`sim/check_korayem.py` sets `mjDSBL_CONSTRAINT`). MuJoCo refuses
+//! moving bodies without mass, and links 1-4 are massless in our model (de Leva's segments sit
+//! on links 5 and 6): they get [`PLACEHOLDER_MASS`] kg and kg m², which changes the mass matrix
+//! by at most ~1e-14 and the torques by ~1e-13 N m, far below the checks' tolerances.
+//!
+//! Only this file calls `serial_arm_dh` (see [`Arm`]).
+
+use nalgebra::{Isometry3, SMatrix, SVector, Vector3};
+use serde_json::{Value, json};
+use serial_arm_dh::anthropometry::korayem_dynamic_chain_with;
+use serial_arm_dh::dynamics::{DynamicChain, split_dh_link};
+use serial_arm_dh::urdf::KorayemDesign;
+use serial_arm_dh::workspace::Torso;
+use workspace_sweep::figure::DesignFile;
+
+use super::xml::Element;
+use super::{Export, arr, capsule, design_or, header, quat};
+
+/// Mass (kg) and principal moments (kg m²) given to the links our model has massless: the least
+/// MuJoCo accepts is 1e-15 (`mjMINVAL`).
+pub const PLACEHOLDER_MASS: f64 = 1e-14;
+
+/// Seed of the random states.
+pub const SEED: u64 = 14;
+/// Joint rates and accelerations of the random states are uniform in ±this (rad/s, rad/s²).
+pub const RATE_MAX: f64 = 2.0;
+
+/// The arm with its inertias and limits: the only place this module meets `serial_arm_dh`.
+pub struct Arm {
+    chain: DynamicChain<6>,
+    limits: [(f64, f64); 6],
+    torso: Torso,
+}
+
+impl Arm {
+    /// Korayem's arm for a [`KorayemDesign`] (lengths and subject).
+    pub fn new(d: &KorayemDesign) -> Result<Self, String> {
+        let chain = korayem_dynamic_chain_with(&d.geometry, &d.body).map_err(|e| e.to_string())?;
+        let limits = serial_arm_dh::korayem::limits().map(|l| (l.lower, l.upper));
+        Ok(Self { chain, limits, torso: Torso::default() })
+    }
+
+    /// Joint frames J_k(q) in the base frame, and post_k (J_k to F_k), for k = 1..6.
+    fn joint_frames(&self, q: &SVector<f64, 6>) -> ([Isometry3<f64>; 6], [Isometry3<f64>; 6]) {
+        let f = self.chain.frames(q);
+        let post: [Isometry3<f64>; 6] = core::array::from_fn(|k| split_dh_link(&self.chain.links()[k]).1);
+        (core::array::from_fn(|k| f[k] * post[k].inverse()), post)
+    }
+
+    /// The DH frames F_k(q) in the base frame.
+    fn dh_frames(&self, q: &SVector<f64, 6>) -> [Isometry3<f64>; 6] {
+        self.chain.frames(q)
+    }
+
+    /// Inertia of link k in its joint frame: mass, centre of mass, tensor about it.
+    fn link_inertia(&self, k: usize, post: &Isometry3<f64>) -> (f64, Vector3<f64>, nalgebra::Matrix3<f64>) {
+        let r = post.rotation.to_rotation_matrix().into_inner();
+        let b = self.chain.inertia()[k].transformed(&r, &post.translation.vector);
+        (b.mass, b.com, b.inertia)
+    }
+
+    /// Our RNEA torques and CRBA mass matrix.
+    fn dynamics(
+        &self,
+        q: &SVector<f64, 6>,
+        qd: &SVector<f64, 6>,
+        qdd: &SVector<f64, 6>,
+    ) -> Result<(SVector<f64, 6>, SMatrix<f64, 6, 6>), String> {
+        let tau = self.chain.inverse_dynamics(q, qd, qdd, None).map_err(|e| e.to_string())?;
+        let h = self.chain.mass_matrix(q).map_err(|e| e.to_string())?;
+        Ok((tau, h))
+    }
+
+    fn gravity(&self) -> Vector3<f64> {
+        self.chain.gravity()
+    }
+}
+
+/// `world_T_base`: the base turned by π about x, so that the world's z is up.
+pub fn world_t_base() -> Isometry3<f64> {
+    Isometry3::rotation(Vector3::x() * core::f64::consts::PI)
+}
+
+fn torso_mesh(t: &Torso) -> Element {
+    let mut v = Vec::new();
+    for z in [t.z_min_m, t.z_max_m] {
+        for k in 0..32 {
+            let a = core::f64::consts::TAU * k as f64 / 32.0;
+            v.extend([t.centre_x_m + t.semi_axis_x_m * a.cos(), t.centre_y_m + t.semi_axis_y_m * a.sin(), z]);
+        }
+    }
+    Element::new("mesh").attr("name", "torso").nums("vertex", &v)
+}
+
+/// The MJCF model of the arm.
+pub fn model(arm: &Arm) -> Result<Element, String> {
+    let zero = SVector::<f64, 6>::zeros();
+    let (j, post) = arm.joint_frames(&zero);
+    let wtb = world_t_base();
+    let g_world = wtb.rotation * arm.gravity();
+    let mut bodies: Vec<Element> = Vec::new();
+    for k in 0..6 {
+        let parent = if k == 0 { Isometry3::identity() } else { j[k - 1] };
+        let rel = parent.inverse() * j[k];
+        let (mass, com, inertia) = arm.link_inertia(k, &post[k]);
+        let name = format!("link_{}", k + 1);
+        let mut body = Element::new("body")
+            .attr("name", &name)
+            .nums("pos", &arr(&rel.translation.vector))
+            .nums("quat", &quat(&rel.rotation.to_rotation_matrix()));
+        if mass > 0.0 {
+            let i = inertia;
+            body.push(
+                Element::new("inertial")
+                    .nums("pos", &arr(&com))
+                    .num("mass", mass)
+                    .nums("fullinertia", &[i[(0, 0)], i[(1, 1)], i[(2, 2)], i[(0, 1)], i[(0, 2)], i[(1, 2)]]),
+            );
+        } else {
+            body.push(
+                Element::new("inertial")
+                    .nums("pos", &[0.0; 3])
+                    .num("mass", PLACEHOLDER_MASS)
+                    .nums("diaginertia", &[PLACEHOLDER_MASS; 3])
+                    .comment("massless in our model; MuJoCo needs some mass on a moving body"),
+            );
+        }
+        let (lo, hi) = arm.limits[k];
+        body.push(
+            Element::new("joint")
+                .attr("name", format!("joint_{}", k + 1))
+                .attr("type", "hinge")
+                .attr("axis", "0 0 1")
+                .nums("range", &[lo, hi]),
+        );
+        // The link drawn from its joint to the next joint (or to the wrist for link 6).
+        let end =
+            if k < 5 { (j[k].inverse() * j[k + 1]).translation.vector } else { post[5].translation.vector };
+        if end.norm() > 1e-9 {
+            body.push(capsule(&format!("{name}_geom"), [0.0; 3], arr(&end), 0.025, "0.8 0.6 0.5 1"));
+        }
+        body.push(
+            Element::new("site")
+                .attr("name", format!("dh_frame_{}", k + 1))
+                .nums("pos", &arr(&post[k].translation.vector))
+                .nums("quat", &quat(&post[k].rotation.to_rotation_matrix()))
+                .num("size", 0.01),
+        );
+        bodies.push(body);
+    }
+    // Nest link_6 inside link_5 ... inside link_1.
+    let mut chain = bodies.pop().ok_or("empty chain")?;
+    while let Some(mut parent) = bodies.pop() {
+        parent.push(chain);
+        chain = parent;
+    }
+    let base = Element::new("body")
+        .attr("name", "base")
+        .nums("quat", &quat(&wtb.rotation.to_rotation_matrix()))
+        .child(
+            Element::new("geom")
+                .attr("name", "torso")
+                .attr("type", "mesh")
+                .attr("mesh", "torso")
+                .attr("rgba", "0.6 0.6 0.7 0.5"),
+        )
+        .child(Element::new("site").attr("name", "shoulder").num("size", 0.02))
+        .child(chain);
+    let option = Element::new("option")
+        .num("timestep", 0.001)
+        .nums("gravity", &arr(&g_world))
+        .attr("integrator", "RK4");
+    let mut root = header(
+        "korayem_arm",
+        "Korayem: the 6-DOF human arm (matrices (3-1), ranges (4-1), de Leva's inertias), generated by \
+         `cargo xtask mjcf korayem`. Metres, radians; no armature, damping or friction.",
+        option,
+        vec![],
+    );
+    root.push(Element::new("asset").child(torso_mesh(&arm.torso)));
+    root.push(Element::new("worldbody").child(Element::new("light").attr("pos", "0 0 2")).child(base));
+    let mut act = Element::new("actuator");
+    for k in 1..=6 {
+        act.push(Element::new("motor").attr("name", format!("tau_{k}")).attr("joint", format!("joint_{k}")));
+    }
+    root.push(act);
+    Ok(root)
+}
+
+fn uniform(g: &mut kin_core::so3::SplitMix64, lo: f64, hi: f64) -> f64 {
+    lo + (hi - lo) * g.next_f64()
+}
+
+/// One random state with our torques, mass matrix and DH frames.
+fn state(arm: &Arm, index: u64) -> Result<Value, String> {
+    let mut g = kin_core::so3::SplitMix64::for_index(SEED, index);
+    let q = SVector::<f64, 6>::from_fn(|k, _| {
+        let (lo, hi) = arm.limits[k];
+        uniform(&mut g, lo, hi)
+    });
+    let qd = SVector::<f64, 6>::from_fn(|_, _| uniform(&mut g, -RATE_MAX, RATE_MAX));
+    let qdd = SVector::<f64, 6>::from_fn(|_, _| uniform(&mut g, -RATE_MAX, RATE_MAX));
+    let (tau, h) = arm.dynamics(&q, &qd, &qdd)?;
+    let frames: Vec<Value> = arm
+        .dh_frames(&q)
+        .iter()
+        .map(|f| json!({ "pos": arr(&f.translation.vector), "quat": quat(&f.rotation.to_rotation_matrix()) }))
+        .collect();
+    let rows: Vec<Vec<f64>> = (0..6).map(|i| (0..6).map(|c| h[(i, c)]).collect()).collect();
+    Ok(json!({
+        "q": q.as_slice(), "qd": qd.as_slice(), "qdd": qdd.as_slice(),
+        "tau": tau.as_slice(), "mass_matrix": rows, "dh_frames": frames,
+    }))
+}
+
+/// `cargo xtask mjcf korayem`: the model and `poses` random states.
+pub fn export(design: Option<&DesignFile>, poses: usize) -> Result<Export, String> {
+    let d: KorayemDesign = design_or(design, KorayemDesign::default())?;
+    let arm = Arm::new(&d)?;
+    let mjcf = model(&arm)?.to_document();
+    if poses == 0 {
+        return Ok(Export { mjcf, reference: None });
+    }
+    let states = (0..poses as u64).map(|i| state(&arm, i)).collect::<Result<Vec<_>, _>>()?;
+    let w = world_t_base();
+    let reference = json!({
+        "model": "korayem",
+        "gravity_base": arr(&arm.gravity()),
+        "world_from_base": { "pos": arr(&w.translation.vector), "quat": quat(&w.rotation.to_rotation_matrix()) },
+        "joints": (1..=6).map(|k| format!("joint_{k}")).collect::<Vec<_>>(),
+        "states": states,
+    });
+    Ok(Export { mjcf, reference: Some(reference) })
+}

@@ -1,0 +1,328 @@
+//! Lenarčič et al.'s parallel shoulder as MJCF.
+//!
+//! **Structure** (names are the contract, README.md "Simulators"):
+//! * `base` (fixed): the base plate, the central leg's housing along z (Eq. 7: the central leg
+//!   is `(0, 0, l0)`), the sites `base_b1..base_b3` at b_i (Eqs. 8-10);
+//! * `leg0_rod`, on the slide `leg0_slide` along the base z (its value is l0), carrying
+//!   * `platform` on the ball joint `platform_ball` at C = (0, 0, l0), with the sites
+//!     `platform_p1..platform_p3` at p_i (Eqs. 8-10, platform frame with origin C) and
+//!     `platform_centre` at G = C + R (0, 0, a);
+//! * `leg1..leg3`: telescopic legs ([`super::leg::Leg`]) with their ball joints `leg{i}_ball` at
+//!   b_i and slides `leg{i}_slide` (value l_i of Eq. 12), tips tied to `platform_p{i}` by the
+//!   equality constraints `leg{i}_closure`;
+//! * position actuators `l0..l3` on the four slides: control = leg length.
+//!
+//! The default configuration is the workspace's neutral pose (φ_F, φ_A, φ_R) = (0, 0, φ_R0):
+//! every body is placed there, so `qpos0` is assembled. Gravity is along −x of the base, the
+//! paper's vertical axis (x is the axis of flexion-extension, "about the vertical axis", Sec. 1;
+//! the base mounted upright, without `serial::BaseMounting`'s π/12 tilt).
+//!
+//! Only this file calls `parallel_shoulder` (see [`Shoulder`]).
+
+use nalgebra::{Rotation3, Vector3};
+use parallel_shoulder::design::{Design, Mechanism};
+use parallel_shoulder::inverse::PlatformAngles;
+use parallel_shoulder::workspace::{WorkspaceGrid, random_pose};
+use serde_json::{Value, json};
+use workspace_sweep::figure::DesignFile;
+
+use super::leg::Leg;
+use super::xml::Element;
+use super::{Export, GRAVITY, arr, capsule, cylinder_inertial, design_or, header, quat, site};
+
+/// Seeds of the reference poses (static and dynamic sets are disjoint streams).
+pub const STATIC_SEED: u64 = 14;
+/// Seed of the commanded poses of the dynamic check.
+pub const DYNAMIC_SEED: u64 = 1014;
+
+/// The solver settings, chosen so that the closure error stays small and the platform neither
+/// sags nor snaps into a mirror assembly (`sim/check_closed_loop.py` measures both):
+/// * timestep 0.5 ms with the `implicitfast` integrator (stable with the stiff actuators);
+/// * the Newton solver, 100 iterations, tolerance 1e-12;
+/// * equality constraints stiff: `solref = "0.002 1"` (2 ms time constant, critically damped,
+///   the smallest MuJoCo recommends at this timestep: 2 × 2 timesteps) and `solimp = "0.9999
+///   0.9999 0.001"` (impedance 0.9999: the constraint takes 99.99 % of the correction);
+/// * actuators `kp` = [`ACTUATOR_KP`] per length unit, `kv` = [`ACTUATOR_KV`]: stiff enough that
+///   gravity on the platform moves it by ~1e-5 of its size, damped so that it settles in ~0.2 s.
+pub const TIMESTEP: f64 = 0.0005;
+/// Position gain of the leg actuators (force per unit of length error).
+pub const ACTUATOR_KP: f64 = 5.0e5;
+/// Velocity gain of the leg actuators (force per unit of length rate).
+pub const ACTUATOR_KV: f64 = 2000.0;
+/// `solref` of the loop closures.
+pub const SOLREF: [f64; 2] = [0.002, 1.0];
+/// `solimp` of the loop closures.
+pub const SOLIMP: [f64; 5] = [0.9999, 0.9999, 0.001, 0.5, 2.0];
+
+/// The slides' armature (kg): the reflected inertia of a leg's drive (a ball screw and its
+/// motor); it keeps the stiff position loop stable at [`TIMESTEP`].
+pub const ARMATURE: f64 = 1.0;
+
+/// The legs' housing radius, as a fraction of h (the rods are 0.6 of it).
+pub const LEG_RADIUS: f64 = 0.03;
+
+/// Density of every part (kg per length unit³): 1000, printed plastic or water, in metres.
+pub const DENSITY: f64 = 1000.0;
+
+/// The mechanism and what the model needs of it: the only place this module meets the
+/// `parallel_shoulder` API.
+pub struct Shoulder {
+    m: Mechanism,
+    /// The four legs' ranges for the actuators: l0 in [l0min, l0max] (Eqs. 5-6), l1..l3 the
+    /// extremes over the workspace (`Mechanism::survey` on a 9 x 24 x 9 grid).
+    pub ranges: [(f64, f64); 4],
+}
+
+/// One pose of the model: the platform rotation, the central length, the outer leg vectors.
+pub struct PoseValues {
+    /// The platform's angles (φ_F, φ_A, φ_R).
+    pub angles: [f64; 3],
+    /// The rotation `Rx Ry Rz` of Eq. (11).
+    pub rotation: Rotation3<f64>,
+    /// l0..l3.
+    pub lengths: [f64; 4],
+    /// The outer legs' vectors b_i -> C + R p_i (Eq. 7).
+    pub vectors: [Vector3<f64>; 3],
+}
+
+impl Shoulder {
+    /// The design (default: the paper's at the physical model's size, metres).
+    pub fn new(design: &Design) -> Result<Self, String> {
+        let m = design.build().map_err(|e| e.to_string())?;
+        let grid = WorkspaceGrid::new(9, 24, 9).map_err(|e| e.to_string())?;
+        let s = m.survey(&grid);
+        let ranges = [
+            (m.l0_min(), m.l0_max()),
+            (s.leg_min[1], s.leg_max[1]),
+            (s.leg_min[2], s.leg_max[2]),
+            (s.leg_min[3], s.leg_max[3]),
+        ];
+        Ok(Self { m, ranges })
+    }
+
+    /// h, a, r_B, the base points b_i and the platform points p_i.
+    fn geometry(&self) -> (f64, f64, [Vector3<f64>; 3], [Vector3<f64>; 3]) {
+        (self.m.h(), self.m.a(), *self.m.base_points(), *self.m.platform_points())
+    }
+
+    /// The inverse kinematics (Eqs. 7-14) of a pose.
+    pub fn pose(&self, angles: [f64; 3]) -> Result<PoseValues, String> {
+        let legs = self
+            .m
+            .inverse(&PlatformAngles::new(angles[0], angles[1], angles[2]))
+            .map_err(|e| e.to_string())?;
+        Ok(PoseValues { angles, rotation: legs.rotation, lengths: legs.actuators(), vectors: legs.vectors })
+    }
+
+    /// The neutral pose (0, 0, φ_R0).
+    pub fn neutral(&self) -> Result<PoseValues, String> {
+        self.pose([0.0, 0.0, self.m.phi_r0()])
+    }
+
+    /// Pose `index` of the random stream `seed` over the workspace.
+    pub fn random(&self, seed: u64, index: u64) -> Result<PoseValues, String> {
+        self.pose(random_pose(&self.m, seed, index).to_array())
+    }
+
+    /// The assembly our direct kinematics marks as the workspace one for the lengths
+    /// `[l0, l1, l2, l3]`, and the number of real assemblies.
+    pub fn workspace_assembly(&self, lengths: [f64; 4]) -> Result<(Rotation3<f64>, usize), String> {
+        let dk = self.m.direct(lengths).map_err(|e| e.to_string())?;
+        let one = dk.unique_in_workspace().ok_or("the direct kinematics has no unique workspace assembly")?;
+        Ok((one.rotation, dk.len()))
+    }
+}
+
+fn widen((lo, hi): (f64, f64), fraction: f64) -> (f64, f64) {
+    let w = fraction * (hi - lo);
+    (lo - w, hi + w)
+}
+
+/// The actuators' control range: the legs' ranges widened by this fraction of the stroke on each
+/// side (the survey's grid can miss an extreme between its samples).
+pub const CTRL_MARGIN: f64 = 0.01;
+/// The slides' joint range: widened by this fraction (a limit engaging in simulation would fight
+/// the actuator).
+pub const JOINT_MARGIN: f64 = 0.05;
+
+/// The three outer legs, placed at the neutral pose `n`.
+fn outer_legs(s: &Shoulder, n: &PoseValues) -> Vec<Leg> {
+    let (h, _, b, _) = s.geometry();
+    let joint = s.ranges.map(|r| widen(r, JOINT_MARGIN));
+    // Housing and rod each as long as the shortest leg: they overlap at every length because
+    // the overlap of Eq. (23), 2 l_min - l_max, is positive for the paper's design.
+    let part = (1.0 - 2.0 * CTRL_MARGIN) * s.ranges[1..].iter().map(|r| r.0).fold(f64::INFINITY, f64::min);
+    (0..3)
+        .map(|i| Leg {
+            name: format!("leg{}", i + 1),
+            anchor: b[i],
+            neutral: n.vectors[i],
+            range: joint[i + 1],
+            part_length: part,
+            radius: LEG_RADIUS * h,
+            density: DENSITY,
+            armature: ARMATURE,
+        })
+        .collect()
+}
+
+/// The MJCF model of a shoulder.
+pub fn model(s: &Shoulder) -> Result<Element, String> {
+    let (h, a, b, p) = s.geometry();
+    let n = s.neutral()?;
+    let r_leg = LEG_RADIUS * h;
+    let ctrl = s.ranges.map(|r| widen(r, CTRL_MARGIN));
+    let joint = s.ranges.map(|r| widen(r, JOINT_MARGIN));
+    let legs = outer_legs(s, &n);
+    let r_p = p[0].xy().norm();
+    let r_b = b[0].norm();
+    let plate = 0.04 * h;
+    let (platform_inertial, _) = cylinder_inertial(DENSITY, 1.2 * r_p, plate, [0.0, 0.0, a]);
+    let mut platform = Element::new("body")
+        .attr("name", "platform")
+        .nums("quat", &quat(&n.rotation))
+        .child(platform_inertial)
+        .child(Element::new("joint").attr("name", "platform_ball").attr("type", "ball"))
+        .child(
+            Element::new("geom")
+                .attr("name", "platform_plate")
+                .attr("type", "cylinder")
+                .nums("pos", &[0.0, 0.0, a])
+                .nums("size", &[1.2 * r_p, 0.5 * plate])
+                .attr("rgba", "0.8 0.5 0.2 0.8"),
+        )
+        .child(capsule("platform_link", [0.0, 0.0, 0.0], [0.0, 0.0, a], 0.5 * r_leg, "0.8 0.5 0.2 1"))
+        .child(site("platform_centre", [0.0, 0.0, a], r_leg));
+    for (i, pi) in p.iter().enumerate() {
+        platform.push(site(&format!("platform_p{}", i + 1), arr(pi), 0.5 * r_leg));
+    }
+    let l0n = n.lengths[0];
+    let l0_part = s.ranges[0].0;
+    let (rod_inertial, _) = cylinder_inertial(DENSITY, 0.6 * r_leg, l0_part, [0.0, 0.0, -0.5 * l0_part]);
+    let central = Element::new("body")
+        .attr("name", "leg0_rod")
+        .nums("pos", &[0.0, 0.0, l0n])
+        .child(rod_inertial)
+        .child(
+            Element::new("joint")
+                .attr("name", "leg0_slide")
+                .attr("type", "slide")
+                .attr("axis", "0 0 1")
+                .num("ref", l0n)
+                .nums("range", &[joint[0].0, joint[0].1])
+                .num("armature", ARMATURE),
+        )
+        .child(capsule("leg0_rod", [0.0, 0.0, -l0_part], [0.0, 0.0, 0.0], 0.6 * r_leg, "0.75 0.75 0.8 1"))
+        .child(platform);
+    let mut base = Element::new("body")
+        .attr("name", "base")
+        .child(
+            Element::new("geom")
+                .attr("name", "base_plate")
+                .attr("type", "cylinder")
+                .nums("pos", &[0.0, 0.0, -0.5 * plate])
+                .nums("size", &[1.15 * r_b, 0.5 * plate])
+                .attr("rgba", "0.5 0.5 0.5 1"),
+        )
+        .child(capsule("leg0_housing", [0.0; 3], [0.0, 0.0, l0_part], r_leg, "0.3 0.4 0.6 1"));
+    for (i, bi) in b.iter().enumerate() {
+        base.push(site(&format!("base_b{}", i + 1), arr(bi), 0.5 * r_leg));
+    }
+    base.push(central);
+    for leg in &legs {
+        base.push(leg.body()?);
+    }
+    let option = Element::new("option")
+        .num("timestep", TIMESTEP)
+        .nums("gravity", &[-GRAVITY, 0.0, 0.0])
+        .attr("integrator", "implicitfast")
+        .attr("solver", "Newton")
+        .attr("iterations", "100")
+        .num("tolerance", 1e-12);
+    let mut root = header(
+        "lenarcic_parallel_shoulder",
+        "Lenarcic, Stanisic, Parenti-Castelli: the 4-DOF parallel shoulder, generated by `cargo xtask mjcf lenarcic`. \
+         Lengths in the design's unit (h = 0.17: metres); actuators l0..l3 take leg lengths.",
+        option,
+        vec![Element::new("equality").nums("solref", &SOLREF).nums("solimp", &SOLIMP)],
+    );
+    root.push(Element::new("statistic").num("extent", 2.0 * h).nums("center", &[0.0, 0.0, 0.5 * h]));
+    root.push(
+        Element::new("worldbody")
+            .child(Element::new("light").nums("pos", &[2.0 * h, 0.0, 3.0 * h]).attr("dir", "-0.5 0 -1"))
+            .child(base),
+    );
+    root.push(
+        Element::new("equality")
+            .children(legs.iter().enumerate().map(|(i, l)| l.closure(&format!("platform_p{}", i + 1)))),
+    );
+    let mut act = Element::new("actuator");
+    for (i, r) in ctrl.iter().enumerate() {
+        act.push(
+            Element::new("position")
+                .attr("name", format!("l{i}"))
+                .attr("joint", format!("leg{i}_slide"))
+                .num("kp", ACTUATOR_KP)
+                .num("kv", ACTUATOR_KV)
+                .nums("ctrlrange", &[r.0, r.1]),
+        );
+    }
+    root.push(act);
+    Ok(root)
+}
+
+/// Every joint value of a pose, by joint name (ball joints as `[w, x, y, z]`).
+pub fn qpos(s: &Shoulder, pose: &PoseValues) -> Result<Value, String> {
+    let n = s.neutral()?;
+    let mut q = serde_json::Map::new();
+    q.insert("leg0_slide".into(), json!([pose.lengths[0]]));
+    q.insert("platform_ball".into(), json!(quat(&(n.rotation.inverse() * pose.rotation))));
+    for (leg, v) in outer_legs(s, &n).iter().zip(&pose.vectors) {
+        let (ball, len) = leg.qpos(v)?;
+        q.insert(leg.ball(), json!(ball));
+        q.insert(leg.slide(), json!([len]));
+    }
+    Ok(Value::Object(q))
+}
+
+fn ctrl(lengths: &[f64; 4]) -> Value {
+    json!({ "l0": lengths[0], "l1": lengths[1], "l2": lengths[2], "l3": lengths[3] })
+}
+
+/// `cargo xtask mjcf lenarcic`: the model, and `poses` static poses plus `poses / 5` commanded
+/// ones (at least one).
+pub fn export(design: Option<&DesignFile>, poses: usize) -> Result<Export, String> {
+    let d: Design = design_or(design, Design::physical_model())?;
+    let s = Shoulder::new(&d)?;
+    let mjcf = model(&s)?.to_document();
+    if poses == 0 {
+        return Ok(Export { mjcf, reference: None });
+    }
+    let mut statics = Vec::with_capacity(poses);
+    for i in 0..poses as u64 {
+        let p = s.random(STATIC_SEED, i)?;
+        statics.push(json!({
+            "angles": p.angles, "ctrl": ctrl(&p.lengths), "bodies": { "platform": quat(&p.rotation) },
+            "qpos": qpos(&s, &p)?,
+        }));
+    }
+    let mut dynamics = Vec::new();
+    for i in 0..(poses / 5).max(1) as u64 {
+        let p = s.random(DYNAMIC_SEED, i)?;
+        let (r, assemblies) = s.workspace_assembly(p.lengths)?;
+        dynamics.push(json!({
+            "angles": p.angles, "ctrl": ctrl(&p.lengths), "bodies": { "platform": quat(&r) },
+            "assemblies": assemblies,
+        }));
+    }
+    let reference = json!({
+        "model": "lenarcic",
+        "h": d.h,
+        "closures": [["leg1_tip", "platform_p1"], ["leg2_tip", "platform_p2"], ["leg3_tip", "platform_p3"]],
+        "actuators": ["l0", "l1", "l2", "l3"],
+        "ranges": s.ranges.map(|r| [r.0, r.1]),
+        "static": statics,
+        "dynamic": dynamics,
+    });
+    Ok(Export { mjcf, reference: Some(reference) })
+}
