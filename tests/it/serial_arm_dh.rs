@@ -2,9 +2,10 @@
 //! asserted through the public API.
 
 use nalgebra::Vector3;
-use serial_arm_dh::inverse::{IkParams, closed_form, solve_position};
+use serial_arm_dh::inverse::{IkParams, solve_position};
+use serial_arm_dh::korayem::closed_form::closed_form;
+use serial_arm_dh::korayem::path::{JointTrajectory, PropulsionPath};
 use serial_arm_dh::korayem::{self, BASE_POSITION_DEG, KorayemGeometry, RANGES_DEG};
-use serial_arm_dh::path::{JointTrajectory, PropulsionPath};
 
 #[test]
 fn link_lengths_ranges_and_base_position_are_the_papers() {
@@ -44,7 +45,7 @@ fn the_fourteen_point_arc_is_reached_continuously() {
     }
     // The dynamics' input: states at rest at both ends of the push.
     let s = tr.states(5).unwrap();
-    assert!(s[0].qd.norm() < 1e-12 && s[4].qd.norm() < 1e-12);
+    assert!(s[0].joints.qd.norm() < 1e-12 && s[4].joints.qd.norm() < 1e-12);
 }
 
 #[test]
@@ -60,7 +61,7 @@ fn closed_form_and_numerical_ik_agree_through_the_public_api() {
 
 #[test]
 fn the_kinematic_figures_are_registered() {
-    let ids: Vec<&str> = serial_arm_dh::figures::figures().iter().map(|f| f.id).collect();
+    let ids: Vec<&str> = serial_arm_dh::korayem::figures::figures().iter().map(|f| f.id).collect();
     for id in ["korayem_fig3_plan", "korayem_fig4_volume", "korayem_fig5_joints"] {
         assert!(ids.contains(&id), "{id} missing from {ids:?}");
     }

@@ -200,7 +200,24 @@ fn write_figure(out: &Path, spec: &FigureSpec, fig: &Figure) -> Result<(), Strin
 
 fn urdf(model: &str, design: Option<&Path>) -> Result<(), String> {
     let design = design.map(read_design).transpose()?;
-    let text = serial_arm_dh::urdf::cli_urdf(model, design.as_ref())?;
+    // Model name -> URDF text: the library gives one function per model.
+    let text = match model {
+        "korayem" => {
+            let d: serial_arm_dh::korayem::urdf::KorayemDesign = match &design {
+                Some(f) => f.parse().map_err(|e| e.to_string())?,
+                None => Default::default(),
+            };
+            serial_arm_dh::korayem::urdf::korayem_urdf(&d).map_err(|e| e.to_string())?
+        }
+        "chain" => {
+            let f = design
+                .as_ref()
+                .ok_or("model \"chain\" needs --design FILE (a chain file with [chain] and [[inertia]])")?;
+            let d: serial_arm_dh::urdf::ChainDesign = f.parse().map_err(|e| e.to_string())?;
+            serial_arm_dh::urdf::chain_design_urdf(&d).map_err(|e| format!("{}: {e}", f.path))?
+        }
+        other => return Err(format!("unknown model {other:?}; known models: korayem, chain")),
+    };
     print!("{text}");
     Ok(())
 }

@@ -6,7 +6,7 @@ use workspace_sweep::figure::FigureSpec;
 pub fn all() -> Vec<FigureSpec> {
     let mut v = workspace_sweep::figures::figures();
     v.extend(parallel_shoulder::figures::figures());
-    v.extend(serial_arm_dh::figures::figures());
+    v.extend(serial_arm_dh::korayem::figures::figures());
     v.extend(actuated_arm::figures::figures());
     v
 }

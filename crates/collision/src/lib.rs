@@ -46,6 +46,7 @@
 pub mod body;
 pub mod description;
 pub mod error;
+mod interior;
 pub mod query;
 pub mod segment;
 pub mod shape;

@@ -6,8 +6,10 @@ use nalgebra::SVector;
 use std::hint::black_box;
 
 fn arm() -> serial_arm_dh::dynamics::DynamicChain<6> {
-    serial_arm_dh::anthropometry::korayem_dynamic_chain(&serial_arm_dh::anthropometry::BodyParams::default())
-        .unwrap_or_else(|e| panic!("Korayem arm: {e}"))
+    serial_arm_dh::korayem::anthropometry::korayem_dynamic_chain(
+        &serial_arm_dh::korayem::anthropometry::BodyParams::default(),
+    )
+    .unwrap_or_else(|e| panic!("Korayem arm: {e}"))
 }
 
 fn bench(c: &mut Criterion) {

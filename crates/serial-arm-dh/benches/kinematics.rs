@@ -8,7 +8,8 @@
 use criterion::{Criterion, criterion_group, criterion_main};
 use k::nalgebra as kna;
 use nalgebra::Vector3;
-use serial_arm_dh::inverse::{IkParams, closed_form, solve_position};
+use serial_arm_dh::inverse::{IkParams, solve_position};
+use serial_arm_dh::korayem::closed_form::closed_form;
 use serial_arm_dh::korayem::{self, Joints, KorayemGeometry};
 use serial_arm_dh::workspace::{WorkspaceSpec, sweep};
 use std::hint::black_box;
@@ -81,8 +82,13 @@ fn benches(c: &mut Criterion) {
 
     let mut g = c.benchmark_group("workspace");
     g.sample_size(10);
-    let spec =
-        WorkspaceSpec { samples: 1_000_000, coarsest_voxel_m: 0.04, levels: 3, ..WorkspaceSpec::default() };
+    let spec = WorkspaceSpec {
+        samples: 1_000_000,
+        coarsest_voxel_m: 0.04,
+        levels: 3,
+        torso: korayem::torso(),
+        section_z_m: 0.0,
+    };
     g.bench_function("sweep_1e6_samples", |b| b.iter(|| sweep(&arm, black_box(&spec))));
     g.finish();
 }

@@ -1,5 +1,7 @@
 //! The error type of the kinematics half of this crate.
 
+use kin_core::KinError;
+use kin_core::input::{self, InputError, Sci};
 use thiserror::Error;
 
 /// Bad input or an impossible request in the chain, inverse-kinematics, workspace or path code.
@@ -8,18 +10,11 @@ use thiserror::Error;
 #[derive(Debug, Clone, PartialEq, Error)]
 #[non_exhaustive]
 pub enum ArmError {
-    /// A value that must be finite is NaN or infinite.
-    #[error("{name} [{index}] must be finite, got {value}")]
-    NonFinite {
-        /// What the value is, e.g. `"joint value"`.
-        name: &'static str,
-        /// Its index (joint or coordinate).
-        index: usize,
-        /// The value given.
-        value: f64,
-    },
+    /// Caller input that is non-finite, out of range or an invalid count.
+    #[error(transparent)]
+    Input(#[from] InputError),
     /// A joint value outside its limits.
-    #[error("joint {joint} = {value} is outside its limits [{lower}, {upper}] (rad or m)")]
+    #[error("joint {joint} = {} is outside its limits [{}, {}] (rad or m)", Sci(*value), Sci(*lower), Sci(*upper))]
     OutOfLimits {
         /// Joint index (0-based).
         joint: usize,
@@ -36,23 +31,12 @@ pub enum ArmError {
         /// What is wrong, naming the joint and the field.
         reason: String,
     },
-    /// A parameter outside its valid range.
-    #[error("{name} = {value} is outside the valid range [{min}, {max}]")]
-    OutOfRange {
-        /// What the parameter is.
-        name: &'static str,
-        /// The value given.
-        value: f64,
-        /// Smallest valid value.
-        min: f64,
-        /// Largest valid value.
-        max: f64,
-    },
     /// The target cannot be reached within the joint limits.
     #[error(
-        "target ({:.4}, {:.4}, {:.4}) m is unreachable: it lies {distance_m:.4} m from the nearest reachable \
-         point found, ({:.4}, {:.4}, {:.4}) m",
-        target[0], target[1], target[2], nearest[0], nearest[1], nearest[2]
+        "no inverse-kinematics solution: target ({}, {}, {}) m lies {} m from the nearest reachable point \
+         found, ({}, {}, {}) m",
+        Sci(target[0]), Sci(target[1]), Sci(target[2]), Sci(*distance_m),
+        Sci(nearest[0]), Sci(nearest[1]), Sci(nearest[2])
     )]
     Unreachable {
         /// The requested point (m).
@@ -65,8 +49,8 @@ pub enum ArmError {
     },
     /// A full-pose target cannot be reached within the joint limits.
     #[error(
-        "pose target unreachable: best residual {pos_err_m:.3e} m in position and {ang_err_rad:.3e} rad in \
-         orientation"
+        "no inverse-kinematics solution for the pose: best residual {} m in position and {} rad in orientation",
+        Sci(*pos_err_m), Sci(*ang_err_rad)
     )]
     PoseUnreachable {
         /// Position error of the best configuration found (m).
@@ -74,27 +58,37 @@ pub enum ArmError {
         /// Orientation error of the best configuration found (rad).
         ang_err_rad: f64,
     },
-    /// An input error of kin-core (bounds, finite checks, ...).
-    #[error(transparent)]
-    Kin(#[from] kin_core::KinError),
+    /// A kin-core solver failed for a reason other than bad input (no convergence, degenerate
+    /// geometry, crossed bounds).
+    #[error("numerical solver failed: {0}")]
+    Solver(KinError),
+}
+
+impl From<KinError> for ArmError {
+    /// `KinError::Input` becomes [`ArmError::Input`] (one condition, one variant); the others
+    /// [`ArmError::Solver`].
+    fn from(e: KinError) -> Self {
+        match e {
+            KinError::Input(e) => ArmError::Input(e),
+            other => ArmError::Solver(other),
+        }
+    }
 }
 
 /// Result alias of the kinematics half of this crate.
 pub type Result<T, E = ArmError> = core::result::Result<T, E>;
 
-/// Checks that `value` is finite and positive; the error names it and the valid range.
+/// The largest length (m) or prismatic travel a chain, a target or a body may have: far beyond
+/// any arm, and small enough that squares and sums of such values stay finite.
+pub const MAX_LENGTH_M: f64 = 1e6;
+
+/// Checks that `value` is finite and positive, at most [`MAX_LENGTH_M`] (a length in m, a
+/// duration in s or a similar scale); the error names it and the valid range.
 pub(crate) fn check_positive(name: &'static str, value: f64) -> Result<f64> {
-    if value.is_finite() && value > 0.0 {
-        Ok(value)
-    } else {
-        Err(ArmError::OutOfRange { name, value, min: f64::MIN_POSITIVE, max: f64::MAX })
-    }
+    Ok(input::positive(name, value, MAX_LENGTH_M)?)
 }
 
 /// Checks that every entry of `values` is finite.
 pub(crate) fn check_finite_all(name: &'static str, values: &[f64]) -> Result<()> {
-    match values.iter().position(|v| !v.is_finite()) {
-        Some(index) => Err(ArmError::NonFinite { name, index, value: values[index] }),
-        None => Ok(()),
-    }
+    Ok(input::finite_all(name, values)?)
 }

@@ -1,5 +1,6 @@
 //! URDF export of any DH chain with its inertias, so that the same arm loads in ROS,
-//! Pinocchio or MuJoCo (and from the command line: `cargo xtask urdf korayem > arm.urdf`).
+//! Pinocchio or MuJoCo ([`to_urdf`], [`to_urdf_in_world`], and for a user's chain file
+//! [`chain_design_urdf`]; the command line `cargo xtask urdf` calls these).
 //!
 //! **Frames.** URDF moves a child link's frame by the joint about an axis through that frame's
 //! origin, so each URDF link `link_i` carries the *joint frame* `J_i` of [`crate::dynamics`]
@@ -23,13 +24,12 @@
 //! unlimited revolute joint is `continuous`. URDF requires `effort` and `velocity`: we write
 //! [`DEFAULT_EFFORT`] and [`DEFAULT_VELOCITY`] (not modelled by the paper).
 
-use crate::chain::{ChainSpec, JointLimits};
+use crate::chain::{ChainSpec, JointLimits, MAX_JOINTS, check_link};
 use crate::dynamics::{DynamicsError, LinkInertia, Result, split_dh_link as split};
 use kin_core::dh::{DhLink, JointKind};
 use kin_core::rotation::EulerZyx;
 use nalgebra::{Isometry3, Rotation3, Translation3, UnitQuaternion, Vector3};
 use std::fmt::Write as _;
-use workspace_sweep::figure::DesignFile;
 
 /// The `effort` written into every `<limit>` (N m or N): a bound of the order of the peak
 /// human shoulder moment; not part of the paper's model.
@@ -98,7 +98,46 @@ pub fn to_urdf(
     urdf_text(links, inertia, limits, name, None)
 }
 
-/// [`to_urdf`], optionally with a `world` link above `base` (z up) on a fixed joint `world_T_base`.
+/// [`to_urdf`] with a `world` link above `base` on a fixed joint `world_t_base` (for example
+/// a turn that makes the file's z up when the chain's base z points down).
+pub fn to_urdf_in_world(
+    links: &[DhLink],
+    inertia: &[LinkInertia],
+    limits: &[JointLimits],
+    name: &str,
+    world_t_base: &Isometry3<f64>,
+) -> Result<String> {
+    urdf_text(links, inertia, limits, name, Some(world_t_base))
+}
+
+/// Checks the lists: equal lengths, 1 to [`MAX_JOINTS`] links, each link's DH parameters
+/// bounded, inertias physical, limits ordered, the world transform finite and bounded.
+fn check_urdf_input(
+    links: &[DhLink],
+    inertia: &[LinkInertia],
+    limits: &[JointLimits],
+    world_t_base: Option<&Isometry3<f64>>,
+) -> Result<()> {
+    let n = kin_core::input::count("DH links", links.len(), 1, MAX_JOINTS)?;
+    for (what, got) in [("link inertias", inertia.len()), ("joint limits", limits.len())] {
+        if got != n {
+            return Err(DynamicsError::LengthMismatch { what, expected: n, got });
+        }
+    }
+    for (i, ((l, b), lim)) in links.iter().zip(inertia).zip(limits).enumerate() {
+        check_link(i, l)?;
+        b.validate(i)?;
+        JointLimits::new(lim.lower, lim.upper)?;
+    }
+    if let Some(t) = world_t_base {
+        let v = t.translation.vector;
+        kin_core::input::bounded_all("world translation (m)", v.as_slice(), crate::error::MAX_LENGTH_M)?;
+        kin_core::input::finite_all("world rotation", t.rotation.coords.as_slice())?;
+    }
+    Ok(())
+}
+
+/// The URDF text, optionally with a `world` link above `base` on a fixed joint `world_T_base`.
 fn urdf_text(
     links: &[DhLink],
     inertia: &[LinkInertia],
@@ -106,31 +145,8 @@ fn urdf_text(
     name: &str,
     world_t_base: Option<&Isometry3<f64>>,
 ) -> Result<String> {
+    check_urdf_input(links, inertia, limits, world_t_base)?;
     let n = links.len();
-    if n == 0 {
-        return Err(DynamicsError::LengthMismatch { what: "DH links (at least one)", expected: 1, got: 0 });
-    }
-    for (what, got) in [("link inertias", inertia.len()), ("joint limits", limits.len())] {
-        if got != n {
-            return Err(DynamicsError::LengthMismatch { what, expected: n, got });
-        }
-    }
-    for (i, (l, b)) in links.iter().zip(inertia).enumerate() {
-        let p = l.params;
-        if let Some(&value) = [p.a, p.alpha, p.d, p.theta].iter().find(|v| !v.is_finite()) {
-            return Err(DynamicsError::NonFinite { name: "DH parameter of a link", index: i, value });
-        }
-        b.validate(i)?;
-        let lim = limits[i];
-        if lim.lower.is_nan() || lim.upper.is_nan() || lim.lower > lim.upper {
-            return Err(DynamicsError::OutOfRange {
-                name: "joint lower limit",
-                value: lim.lower,
-                min: f64::NEG_INFINITY,
-                max: lim.upper,
-            });
-        }
-    }
     let mut out = String::new();
     let _ = writeln!(out, "<?xml version=\"1.0\"?>");
     let _ = writeln!(
@@ -149,67 +165,78 @@ fn urdf_text(
     let _ = writeln!(out, "  <link name=\"base\"/>");
     let mut prev_post = Isometry3::identity();
     for (i, ((l, b), lim)) in links.iter().zip(inertia).zip(limits).enumerate() {
-        let k = i + 1;
-        let (pre, post) = split(l);
-        let joint_origin = prev_post * pre * screw0(l);
-        let parent = if i == 0 { "base".to_string() } else { format!("link_{i}") };
-        let limited = lim.lower.is_finite() && lim.upper.is_finite();
-        let kind = match (l.joint, limited) {
-            (JointKind::Revolute, true) => "revolute",
-            (JointKind::Revolute, false) => "continuous",
-            (JointKind::Prismatic, _) => "prismatic",
-        };
-        // The link, in its joint frame J_k = F_k post_k⁻¹.
-        let _ = writeln!(out, "  <link name=\"link_{k}\">");
-        if b.mass > 0.0 {
-            let post_r = post.rotation.to_rotation_matrix().into_inner();
-            let in_joint = b.transformed(&post_r, &post.translation.vector);
-            let (c, t) = (in_joint.com, in_joint.inertia);
-            let _ = writeln!(out, "    <inertial>");
-            let _ =
-                writeln!(out, "      <origin xyz=\"{} {} {}\" rpy=\"0 0 0\"/>", num(c.x), num(c.y), num(c.z));
-            let _ = writeln!(out, "      <mass value=\"{}\"/>", num(in_joint.mass));
-            let _ = writeln!(
-                out,
-                "      <inertia ixx=\"{}\" ixy=\"{}\" ixz=\"{}\" iyy=\"{}\" iyz=\"{}\" izz=\"{}\"/>",
-                num(t[(0, 0)]),
-                num(t[(0, 1)]),
-                num(t[(0, 2)]),
-                num(t[(1, 1)]),
-                num(t[(1, 2)]),
-                num(t[(2, 2)])
-            );
-            let _ = writeln!(out, "    </inertial>");
-        }
-        let _ = writeln!(out, "  </link>");
-        let _ = writeln!(out, "  <joint name=\"joint_{k}\" type=\"{kind}\">");
-        let _ = writeln!(out, "    <parent link=\"{parent}\"/>");
-        let _ = writeln!(out, "    <child link=\"link_{k}\"/>");
-        let _ = writeln!(out, "    {}", origin(&joint_origin));
-        let _ = writeln!(out, "    <axis xyz=\"0 0 1\"/>");
-        if kind != "continuous" {
-            let (lo, hi) = if limited { (lim.lower, lim.upper) } else { (-1.0e3, 1.0e3) };
-            let _ = writeln!(
-                out,
-                "    <limit lower=\"{}\" upper=\"{}\" effort=\"{}\" velocity=\"{}\"/>",
-                num(lo),
-                num(hi),
-                num(DEFAULT_EFFORT),
-                num(DEFAULT_VELOCITY)
-            );
-        }
-        let _ = writeln!(out, "  </joint>");
-        // The DH frame F_k on a fixed joint.
-        let _ = writeln!(out, "  <link name=\"dh_frame_{k}\"/>");
-        let _ = writeln!(out, "  <joint name=\"dh_frame_{k}_fixed\" type=\"fixed\">");
-        let _ = writeln!(out, "    <parent link=\"link_{k}\"/>");
-        let _ = writeln!(out, "    <child link=\"dh_frame_{k}\"/>");
-        let _ = writeln!(out, "    {}", origin(&post));
-        let _ = writeln!(out, "  </joint>");
-        prev_post = post;
+        prev_post = write_joint(&mut out, i, l, b, lim, &prev_post);
     }
     let _ = writeln!(out, "</robot>");
     Ok(out)
+}
+
+/// Writes link `i + 1` (its joint frame, inertial, joint and DH frame) and returns its `post`.
+fn write_joint(
+    out: &mut String,
+    i: usize,
+    l: &DhLink,
+    b: &LinkInertia,
+    lim: &JointLimits,
+    prev_post: &Isometry3<f64>,
+) -> Isometry3<f64> {
+    let k = i + 1;
+    let (pre, post) = split(l);
+    let joint_origin = prev_post * pre * screw0(l);
+    let parent = if i == 0 { "base".to_string() } else { format!("link_{i}") };
+    let limited = lim.lower.is_finite() && lim.upper.is_finite();
+    let kind = match (l.joint, limited) {
+        (JointKind::Revolute, true) => "revolute",
+        (JointKind::Revolute, false) => "continuous",
+        (JointKind::Prismatic, _) => "prismatic",
+    };
+    // The link, in its joint frame J_k = F_k post_k⁻¹.
+    let _ = writeln!(out, "  <link name=\"link_{k}\">");
+    if b.mass > 0.0 {
+        let post_r = post.rotation.to_rotation_matrix().into_inner();
+        let in_joint = b.transformed(&post_r, &post.translation.vector);
+        let (c, t) = (in_joint.com, in_joint.inertia);
+        let _ = writeln!(out, "    <inertial>");
+        let _ = writeln!(out, "      <origin xyz=\"{} {} {}\" rpy=\"0 0 0\"/>", num(c.x), num(c.y), num(c.z));
+        let _ = writeln!(out, "      <mass value=\"{}\"/>", num(in_joint.mass));
+        let _ = writeln!(
+            out,
+            "      <inertia ixx=\"{}\" ixy=\"{}\" ixz=\"{}\" iyy=\"{}\" iyz=\"{}\" izz=\"{}\"/>",
+            num(t[(0, 0)]),
+            num(t[(0, 1)]),
+            num(t[(0, 2)]),
+            num(t[(1, 1)]),
+            num(t[(1, 2)]),
+            num(t[(2, 2)])
+        );
+        let _ = writeln!(out, "    </inertial>");
+    }
+    let _ = writeln!(out, "  </link>");
+    let _ = writeln!(out, "  <joint name=\"joint_{k}\" type=\"{kind}\">");
+    let _ = writeln!(out, "    <parent link=\"{parent}\"/>");
+    let _ = writeln!(out, "    <child link=\"link_{k}\"/>");
+    let _ = writeln!(out, "    {}", origin(&joint_origin));
+    let _ = writeln!(out, "    <axis xyz=\"0 0 1\"/>");
+    if kind != "continuous" {
+        let (lo, hi) = if limited { (lim.lower, lim.upper) } else { (-1.0e3, 1.0e3) };
+        let _ = writeln!(
+            out,
+            "    <limit lower=\"{}\" upper=\"{}\" effort=\"{}\" velocity=\"{}\"/>",
+            num(lo),
+            num(hi),
+            num(DEFAULT_EFFORT),
+            num(DEFAULT_VELOCITY)
+        );
+    }
+    let _ = writeln!(out, "  </joint>");
+    // The DH frame F_k on a fixed joint.
+    let _ = writeln!(out, "  <link name=\"dh_frame_{k}\"/>");
+    let _ = writeln!(out, "  <joint name=\"dh_frame_{k}_fixed\" type=\"fixed\">");
+    let _ = writeln!(out, "    <parent link=\"link_{k}\"/>");
+    let _ = writeln!(out, "    <child link=\"dh_frame_{k}\"/>");
+    let _ = writeln!(out, "    {}", origin(&post));
+    let _ = writeln!(out, "  </joint>");
+    post
 }
 
 /// A user's chain for `cargo xtask urdf chain --design FILE`: a chain file of
@@ -225,17 +252,6 @@ pub struct ChainDesign {
     pub inertia: Vec<LinkInertia>,
 }
 
-/// The design file of `cargo xtask urdf korayem --design FILE`: Korayem's lengths and the
-/// subject (both optional, defaulting to the paper's lengths and de Leva's reference male).
-#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct KorayemDesign {
-    /// Link lengths (m).
-    pub geometry: crate::korayem::KorayemGeometry,
-    /// Body mass, stature, sex, hand.
-    pub body: crate::anthropometry::BodyParams,
-}
-
 /// Links and limits of a chain file with any number of joints (through
 /// [`ChainSpec::build`], which is generic in the joint count).
 fn spec_links(spec: &ChainSpec) -> Result<(Vec<DhLink>, Vec<JointLimits>)> {
@@ -246,50 +262,18 @@ fn spec_links(spec: &ChainSpec) -> Result<(Vec<DhLink>, Vec<JointLimits>)> {
                     let c = spec.build::<$n>()?;
                     Ok((c.links().to_vec(), c.limits().to_vec()))
                 })*
-                other => Err(DynamicsError::LengthMismatch { what: "joints of the chain file (1 to 12)", expected: 12, got: other }),
+                other => Err(kin_core::input::InputError::InvalidCount { name: "joints of the chain file", value: other, min: 1, max: 12 }.into()),
             }
         };
     }
     build!(1 2 3 4 5 6 7 8 9 10 11 12)
 }
 
-/// The URDF text for the command line: `model = "korayem"` gives Korayem's arm (the matrices
-/// (3-1), the ranges (4-1), de Leva's inertias) under a `world` link whose z is up (Korayem's
-/// base z points down, see [`crate::anthropometry::KORAYEM_GRAVITY`]), optionally with a
-/// [`KorayemDesign`] file;
-/// `model = "chain"` needs a [`ChainDesign`] file.
-///
-/// ```
-/// let urdf = serial_arm_dh::urdf::cli_urdf("korayem", None).unwrap();
-/// assert!(urdf.contains("<robot name=\"korayem\">") && urdf.matches("type=\"revolute\"").count() == 6);
-/// assert!(serial_arm_dh::urdf::cli_urdf("puma", None).unwrap_err().contains("korayem"));
-/// ```
-pub fn cli_urdf(model: &str, design: Option<&DesignFile>) -> core::result::Result<String, String> {
-    let parse_err = |e: workspace_sweep::figure::FigureError| e.to_string();
-    match model {
-        "korayem" => {
-            let d: KorayemDesign = match design {
-                Some(f) => f.parse().map_err(parse_err)?,
-                None => KorayemDesign::default(),
-            };
-            let arm = crate::anthropometry::korayem_dynamic_chain_with(&d.geometry, &d.body)
-                .map_err(|e| e.to_string())?;
-            // Korayem's +z points down (crate::anthropometry::KORAYEM_GRAVITY): a `world` link
-            // turned by π about x makes the file's z up, as simulators assume.
-            let world = Isometry3::rotation(Vector3::x() * core::f64::consts::PI);
-            urdf_text(arm.links(), arm.inertia(), &crate::korayem::limits(), "korayem", Some(&world))
-                .map_err(|e| e.to_string())
-        }
-        "chain" => {
-            let f = design
-                .ok_or("model \"chain\" needs --design FILE (a chain file with [chain] and [[inertia]])")?;
-            let d: ChainDesign = f.parse().map_err(parse_err)?;
-            let (links, limits) = spec_links(&d.chain).map_err(|e| format!("{}: {e}", f.path))?;
-            let inertia = if d.inertia.is_empty() { vec![LinkInertia::ZERO; links.len()] } else { d.inertia };
-            to_urdf(&links, &inertia, &limits, &d.chain.name).map_err(|e| format!("{}: {e}", f.path))
-        }
-        other => {
-            Err(DynamicsError::UnknownModel { name: other.to_string(), known: "korayem, chain" }.to_string())
-        }
-    }
+/// The URDF text of a user's chain file: its chain, and its inertias (all massless if none are
+/// given), the robot named after the chain.
+pub fn chain_design_urdf(design: &ChainDesign) -> Result<String> {
+    let (links, limits) = spec_links(&design.chain)?;
+    let inertia =
+        if design.inertia.is_empty() { vec![LinkInertia::ZERO; links.len()] } else { design.inertia.clone() };
+    to_urdf(&links, &inertia, &limits, &design.chain.name)
 }

@@ -3,8 +3,9 @@
 
 use kin_core::rotation::EulerZyx;
 use nalgebra::{Isometry3, Point3, SVector, Translation3, UnitQuaternion, Vector3};
-use serial_arm_dh::anthropometry::{BodyParams, korayem_dynamic_chain};
-use serial_arm_dh::urdf::{cli_urdf, to_urdf};
+use serial_arm_dh::korayem::anthropometry::{BodyParams, korayem_dynamic_chain};
+use serial_arm_dh::korayem::urdf::{KorayemDesign, korayem_urdf};
+use serial_arm_dh::urdf::{ChainDesign, chain_design_urdf, to_urdf};
 
 /// One XML element's attributes, by a minimal scan (no XML crate in the workspace): enough
 /// for the flat, attribute-only elements `to_urdf` writes.
@@ -92,7 +93,7 @@ fn urdf_fk(text: &str, q: &[f64]) -> std::collections::BTreeMap<String, Isometry
 
 #[test]
 fn urdf_of_korayem_arm_reads_back_to_the_dh_forward_kinematics() {
-    let text = cli_urdf("korayem", None).unwrap();
+    let text = korayem_urdf(&KorayemDesign::default()).unwrap();
     let arm = korayem_dynamic_chain(&BodyParams::default()).unwrap();
     for seed in 0..20u64 {
         let q = SVector::<f64, 6>::from_fn(|i, _| ((seed * 7 + i as u64 * 13) % 17) as f64 * 0.37 - 3.0);
@@ -175,7 +176,7 @@ com = [0.0, 0.0, 0.0]
 inertia = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
 "#;
     let design = workspace_sweep::figure::DesignFile { path: "mixed.toml".into(), text: toml.into() };
-    let text = cli_urdf("chain", Some(&design)).unwrap();
+    let text = chain_design_urdf(&design.parse::<ChainDesign>().unwrap()).unwrap();
     assert!(text.contains("type=\"prismatic\"") && text.contains("type=\"continuous\""));
     let spec: serial_arm_dh::urdf::ChainDesign = design.parse().unwrap();
     let chain = spec.chain.build::<3>().unwrap();
@@ -188,12 +189,12 @@ inertia = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
         assert!((u.to_homogeneous() - t.to_homogeneous()).amax() < 1e-12, "frame {}", i + 1);
     }
     // Bad inputs are errors naming the problem.
-    assert!(cli_urdf("chain", None).unwrap_err().contains("--design"));
     let bad = workspace_sweep::figure::DesignFile {
         path: "x.toml".into(),
         text: toml.replace("mass = 0.5", "mass = -0.5"),
     };
-    assert!(cli_urdf("chain", Some(&bad)).unwrap_err().contains("mass -0.5"));
+    let e = chain_design_urdf(&bad.parse::<ChainDesign>().unwrap()).unwrap_err().to_string();
+    assert!(e.contains("mass -0.5"), "{e}");
     let links = chain.links();
     assert!(
         to_urdf(links, &[], chain.limits(), "x")
@@ -207,7 +208,7 @@ inertia = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
 #[test]
 fn torque_figure_snapshot() {
     use workspace_sweep::figure::{FigureContext, Resolution};
-    let spec = serial_arm_dh::dynamics::torque_figure_spec();
+    let spec = serial_arm_dh::korayem::figures::torque_figure_spec();
     let fig = (spec.run)(&FigureContext::paper(Resolution::Snapshot)).unwrap();
     insta::assert_snapshot!(spec.id, fig.table.to_csv());
     // The rim force changes the torques mid-push (row 5, s = 0.5, the force's peak).

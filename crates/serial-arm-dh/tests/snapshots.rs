@@ -1,7 +1,7 @@
 //! Snapshots of every figure of this crate at the reduced (snapshot) resolution, and the
 //! `--design FILE` path: a user's chain runs through the same figures.
 
-use serial_arm_dh::figures::{KinematicsDesign, figures};
+use serial_arm_dh::korayem::figures::{KinematicsDesign, figures};
 use workspace_sweep::figure::{DesignFile, FigureContext, Resolution};
 
 #[test]
@@ -58,7 +58,7 @@ range_deg = [-120.0, 120.0]
             Ok(fig) => assert!(!fig.table.rows.is_empty(), "{}", spec.id),
             // The paper's arc need not be reachable by a user's arm: then the error says how far.
             Err(e) => assert!(
-                spec.id == "korayem_fig5_joints" && e.to_string().contains("unreachable"),
+                spec.id == "korayem_fig5_joints" && e.to_string().contains("no inverse-kinematics solution"),
                 "{}: {e}",
                 spec.id
             ),

@@ -10,7 +10,7 @@
 //! motion after carrying it inward to `J_j` (`f ↦ R f`, `n ↦ R n + p × R f`).
 
 use super::error::Result;
-use super::model::{DynamicChain, LinkStep, check_state};
+use super::model::{DynamicChain, LinkStep, check_state, finite_or_overflow};
 use kin_core::dh::JointKind;
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 
@@ -42,7 +42,7 @@ impl<const N: usize> DynamicChain<N> {
     /// Allocation-free; `O(N²)`.
     pub fn mass_matrix(&self, q: &SVector<f64, N>) -> Result<SMatrix<f64, N, N>> {
         check_state(q, &SVector::zeros(), None)?;
-        Ok(self.crba_unchecked(q))
+        finite_or_overflow("mass matrix", self.crba_unchecked(q))
     }
 
     pub(crate) fn crba_unchecked(&self, q: &SVector<f64, N>) -> SMatrix<f64, N, N> {

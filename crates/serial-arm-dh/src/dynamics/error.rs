@@ -1,6 +1,9 @@
 //! The error type of the dynamics and URDF modules.
 
+use kin_core::input::{InputError, Sci};
 use thiserror::Error;
+
+use crate::error::ArmError;
 
 /// An input the dynamics, anthropometry or URDF code cannot work with.
 ///
@@ -9,30 +12,11 @@ use thiserror::Error;
 #[derive(Debug, Clone, PartialEq, Error)]
 #[non_exhaustive]
 pub enum DynamicsError {
-    /// A value that must be finite is NaN or infinite.
-    #[error("{name}[{index}] must be finite, got {value}")]
-    NonFinite {
-        /// What the value is (for example `"q (rad or m)"`).
-        name: &'static str,
-        /// Its index in its vector (0 for a scalar).
-        index: usize,
-        /// The value given.
-        value: f64,
-    },
-    /// A value lies outside its valid range.
-    #[error("{name} = {value} is outside the valid range [{min}, {max}]")]
-    OutOfRange {
-        /// What the value is.
-        name: &'static str,
-        /// The value given.
-        value: f64,
-        /// Smallest valid value.
-        min: f64,
-        /// Largest valid value.
-        max: f64,
-    },
+    /// Caller input that is non-finite, out of range or an invalid count.
+    #[error(transparent)]
+    Input(#[from] InputError),
     /// A link's mass is negative or not finite.
-    #[error("link {link}: mass {mass} kg must be finite and >= 0")]
+    #[error("link {link}: mass {} kg must be finite and in [0, 1e6]", Sci(*mass))]
     BadMass {
         /// Link index (0-based).
         link: usize,
@@ -67,41 +51,36 @@ pub enum DynamicsError {
         /// The configuration (rad or m).
         q: Vec<f64>,
     },
-    /// A model name the command line does not know.
-    #[error("unknown model {name:?}; known models: {known}")]
-    UnknownModel {
-        /// The name given.
-        name: String,
-        /// The names accepted.
-        known: &'static str,
+    /// A computation from valid, finite input overflowed (for example the velocity terms at
+    /// extreme joint rates).
+    #[error("{what} overflowed: the result is not finite for this input")]
+    Overflow {
+        /// Which result.
+        what: &'static str,
     },
-    /// A user's design file does not parse or is inconsistent.
-    #[error("design file {path}: {message}")]
-    Design {
-        /// The file.
-        path: String,
-        /// The parser's or validator's message.
-        message: String,
+    /// A body segment that cannot be placed on the chain (zero length, a transverse axis along
+    /// the segment, a placement naming frames the chain does not have or that do not move with
+    /// the carrying link).
+    #[error("segment cannot be placed: {reason}")]
+    Segment {
+        /// What is wrong.
+        reason: &'static str,
     },
-    /// A failure in a kinematics routine of this crate or of kin-core, as text.
-    #[error("kinematics: {0}")]
-    Kinematics(String),
+    /// A kinematics error of this crate (an unreachable path point, a bad chain).
+    #[error(transparent)]
+    Kinematics(ArmError),
 }
 
-impl From<crate::error::ArmError> for DynamicsError {
-    /// A kinematics error of this crate, kept as its message.
-    fn from(e: crate::error::ArmError) -> Self {
-        DynamicsError::Kinematics(e.to_string())
+impl From<ArmError> for DynamicsError {
+    /// `ArmError::Input` becomes [`DynamicsError::Input`] (one condition, one variant); the
+    /// others are kept typed in [`DynamicsError::Kinematics`].
+    fn from(e: ArmError) -> Self {
+        match e {
+            ArmError::Input(e) => DynamicsError::Input(e),
+            other => DynamicsError::Kinematics(other),
+        }
     }
 }
 
 /// Result alias of the dynamics module.
 pub type Result<T, E = DynamicsError> = core::result::Result<T, E>;
-
-/// Checks that every entry of `values` is finite; the error names `name` and the index.
-pub(crate) fn check_finite_all(name: &'static str, values: &[f64]) -> Result<()> {
-    match values.iter().position(|v| !v.is_finite()) {
-        Some(index) => Err(DynamicsError::NonFinite { name, index, value: values[index] }),
-        None => Ok(()),
-    }
-}

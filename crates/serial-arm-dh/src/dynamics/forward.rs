@@ -3,7 +3,7 @@
 
 use super::error::{DynamicsError, Result};
 use super::inertia::Wrench;
-use super::model::{DynamicChain, check_state};
+use super::model::{DynamicChain, check_state, finite_or_overflow};
 use nalgebra::SVector;
 
 /// A joint state: positions and velocities.
@@ -50,14 +50,7 @@ impl<const N: usize> DynamicChain<N> {
         ext: Option<&Wrench>,
         dt: f64,
     ) -> Result<JointState<N>> {
-        if !(dt.is_finite() && dt > 0.0) {
-            return Err(DynamicsError::OutOfRange {
-                name: "time step dt (s)",
-                value: dt,
-                min: 0.0,
-                max: f64::MAX,
-            });
-        }
+        kin_core::input::positive("time step dt (s)", dt, 1e3)?;
         let f = |q: &SVector<f64, N>, qd: &SVector<f64, N>| self.forward_dynamics(q, qd, tau, ext);
         let (q0, v0) = (state.q, state.qd);
         let a1 = f(&q0, &v0)?;
@@ -67,9 +60,8 @@ impl<const N: usize> DynamicChain<N> {
         let a3 = f(&q3, &v3)?;
         let (q4, v4) = (q0 + v3 * dt, v0 + a3 * dt);
         let a4 = f(&q4, &v4)?;
-        Ok(JointState {
-            q: q0 + (v0 + v2 * 2.0 + v3 * 2.0 + v4) * (dt / 6.0),
-            qd: v0 + (a1 + a2 * 2.0 + a3 * 2.0 + a4) * (dt / 6.0),
-        })
+        let q = finite_or_overflow("RK4 positions", q0 + (v0 + v2 * 2.0 + v3 * 2.0 + v4) * (dt / 6.0))?;
+        let qd = finite_or_overflow("RK4 velocities", v0 + (a1 + a2 * 2.0 + a3 * 2.0 + a4) * (dt / 6.0))?;
+        Ok(JointState { q, qd })
     }
 }

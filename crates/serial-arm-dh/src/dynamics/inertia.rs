@@ -1,6 +1,14 @@
 //! Inertial parameters of one link, and the external wrench on the end effector.
 
 use super::error::{DynamicsError, Result};
+use kin_core::input::Sci;
+
+/// The largest link mass (kg) accepted: far beyond any arm, small enough that momenta stay finite.
+pub const MAX_MASS_KG: f64 = 1e6;
+/// The largest |entry| of an inertia tensor (kg m²) accepted.
+pub const MAX_INERTIA: f64 = 1e9;
+/// The largest |component| of an external force (N) or moment (N m) accepted.
+pub const MAX_WRENCH: f64 = 1e6;
 use nalgebra::{Matrix3, Vector3};
 use serde::{Deserialize, Serialize};
 
@@ -96,17 +104,16 @@ impl LinkInertia {
     /// inequality `I_1 + I_2 >= I_3` (to 1e-9 relative, for slender rods whose moments sit on
     /// the boundary). `link` names the link in the error.
     pub fn validate(&self, link: usize) -> Result<()> {
-        if !self.mass.is_finite() || self.mass < 0.0 {
+        if !(self.mass >= 0.0 && self.mass <= MAX_MASS_KG) {
             return Err(DynamicsError::BadMass { link, mass: self.mass });
         }
         let bad = |reason: String| DynamicsError::BadInertia { link, reason };
-        if self.com.iter().chain(self.inertia.iter()).any(|v| !v.is_finite()) {
-            return Err(bad(format!("non-finite entry in com {:?} or inertia {:?}", self.com, self.inertia)));
-        }
+        kin_core::input::bounded_all("centre of mass (m)", self.com.as_slice(), crate::error::MAX_LENGTH_M)?;
+        kin_core::input::bounded_all("inertia tensor (kg m^2)", self.inertia.as_slice(), MAX_INERTIA)?;
         let scale = self.inertia.abs().max().max(f64::MIN_POSITIVE);
         let asym = (self.inertia - self.inertia.transpose()).abs().max();
-        if asym > 1e-12 * scale {
-            return Err(bad(format!("not symmetric (largest |I - Iᵀ| entry {asym:e})")));
+        if !(asym <= 1e-12 * scale) {
+            return Err(bad(format!("not symmetric (largest |I - Iᵀ| entry {})", Sci(asym))));
         }
         let ev = self.inertia.symmetric_eigenvalues();
         let (mut e0, mut e1, mut e2) = (ev[0], ev[1], ev[2]);
@@ -120,10 +127,15 @@ impl LinkInertia {
             core::mem::swap(&mut e0, &mut e1);
         }
         if e0 < -1e-12 * scale {
-            return Err(bad(format!("principal moment {e0:e} kg m² is negative")));
+            return Err(bad(format!("principal moment {} kg m² is negative", Sci(e0))));
         }
         if e0 + e1 < e2 - 1e-9 * scale {
-            return Err(bad(format!("principal moments {e0:e}, {e1:e}, {e2:e} violate I1 + I2 >= I3")));
+            return Err(bad(format!(
+                "principal moments {}, {}, {} violate I1 + I2 >= I3",
+                Sci(e0),
+                Sci(e1),
+                Sci(e2)
+            )));
         }
         Ok(())
     }
@@ -142,6 +154,13 @@ pub struct Wrench {
 }
 
 impl Wrench {
+    /// Checks the force and moment: finite, each component within ±[`MAX_WRENCH`].
+    pub fn validate(&self) -> Result<()> {
+        kin_core::input::bounded_all("external force (N)", self.force.as_slice(), MAX_WRENCH)?;
+        kin_core::input::bounded_all("external moment (N m)", self.moment.as_slice(), MAX_WRENCH)?;
+        Ok(())
+    }
+
     /// A pure force at the end-frame origin.
     pub fn force(force: Vector3<f64>) -> Self {
         Self { force, moment: Vector3::zeros() }

@@ -26,7 +26,7 @@
 
 use super::error::Result;
 use super::inertia::Wrench;
-use super::model::{DynamicChain, check_state};
+use super::model::{DynamicChain, check_state, finite_or_overflow};
 use kin_core::dh::{DhConvention, JointKind};
 use nalgebra::{Isometry3, Matrix3, SMatrix, SVector, Vector3};
 
@@ -216,13 +216,17 @@ impl<const N: usize> DynamicChain<N> {
         ext: Option<&Wrench>,
     ) -> Result<SVector<f64, N>> {
         check_state(q, qd, Some(qdd))?;
-        Ok(self.lagrange_terms(q)?.torques(qd, qdd, ext))
+        if let Some(w) = ext {
+            w.validate()?;
+        }
+        finite_or_overflow("Lagrange torques", self.lagrange_terms(q)?.torques(qd, qdd, ext))
     }
 
     /// Total mechanical energy `½ θ̇ᵀ H θ̇ + U` (J).
     pub fn energy(&self, q: &SVector<f64, N>, qd: &SVector<f64, N>) -> Result<f64> {
         check_state(q, qd, None)?;
         let t = self.lagrange_terms(q)?;
-        Ok(t.kinetic_energy(qd) + t.potential)
+        let e = t.kinetic_energy(qd) + t.potential;
+        if e.is_finite() { Ok(e) } else { Err(super::DynamicsError::Overflow { what: "energy" }) }
     }
 }

@@ -1,5 +1,6 @@
 //! Rigid-body dynamics of DH chains: the Lagrangian form of Korayem Eq. (5-1), recursive
-//! Newton-Euler, the composite-rigid-body mass matrix and forward dynamics.
+//! Newton-Euler, the composite-rigid-body mass matrix and forward dynamics. General: any DH
+//! chain with any link inertias (Korayem's own model is in [`crate::korayem::anthropometry`]).
 //!
 //! | what | function | source |
 //! |---|---|---|
@@ -8,8 +9,6 @@
 //! | `H`, `∂H/∂θ`, `h_ijk`, `G`, `Q = τ + Jᵀ F_ext` | [`DynamicChain::lagrange_terms`], [`LagrangeTerms`] | Korayem Eq. (5-1); Asada and Slotine 1986 |
 //! | inverse dynamics, `O(N)` | [`DynamicChain::inverse_dynamics`] | Luh, Walker, Paul 1980 |
 //! | mass matrix, `O(N²)` | [`DynamicChain::mass_matrix`] | Walker and Orin 1982 |
-//! | torques along the propulsion path | [`propulsion::propulsion_torques`] | Korayem Sec. "Simulation", Fig. 7 |
-//! | the torque figure `korayem_fig7_torques` | [`torque_figure_spec`] | Korayem Fig. 7's experiment |
 //! | forward dynamics, RK4 | [`DynamicChain::forward_dynamics`], [`DynamicChain::rk4_step`] | — |
 //!
 //! **Invariants** (tested): the recursions agree with the Lagrangian form to 1e-9 on random
@@ -18,19 +17,16 @@
 
 mod crba;
 mod error;
-mod figure;
 mod forward;
 mod inertia;
 mod lagrange;
 mod model;
-pub mod propulsion;
 mod rnea;
 #[cfg(test)]
 mod tests;
 
 pub use error::{DynamicsError, Result};
-pub use figure::{TorqueDesign, torque_figure_spec};
 pub use forward::JointState;
-pub use inertia::{LinkInertia, Wrench};
+pub use inertia::{LinkInertia, MAX_INERTIA, MAX_MASS_KG, Wrench};
 pub use lagrange::LagrangeTerms;
 pub use model::{DynamicChain, STANDARD_GRAVITY, split_dh_link};

@@ -12,7 +12,7 @@
 //! link. Both constant parts come from [`kin_core::dh::DhParams::transform`] (with θ = d = 0),
 //! so no DH convention is re-derived here.
 
-use super::error::{DynamicsError, Result, check_finite_all};
+use super::error::{DynamicsError, Result};
 use super::inertia::LinkInertia;
 use kin_core::dh::{DhConvention, DhLink, DhParams, JointKind};
 use nalgebra::{Isometry3, Matrix3, SVector, Vector3};
@@ -127,18 +127,13 @@ pub struct DynamicChain<const N: usize> {
 }
 
 impl<const N: usize> DynamicChain<N> {
-    /// Builds the chain, checking every DH parameter is finite and every link a physical body
+    /// Builds the chain, checking every DH parameter is bounded ([`crate::chain::check_link`])
+    /// and every link a physical body
     /// ([`LinkInertia::validate`]). Gravity defaults to `(0, 0, -9.80665)` m/s².
     pub fn new(links: [DhLink; N], inertia: [LinkInertia; N]) -> Result<Self> {
+        kin_core::input::count("joints of a chain", N, 1, crate::chain::MAX_JOINTS)?;
         for (i, (l, b)) in links.iter().zip(&inertia).enumerate() {
-            let p = l.params;
-            check_finite_all("DH parameters (a, alpha, d, theta) of a link", &[p.a, p.alpha, p.d, p.theta])
-                .map_err(|e| match e {
-                DynamicsError::NonFinite { name, value, .. } => {
-                    DynamicsError::NonFinite { name, index: i, value }
-                }
-                other => other,
-            })?;
+            crate::chain::check_link(i, l)?;
             b.validate(i)?;
         }
         let mut bodies = [Body {
@@ -207,7 +202,7 @@ impl<const N: usize> DynamicChain<N> {
 
     /// The same chain under another gravity vector (base frame, m/s²; must be finite).
     pub fn with_gravity(mut self, gravity: Vector3<f64>) -> Result<Self> {
-        check_finite_all("gravity (m/s^2)", gravity.as_slice())?;
+        kin_core::input::bounded_all("gravity (m/s^2)", gravity.as_slice(), MAX_GRAVITY)?;
         self.gravity = gravity;
         Ok(self)
     }
@@ -245,18 +240,35 @@ impl<const N: usize> DynamicChain<N> {
     }
 }
 
-/// Checks that the joint state vectors are finite (named in the error).
+/// The largest |gravity| component accepted (m/s²).
+pub const MAX_GRAVITY: f64 = 1e6;
+
+/// The largest |joint acceleration| (rad/s² or m/s²) or |joint torque| (N m or N) accepted.
+pub const MAX_ACCELERATION: f64 = 1e9;
+
+/// Checks that the joint state vectors are finite and bounded (named in the error): positions
+/// within ±[`crate::chain::MAX_JOINT_VALUE`], rates within ±[`crate::chain::MAX_JOINT_RATE`],
+/// accelerations within ±[`MAX_ACCELERATION`].
 pub(crate) fn check_state<const N: usize>(
     q: &SVector<f64, N>,
     qd: &SVector<f64, N>,
     qdd: Option<&SVector<f64, N>>,
 ) -> Result<()> {
-    check_finite_all("q (rad or m)", q.as_slice())?;
-    check_finite_all("q_dot (rad/s or m/s)", qd.as_slice())?;
+    use kin_core::input::bounded_all;
+    bounded_all("q (rad or m)", q.as_slice(), crate::chain::MAX_JOINT_VALUE)?;
+    bounded_all("q_dot (rad/s or m/s)", qd.as_slice(), crate::chain::MAX_JOINT_RATE)?;
     if let Some(a) = qdd {
-        check_finite_all("q_ddot (rad/s^2 or m/s^2)", a.as_slice())?;
+        bounded_all("q_ddot (rad/s^2 or m/s^2)", a.as_slice(), MAX_ACCELERATION)?;
     }
     Ok(())
+}
+
+/// `Ok(v)` if every entry of `v` is finite, else [`DynamicsError::Overflow`] naming `what`.
+pub(crate) fn finite_or_overflow<const R: usize, const C: usize>(
+    what: &'static str,
+    v: nalgebra::SMatrix<f64, R, C>,
+) -> Result<nalgebra::SMatrix<f64, R, C>> {
+    if v.iter().all(|x| x.is_finite()) { Ok(v) } else { Err(DynamicsError::Overflow { what }) }
 }
 
 #[cfg(test)]
@@ -328,7 +340,9 @@ pub(crate) mod tests {
 
     #[test]
     fn built_from_the_kinematic_chain() {
-        let arm = crate::korayem::arm();
+        let links = test_chain(false).links;
+        let arm = crate::chain::SerialChain::new("test", links, [crate::chain::JointLimits::unlimited(); 6])
+            .unwrap();
         let c = DynamicChain::from_chain(&arm, [LinkInertia::point(1.0, Vector3::zeros()); 6]).unwrap();
         assert_eq!(c.links(), arm.link_array());
     }
@@ -342,7 +356,16 @@ pub(crate) mod tests {
         let mut links = c.links;
         links[2].params.a = f64::INFINITY;
         let e = DynamicChain::new(links, c.inertia).unwrap_err();
-        assert!(matches!(e, DynamicsError::NonFinite { index: 2, .. }), "{e}");
+        assert!(
+            matches!(
+                e,
+                DynamicsError::Input(kin_core::InputError::NonFinite {
+                    index: kin_core::input::At(Some(2)),
+                    ..
+                })
+            ),
+            "{e}"
+        );
         let e = DynamicChain::<6>::from_slices(&c.links[..5], &c.inertia).unwrap_err();
         assert!(e.to_string().contains("expected 6 entries, got 5"), "{e}");
         assert!(c.with_gravity(Vector3::new(0.0, f64::NAN, 0.0)).is_err());

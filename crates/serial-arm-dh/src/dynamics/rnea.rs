@@ -16,7 +16,7 @@
 
 use super::error::Result;
 use super::inertia::Wrench;
-use super::model::{DynamicChain, LinkStep, check_state};
+use super::model::{DynamicChain, LinkStep, check_state, finite_or_overflow};
 use kin_core::dh::JointKind;
 use nalgebra::{Matrix3, SVector, Vector3};
 
@@ -26,7 +26,8 @@ impl<const N: usize> DynamicChain<N> {
     /// `τ = H q̈ + C q̇ + G − Jᵀ F_ext`, Korayem Eq. (5-1) solved for `τ`, by recursive
     /// Newton-Euler. Allocation-free; `O(N)`.
     ///
-    /// Errors if any entry of the state or the wrench is not finite.
+    /// Errors if any entry of the state or the wrench is not finite or out of its bounds, and
+    /// with [`super::DynamicsError::Overflow`] if the torques overflow.
     pub fn inverse_dynamics(
         &self,
         q: &SVector<f64, N>,
@@ -36,10 +37,9 @@ impl<const N: usize> DynamicChain<N> {
     ) -> Result<SVector<f64, N>> {
         check_state(q, qd, Some(qdd))?;
         if let Some(w) = ext {
-            super::error::check_finite_all("external force (N)", w.force.as_slice())?;
-            super::error::check_finite_all("external moment (N m)", w.moment.as_slice())?;
+            w.validate()?;
         }
-        Ok(self.rnea_unchecked(q, qd, qdd, ext, true))
+        finite_or_overflow("inverse-dynamics torques", self.rnea_unchecked(q, qd, qdd, ext, true))
     }
 
     /// The bias torques `C(q, q̇) q̇ + G(q) − Jᵀ F_ext` (inverse dynamics at zero acceleration).

@@ -79,7 +79,7 @@ proptest! {
         let (mut q, mut qd, mut qdd) = (q, qd, qdd);
         match idx / 6 { 0 => q[idx % 6] = f64::NAN, 1 => qd[idx % 6] = f64::INFINITY, _ => qdd[idx % 6] = f64::NAN }
         let e = c.inverse_dynamics(&q, &qd, &qdd, None).unwrap_err();
-        prop_assert!(matches!(e, DynamicsError::NonFinite { index, .. } if index == idx % 6), "{e}");
+        prop_assert!(matches!(e, DynamicsError::Input(kin_core::InputError::NonFinite { index, .. }) if index.0 == Some(idx % 6)), "{e}");
         prop_assert!(c.forward_dynamics(&q, &qd, &qdd, None).is_err());
     }
 }

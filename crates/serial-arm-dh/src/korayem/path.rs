@@ -23,10 +23,11 @@
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 use serde::{Deserialize, Serialize};
 
+use super::model as korayem;
 use crate::chain::SerialChain;
-use crate::error::{ArmError, Result, check_positive};
+use crate::dynamics::JointState;
+use crate::error::{Result, check_positive};
 use crate::inverse::{IkParams, solve_position};
-use crate::korayem;
 
 /// The hand-rim arc.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -78,21 +79,12 @@ impl PropulsionPath {
         crate::error::check_finite_all("path parameter", &all)?;
         check_positive("rim diameter (m)", self.diameter_m)?;
         check_positive("push duration (s)", self.duration_s)?;
-        if self.points < 2 {
-            return Err(ArmError::OutOfRange {
-                name: "path points",
-                value: self.points as f64,
-                min: 2.0,
-                max: f64::MAX,
-            });
-        }
+        kin_core::input::count("path points", self.points, 2, MAX_PATH_POINTS)?;
         let (u, f) = (Vector3::from(self.up), Vector3::from(self.forward));
         for (name, v) in
             [("|up| - 1", u.norm() - 1.0), ("|forward| - 1", f.norm() - 1.0), ("up · forward", u.dot(&f))]
         {
-            if v.abs() > 1e-9 {
-                return Err(ArmError::OutOfRange { name, value: v, min: -1e-9, max: 1e-9 });
-            }
+            kin_core::input::in_range(name, v, -1e-9, 1e-9)?;
         }
         Ok(())
     }
@@ -129,17 +121,19 @@ pub fn time_law(t: f64, duration: f64) -> (f64, f64, f64) {
     (s, sd, sdd)
 }
 
-/// Joint state at one instant.
+/// Most digitised points a path may have (each is solved by 16 sub-stepped inverse kinematics).
+pub const MAX_PATH_POINTS: usize = 10_000;
+
+/// The arm's state at one instant of the push: time, arc parameter, joint positions and rates
+/// ([`JointState`], rad and rad/s) and accelerations (rad/s²).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct JointState<const N: usize> {
+pub struct PathSample<const N: usize> {
     /// Time (s).
     pub t: f64,
     /// Arc parameter.
     pub s: f64,
-    /// Joint positions (rad).
-    pub q: SVector<f64, N>,
-    /// Joint velocities (rad/s).
-    pub qd: SVector<f64, N>,
+    /// Joint positions and velocities.
+    pub joints: JointState<N>,
     /// Joint accelerations (rad/s²).
     pub qdd: SVector<f64, N>,
 }
@@ -166,7 +160,7 @@ const SUBSTEPS: usize = 16;
 impl<const N: usize> JointTrajectory<N> {
     /// Solves the path by continuation from `seed` (the first point's solution is the one
     /// nearest the seed; each next one, nearest the previous). An unreachable point is an
-    /// [`ArmError::Unreachable`] naming its distance from the workspace.
+    /// [`crate::ArmError::Unreachable`] naming its distance from the workspace.
     pub fn new(chain: &SerialChain<N>, path: &PropulsionPath, seed: &SVector<f64, N>) -> Result<Self> {
         path.validate()?;
         let n = SUBSTEPS * (path.points - 1) + 1;
@@ -234,15 +228,15 @@ impl<const N: usize> JointTrajectory<N> {
     }
 
     /// The joint state at time `t ∈ [0, duration]` (s) under the quintic time law.
-    pub fn state(&self, t: f64) -> Result<JointState<N>> {
+    pub fn state(&self, t: f64) -> Result<PathSample<N>> {
         crate::error::check_finite_all("time (s)", &[t])?;
         let (s, sd, sdd) = time_law(t, self.path.duration_s);
         let (q, q1, q2) = self.at_parameter(s)?;
-        Ok(JointState { t, s, q, qd: q1 * sd, qdd: q2 * sd * sd + q1 * sdd })
+        Ok(PathSample { t, s, joints: JointState { q, qd: q1 * sd }, qdd: q2 * sd * sd + q1 * sdd })
     }
 
     /// `n >= 2` equally spaced states from t = 0 to the push's duration.
-    pub fn states(&self, n: usize) -> Result<Vec<JointState<N>>> {
+    pub fn states(&self, n: usize) -> Result<Vec<PathSample<N>>> {
         let n = n.max(2);
         (0..n).map(|k| self.state(self.path.duration_s * k as f64 / (n - 1) as f64)).collect()
     }
@@ -310,10 +304,10 @@ mod tests {
         for st in tr.states(11).unwrap() {
             let (sd, sdd) = (time_law(st.t, path.duration_s).1, time_law(st.t, path.duration_s).2);
             let (_, x1, x2) = path.point(st.s);
-            let j = arm.jacobian(&st.q).unwrap();
-            let jd = arm.jacobian_dot(&st.q, &st.qd).unwrap();
-            let v: Vector3<f64> = (j * st.qd).fixed_rows::<3>(0).into();
-            let a: Vector3<f64> = (j * st.qdd + jd * st.qd).fixed_rows::<3>(0).into();
+            let j = arm.jacobian(&st.joints.q).unwrap();
+            let jd = arm.jacobian_dot(&st.joints.q, &st.joints.qd).unwrap();
+            let v: Vector3<f64> = (j * st.joints.qd).fixed_rows::<3>(0).into();
+            let a: Vector3<f64> = (j * st.qdd + jd * st.joints.qd).fixed_rows::<3>(0).into();
             assert!((v - x1 * sd).norm() < 1e-9, "t = {}: {:e}", st.t, (v - x1 * sd).norm());
             assert!((a - (x2 * sd * sd + x1 * sdd)).norm() < 1e-8, "t = {}", st.t);
         }
@@ -323,7 +317,7 @@ mod tests {
     fn with_z_up_the_arc_is_out_of_reach() {
         let up = PropulsionPath { up: [0.0, 0.0, 1.0], ..PropulsionPath::default() };
         let err = JointTrajectory::new(&korayem::arm(), &up, &korayem::base_position()).unwrap_err();
-        assert!(matches!(err, ArmError::Unreachable { distance_m, .. } if distance_m > 0.1), "{err}");
+        assert!(matches!(err, crate::ArmError::Unreachable { distance_m, .. } if distance_m > 0.1), "{err}");
     }
 
     #[test]

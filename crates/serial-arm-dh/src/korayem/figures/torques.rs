@@ -1,11 +1,11 @@
 //! The joint-torque figure of the propulsion experiment (Korayem, Fig. 7's experiment):
 //! the torques of the six joints along the hand-rim path, without and with the assumed
-//! hand-rim force ([`super::propulsion`]).
+//! hand-rim force ([`crate::korayem::torques`]).
 
-use super::propulsion::{HandRimForce, propulsion_torques, spline_states};
-use crate::anthropometry::{BodyParams, korayem_dynamic_chain_with};
-use crate::korayem::KorayemGeometry;
-use crate::path::{JointTrajectory, PropulsionPath};
+use crate::korayem::anthropometry::{BodyParams, korayem_dynamic_chain_with};
+use crate::korayem::model::{self, KorayemGeometry};
+use crate::korayem::path::{JointTrajectory, PropulsionPath};
+use crate::korayem::torques::{HandRimForce, PropulsionSample, propulsion_torques, spline_states};
 use serde::{Deserialize, Serialize};
 use workspace_sweep::figure::{
     Column, Figure, FigureContext, FigureError, FigureSpec, Headline, Plot, Series, SeriesStyle, Table,
@@ -13,9 +13,9 @@ use workspace_sweep::figure::{
 
 /// The design a user's `--design FILE` gives the torque figure: every part optional (the
 /// paper's lengths, de Leva's reference male, the paper's path, the assumed rim force).
-/// Unknown top-level keys are ignored, so one file can also carry the other figures' keys.
+/// Unknown keys are errors (a misspelled table must not silently fall back to the paper's).
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
-#[serde(default)]
+#[serde(default, deny_unknown_fields)]
 pub struct TorqueDesign {
     /// Link lengths (m).
     pub geometry: KorayemGeometry,
@@ -36,9 +36,9 @@ fn compute(ctx: &FigureContext) -> Result<Figure, FigureError> {
     let design: TorqueDesign = ctx.design_or(TorqueDesign::default)?;
     let err = |e: &dyn core::fmt::Display| FigureError::Compute(e.to_string());
     let chain = korayem_dynamic_chain_with(&design.geometry, &design.body).map_err(|e| err(&e))?;
-    let arm = crate::korayem::arm_with(&design.geometry).map_err(|e| err(&e))?;
+    let arm = model::arm_with(&design.geometry).map_err(|e| err(&e))?;
     let trajectory =
-        JointTrajectory::new(&arm, &design.path, &crate::korayem::base_position()).map_err(|e| err(&e))?;
+        JointTrajectory::new(&arm, &design.path, &model::base_position()).map_err(|e| err(&e))?;
     // The paper's "time functions θ_i(t)" through the digitised points (Fig. 5), not the
     // resolved-rate states, whose accelerations jump at the joint limits (see spline_states).
     let states =
@@ -69,8 +69,7 @@ fn compute(ctx: &FigureContext) -> Result<Figure, FigureError> {
             filter: None,
         })
         .collect();
-    let peak =
-        |f: &dyn Fn(&super::propulsion::PropulsionSample<6>) -> f64| rows.iter().map(f).fold(0.0, f64::max);
+    let peak = |f: &dyn Fn(&PropulsionSample<6>) -> f64| rows.iter().map(f).fold(0.0, f64::max);
     let peak_free = peak(&|r| r.tau_free.amax());
     let peak_rim = peak(&|r| r.tau_rim.amax());
     let peak_shoulder_rim = peak(&|r| r.tau_rim.fixed_rows::<3>(2).amax());

@@ -1,5 +1,5 @@
 //! Inverse dynamics along the wheelchair-propulsion path (Korayem, Sec. "Simulation"): at each
-//! instant of the push, the joint state `(θ, θ̇, θ̈)` of [`crate::path::JointTrajectory`] (the
+//! instant of the push, the joint state `(θ, θ̇, θ̈)` of [`super::path::JointTrajectory`] (the
 //! inverse kinematics along the hand-rim arc under its quintic time law) goes into the left-hand
 //! side of Eq. (5-1), without and with a hand-rim force.
 //!
@@ -12,12 +12,16 @@
 //! *not* measurements. These are the hand's pushes on the rim; the rim pushes back on the hand,
 //! `F_ext = −(F_t t̂ + F_r ĉ + F_l n̂)`, which enters `Q = τ + Jᵀ F_ext` of Eq. (5-1).
 
-use super::error::{DynamicsError, Result, check_finite_all};
-use super::inertia::Wrench;
-use super::model::DynamicChain;
-use crate::path::{JointState, PropulsionPath};
+use super::path::{PathSample, PropulsionPath, time_law};
+use crate::dynamics::{DynamicChain, DynamicsError, JointState, Result, Wrench};
+use kin_core::input;
 use nalgebra::{SVector, Vector3};
 use serde::{Deserialize, Serialize};
+
+/// The largest hand-rim force peak accepted (N).
+pub const MAX_FORCE_N: f64 = 1e6;
+/// Most time samples of a push.
+pub const MAX_TIME_SAMPLES: usize = 1_000_000;
 
 /// A natural cubic spline through joint vectors at equally spaced parameters `s ∈ [0, 1]`.
 #[derive(Debug, Clone, PartialEq)]
@@ -31,16 +35,9 @@ impl<const N: usize> JointSpline<N> {
     /// The spline through `knots` (at least 2, all finite). Natural end conditions (zero
     /// curvature at both ends); the tridiagonal system is solved by the Thomas algorithm.
     pub fn new(knots: &[SVector<f64, N>]) -> Result<Self> {
-        let k = knots.len();
-        if k < 2 {
-            return Err(DynamicsError::LengthMismatch {
-                what: "path points (at least 2)",
-                expected: 2,
-                got: k,
-            });
-        }
+        let k = input::count("spline knots", knots.len(), 2, super::path::MAX_PATH_POINTS)?;
         for q in knots {
-            check_finite_all("path joint vector (rad)", q.as_slice())?;
+            input::bounded_all("path joint vector (rad)", q.as_slice(), 1e3)?;
         }
         let h = 1.0 / (k - 1) as f64;
         let mut second = vec![SVector::<f64, N>::zeros(); k];
@@ -104,10 +101,13 @@ impl Default for HandRimForce {
 impl HandRimForce {
     /// The rim's force on the hand (N, base frame) at arc parameter `s` of `path`.
     pub fn on_hand(&self, path: &PropulsionPath, s: f64) -> Result<Vector3<f64>> {
-        check_finite_all(
+        input::bounded_all(
             "hand-rim force peaks (N)",
             &[self.peak_tangential_n, self.peak_radial_n, self.peak_lateral_n],
+            MAX_FORCE_N,
         )?;
+        input::finite("arc parameter s", s)?;
+        path.validate()?;
         let (p, dp, _) = path.point(s);
         let tangent = dp.normalize();
         let inward = (Vector3::from(path.centre_m) - p).normalize();
@@ -119,9 +119,7 @@ impl HandRimForce {
         if push.iter().all(|v| v.is_finite()) {
             Ok(-push)
         } else {
-            Err(DynamicsError::Kinematics(format!(
-                "the hand-rim path has no direction at s = {s} (zero diameter or span)"
-            )))
+            Err(DynamicsError::Overflow { what: "hand-rim force" })
         }
     }
 }
@@ -130,7 +128,7 @@ impl HandRimForce {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PropulsionSample<const N: usize> {
     /// The joint state (time, arc parameter, `θ, θ̇, θ̈`).
-    pub state: JointState<N>,
+    pub state: PathSample<N>,
     /// The rim's force on the hand (N, base frame).
     pub rim_force: Vector3<f64>,
     /// Joint torques without the hand-rim force (N m): `H θ̈ + C θ̇ + G`.
@@ -142,9 +140,9 @@ pub struct PropulsionSample<const N: usize> {
 /// The joint states of the push as the paper describes them, "time functions θ_i(t)"
 /// through the joint displacements at the digitised path points (Fig. 5): a natural cubic
 /// spline through `knots` in the arc parameter, under the quintic time law of
-/// [`crate::path::time_law`] over `duration_s`, at `samples >= 2` equally spaced instants.
+/// [`super::path::time_law`] over `duration_s`, at `samples >= 2` equally spaced instants.
 ///
-/// Unlike the resolved-rate states of [`crate::path::JointTrajectory::states`], whose
+/// Unlike the resolved-rate states of [`super::path::JointTrajectory::states`], whose
 /// accelerations jump where the redundancy resolution switches joints on and off their limits,
 /// these are twice continuously differentiable; the wrist passes exactly through the digitised
 /// points and between them follows the arc to the spline's accuracy.
@@ -152,29 +150,16 @@ pub fn spline_states<const N: usize>(
     knots: &[SVector<f64, N>],
     duration_s: f64,
     samples: usize,
-) -> Result<Vec<JointState<N>>> {
-    if !(duration_s.is_finite() && duration_s > 0.0) {
-        return Err(DynamicsError::OutOfRange {
-            name: "push duration (s)",
-            value: duration_s,
-            min: 0.0,
-            max: f64::MAX,
-        });
-    }
-    if samples < 2 {
-        return Err(DynamicsError::LengthMismatch {
-            what: "time samples (at least 2)",
-            expected: 2,
-            got: samples,
-        });
-    }
+) -> Result<Vec<PathSample<N>>> {
+    input::positive("push duration (s)", duration_s, crate::error::MAX_LENGTH_M)?;
+    input::count("time samples", samples, 2, MAX_TIME_SAMPLES)?;
     let spline = JointSpline::new(knots)?;
     Ok((0..samples)
         .map(|k| {
             let t = duration_s * k as f64 / (samples - 1) as f64;
-            let (s, sd, sdd) = crate::path::time_law(t, duration_s);
+            let (s, sd, sdd) = time_law(t, duration_s);
             let (q, q1, q2) = spline.eval(s);
-            JointState { t, s, q, qd: q1 * sd, qdd: q2 * (sd * sd) + q1 * sdd }
+            PathSample { t, s, joints: JointState { q, qd: q1 * sd }, qdd: q2 * (sd * sd) + q1 * sdd }
         })
         .collect())
 }
@@ -183,16 +168,16 @@ pub fn spline_states<const N: usize>(
 pub fn propulsion_torques<const N: usize>(
     chain: &DynamicChain<N>,
     path: &PropulsionPath,
-    states: &[JointState<N>],
+    states: &[PathSample<N>],
     force: &HandRimForce,
 ) -> Result<Vec<PropulsionSample<N>>> {
     states
         .iter()
         .map(|state| {
             let rim_force = force.on_hand(path, state.s)?;
-            let tau_free = chain.inverse_dynamics(&state.q, &state.qd, &state.qdd, None)?;
-            let tau_rim =
-                chain.inverse_dynamics(&state.q, &state.qd, &state.qdd, Some(&Wrench::force(rim_force)))?;
+            let (q, qd) = (&state.joints.q, &state.joints.qd);
+            let tau_free = chain.inverse_dynamics(q, qd, &state.qdd, None)?;
+            let tau_rim = chain.inverse_dynamics(q, qd, &state.qdd, Some(&Wrench::force(rim_force)))?;
             Ok(PropulsionSample { state: *state, rim_force, tau_free, tau_rim })
         })
         .collect()
@@ -233,8 +218,8 @@ mod tests {
         let st = spline_states(&knots, 0.5, 21).unwrap();
         // A straight line in q: q = 1.3 s, so q̇ = 1.3 ṡ.
         for s in &st {
-            let (_, sd, _) = crate::path::time_law(s.t, 0.5);
-            assert!((s.q[0] - 1.3 * s.s).abs() < 1e-12 && (s.qd[0] - 1.3 * sd).abs() < 1e-9);
+            let (_, sd, _) = time_law(s.t, 0.5);
+            assert!((s.joints.q[0] - 1.3 * s.s).abs() < 1e-12 && (s.joints.qd[0] - 1.3 * sd).abs() < 1e-9);
         }
         assert!(spline_states(&knots, 0.0, 21).is_err() && spline_states(&knots, 0.5, 1).is_err());
     }

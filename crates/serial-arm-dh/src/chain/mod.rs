@@ -1,5 +1,6 @@
 //! A general serial chain of DH links: forward kinematics of every frame, the geometric Jacobian
-//! and its time derivative, joint limits, and serde (TOML/JSON) load and save.
+//! and its time derivative, joint limits, and the chain-file description [`ChainSpec`] (parsed
+//! by `workspace_sweep::figure::DesignFile::parse`, the workspace's one design-file parser).
 //!
 //! Conventions: link `i` (0-based) carries joint `i`; [`Frames::frame`]`(i)` is `0_T_i` (frame 0
 //! is the base, frame `N` the end, the wrist for Korayem's arm). Per link, the convention decides
@@ -10,12 +11,45 @@
 //!
 //! Everything here is allocation-free for a fixed `N`: stack matrices and arrays only.
 
-use kin_core::dh::{DhConvention, DhLink, DhParams, JointKind};
+use kin_core::dh::{DhConvention, DhLink, JointKind};
 use nalgebra::{Isometry3, Matrix3, Matrix4, Rotation3, SMatrix, SVector, Vector3};
-use serde::{Deserialize, Serialize};
 
-use crate::error::{ArmError, Result, check_finite_all};
+use kin_core::input::Sci;
+
+use crate::error::{ArmError, MAX_LENGTH_M, Result};
 use crate::trig::sin_cos_array;
+
+mod spec;
+pub use spec::{ChainSpec, JointSpec};
+
+/// Most joints of a chain.
+pub const MAX_JOINTS: usize = 64;
+
+/// The largest |DH angle| α or θ (rad) a link may have.
+pub const MAX_ANGLE_RAD: f64 = 1e3;
+
+/// The largest |joint value| (rad or m) a limit or a configuration may have: far beyond any
+/// real range, small enough that sums over a chain stay finite and the trigonometry exact.
+pub const MAX_JOINT_VALUE: f64 = 1e4;
+
+/// The largest |joint rate| (rad/s or m/s) accepted.
+pub const MAX_JOINT_RATE: f64 = 1e6;
+
+/// Checks link `i`'s DH parameters: lengths a, d within ±[`MAX_LENGTH_M`], angles α, θ within
+/// ±[`MAX_ANGLE_RAD`].
+pub fn check_link(i: usize, l: &DhLink) -> Result<()> {
+    let p = l.params;
+    kin_core::input::in_range_at("DH length a (m) of joint", i, p.a, -MAX_LENGTH_M, MAX_LENGTH_M)?;
+    kin_core::input::in_range_at("DH offset d (m) of joint", i, p.d, -MAX_LENGTH_M, MAX_LENGTH_M)?;
+    kin_core::input::in_range_at("DH twist alpha (rad) of joint", i, p.alpha, -MAX_ANGLE_RAD, MAX_ANGLE_RAD)?;
+    kin_core::input::in_range_at("DH angle theta (rad) of joint", i, p.theta, -MAX_ANGLE_RAD, MAX_ANGLE_RAD)?;
+    Ok(())
+}
+
+/// Checks a configuration: every entry finite and within ±[`MAX_JOINT_VALUE`].
+pub(crate) fn check_joints(name: &'static str, q: &[f64]) -> Result<()> {
+    Ok(kin_core::input::bounded_all(name, q, MAX_JOINT_VALUE)?)
+}
 
 /// A rigid pose as a rotation matrix and a translation (`a_T_b`: maps b-coordinates into a).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -61,11 +95,21 @@ pub struct JointLimits {
 }
 
 impl JointLimits {
-    /// Limits `[lower, upper]`, checked: not NaN and not crossed.
+    /// Limits `[lower, upper]`, checked: not NaN, not crossed, each either infinite (no limit
+    /// on that side) or within ±[`MAX_JOINT_VALUE`].
     pub fn new(lower: f64, upper: f64) -> Result<Self> {
-        if lower.is_nan() || upper.is_nan() || lower > upper {
+        let side = |name, v: f64| {
+            if v.is_infinite() {
+                Ok(v)
+            } else {
+                kin_core::input::in_range(name, v, -MAX_JOINT_VALUE, MAX_JOINT_VALUE)
+            }
+        };
+        side("joint lower limit (rad or m)", lower)?;
+        side("joint upper limit (rad or m)", upper)?;
+        if !(lower <= upper) {
             return Err(ArmError::InvalidChain {
-                reason: format!("joint limits [{lower}, {upper}] are crossed or NaN"),
+                reason: format!("joint limits [{}, {}] are crossed", Sci(lower), Sci(upper)),
             });
         }
         Ok(Self { lower, upper })
@@ -144,25 +188,15 @@ struct Axis {
 }
 
 impl<const N: usize> SerialChain<N> {
-    /// A chain from its links and limits, checked: at least one joint, finite DH parameters.
+    /// A chain from its links and limits, checked: 1 to [`MAX_JOINTS`] joints, DH parameters
+    /// bounded ([`check_link`]), limits as [`JointLimits::new`] accepts them.
     pub fn new(name: &str, links: [DhLink; N], limits: [JointLimits; N]) -> Result<Self> {
-        if N == 0 {
-            return Err(ArmError::InvalidChain { reason: "a chain needs at least one joint".into() });
-        }
+        kin_core::input::count("joints of a chain", N, 1, MAX_JOINTS)?;
         for (i, l) in links.iter().enumerate() {
-            let p = l.params;
-            if ![p.a, p.alpha, p.d, p.theta].iter().all(|v| v.is_finite()) {
-                return Err(ArmError::InvalidChain {
-                    reason: format!("joint {i}: DH parameters must be finite, got {p:?}"),
-                });
-            }
+            check_link(i, l)?;
         }
-        for (i, l) in limits.iter().enumerate() {
-            if l.lower.is_nan() || l.upper.is_nan() || l.lower > l.upper {
-                return Err(ArmError::InvalidChain {
-                    reason: format!("joint {i}: limits [{}, {}] are crossed or NaN", l.lower, l.upper),
-                });
-            }
+        for l in &limits {
+            JointLimits::new(l.lower, l.upper)?;
         }
         Ok(Self::new_trusted(name, links, limits))
     }
@@ -217,7 +251,7 @@ impl<const N: usize> SerialChain<N> {
 
     /// Checks that `q` is finite and within the limits; the error names the first joint outside.
     pub fn check_limits(&self, q: &SVector<f64, N>) -> Result<()> {
-        check_finite_all("joint value", q.as_slice())?;
+        check_joints("joint value", q.as_slice())?;
         for i in 0..N {
             let l = self.limits[i];
             if !l.contains(q[i]) {
@@ -239,13 +273,13 @@ impl<const N: usize> SerialChain<N> {
 
     /// Every frame `0_T_i`, checked: `q` must be finite (limits are not enforced here).
     pub fn forward(&self, q: &SVector<f64, N>) -> Result<Frames<N>> {
-        check_finite_all("joint value", q.as_slice())?;
+        check_joints("joint value", q.as_slice())?;
         Ok(self.forward_unchecked(q))
     }
 
     /// The end pose `0_T_N`, checked: `q` must be finite. Korayem Eq. (3-2).
     pub fn end_pose(&self, q: &SVector<f64, N>) -> Result<Pose> {
-        check_finite_all("joint value", q.as_slice())?;
+        check_joints("joint value", q.as_slice())?;
         Ok(self.end_pose_unchecked(q))
     }
 
@@ -360,7 +394,7 @@ impl<const N: usize> SerialChain<N> {
     /// The 6xN geometric Jacobian in the base frame (rows: linear velocity of the end point, then
     /// angular velocity), checked: `q` must be finite.
     pub fn jacobian(&self, q: &SVector<f64, N>) -> Result<SMatrix<f64, 6, N>> {
-        check_finite_all("joint value", q.as_slice())?;
+        check_joints("joint value", q.as_slice())?;
         Ok(self.jacobian_unchecked(q))
     }
 
@@ -390,8 +424,8 @@ impl<const N: usize> SerialChain<N> {
     /// `ż_i = ω_{i-1} × z_i` and its point with that body's velocity field; the column
     /// `z × (p_e - s)` differentiates to `ż × (p_e - s) + z × (ṗ_e - ṡ)`.
     pub fn jacobian_dot(&self, q: &SVector<f64, N>, qd: &SVector<f64, N>) -> Result<SMatrix<f64, 6, N>> {
-        check_finite_all("joint value", q.as_slice())?;
-        check_finite_all("joint velocity", qd.as_slice())?;
+        check_joints("joint value", q.as_slice())?;
+        kin_core::input::bounded_all("joint velocity", qd.as_slice(), MAX_JOINT_RATE)?;
         let frames = self.forward_unchecked(q);
         let pe = frames.end().translation;
         let axes: [Axis; N] = core::array::from_fn(|i| self.axis(&frames, i));
@@ -425,306 +459,7 @@ impl<const N: usize> SerialChain<N> {
     pub fn to_spec(&self) -> ChainSpec {
         ChainSpec::from(self)
     }
-
-    /// Loads a chain from TOML text (see [`ChainSpec`] for the format).
-    pub fn from_toml(text: &str) -> Result<Self> {
-        let spec: ChainSpec =
-            toml::from_str(text).map_err(|e| ArmError::InvalidChain { reason: e.to_string() })?;
-        spec.build()
-    }
-
-    /// Loads a chain from JSON text.
-    pub fn from_json(text: &str) -> Result<Self> {
-        let spec: ChainSpec =
-            serde_json::from_str(text).map_err(|e| ArmError::InvalidChain { reason: e.to_string() })?;
-        spec.build()
-    }
-
-    /// The chain as TOML text.
-    pub fn to_toml(&self) -> Result<String> {
-        toml::to_string(&self.to_spec()).map_err(|e| ArmError::InvalidChain { reason: e.to_string() })
-    }
-
-    /// The chain as JSON text.
-    pub fn to_json(&self) -> Result<String> {
-        serde_json::to_string_pretty(&self.to_spec())
-            .map_err(|e| ArmError::InvalidChain { reason: e.to_string() })
-    }
-}
-
-/// One joint of a chain file: DH parameters (lengths in m, angles in degrees, labelled) and the
-/// limits (`range_deg` for a revolute joint, `range_m` for a prismatic one; omitted: unlimited).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct JointSpec {
-    /// Optional name.
-    #[serde(default, skip_serializing_if = "String::is_empty")]
-    pub name: String,
-    /// `standard` or `modified`.
-    pub convention: DhConvention,
-    /// `revolute` or `prismatic`.
-    pub joint: JointKind,
-    /// Link length a (m).
-    pub a_m: f64,
-    /// Link twist α (deg).
-    pub alpha_deg: f64,
-    /// Link offset d (m); for a prismatic joint, its value at q = 0.
-    pub d_m: f64,
-    /// Joint angle θ (deg); for a revolute joint, its value at q = 0.
-    #[serde(default)]
-    pub theta_deg: f64,
-    /// Limits of a revolute joint (deg).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub range_deg: Option<[f64; 2]>,
-    /// Limits of a prismatic joint (m).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub range_m: Option<[f64; 2]>,
-}
-
-/// A chain file (TOML or JSON):
-///
-/// ```toml
-/// name = "two-link"
-/// [[joints]]
-/// convention = "standard"
-/// joint = "revolute"
-/// a_m = 0.3
-/// alpha_deg = 0.0
-/// d_m = 0.0
-/// range_deg = [-90.0, 90.0]
-/// ```
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct ChainSpec {
-    /// The chain's name.
-    pub name: String,
-    /// The joints, base to end.
-    pub joints: Vec<JointSpec>,
-}
-
-impl ChainSpec {
-    /// Number of joints.
-    pub fn dof(&self) -> usize {
-        self.joints.len()
-    }
-
-    /// The chain, checked: exactly `N` joints, finite parameters, limits of the right unit and
-    /// not crossed.
-    pub fn build<const N: usize>(&self) -> Result<SerialChain<N>> {
-        if self.joints.len() != N {
-            return Err(ArmError::InvalidChain {
-                reason: format!("chain '{}' has {} joints, {N} expected", self.name, self.joints.len()),
-            });
-        }
-        let mut links = [DhLink {
-            params: DhParams::new(0.0, 0.0, 0.0, 0.0),
-            joint: JointKind::Revolute,
-            convention: DhConvention::Standard,
-        }; N];
-        let mut limits = [JointLimits::unlimited(); N];
-        for (i, j) in self.joints.iter().enumerate() {
-            links[i] = DhLink {
-                params: DhParams::new(j.a_m, j.alpha_deg.to_radians(), j.d_m, j.theta_deg.to_radians()),
-                joint: j.joint,
-                convention: j.convention,
-            };
-            let range = match (j.joint, j.range_deg, j.range_m) {
-                (JointKind::Revolute, Some(r), None) => Some([r[0].to_radians(), r[1].to_radians()]),
-                (JointKind::Prismatic, None, Some(r)) => Some(r),
-                (_, None, None) => None,
-                (kind, _, _) => {
-                    return Err(ArmError::InvalidChain {
-                        reason: format!(
-                            "joint {i} ({kind:?}): give range_deg for a revolute joint or range_m for a \
-                             prismatic one, not the other"
-                        ),
-                    });
-                }
-            };
-            if let Some([lo, hi]) = range {
-                limits[i] = JointLimits::new(lo, hi).map_err(|_| ArmError::InvalidChain {
-                    reason: format!("joint {i}: range [{lo}, {hi}] is crossed or NaN"),
-                })?;
-            }
-        }
-        SerialChain::new(&self.name, links, limits)
-    }
-}
-
-impl<const N: usize> From<&SerialChain<N>> for ChainSpec {
-    fn from(c: &SerialChain<N>) -> Self {
-        let joints = (0..N)
-            .map(|i| {
-                let l = c.links[i];
-                let lim = c.limits[i];
-                let limited = lim.lower.is_finite() || lim.upper.is_finite();
-                let (range_deg, range_m) = match (l.joint, limited) {
-                    (_, false) => (None, None),
-                    (JointKind::Revolute, true) => {
-                        (Some([lim.lower.to_degrees(), lim.upper.to_degrees()]), None)
-                    }
-                    (JointKind::Prismatic, true) => (None, Some([lim.lower, lim.upper])),
-                };
-                JointSpec {
-                    name: String::new(),
-                    convention: l.convention,
-                    joint: l.joint,
-                    a_m: l.params.a,
-                    alpha_deg: l.params.alpha.to_degrees(),
-                    d_m: l.params.d,
-                    theta_deg: l.params.theta.to_degrees(),
-                    range_deg,
-                    range_m,
-                }
-            })
-            .collect();
-        ChainSpec { name: c.name.clone(), joints }
-    }
 }
 
 #[cfg(test)]
-pub(crate) mod tests {
-    use super::*;
-    use approx::assert_relative_eq;
-    use kin_core::{fd, tol};
-    use proptest::prelude::*;
-
-    /// A 6-joint test chain mixing both conventions and a prismatic joint, with non-trivial
-    /// parameters everywhere.
-    pub(crate) fn mixed_chain() -> SerialChain<6> {
-        let l = |a, alpha: f64, d, theta: f64, joint, convention| DhLink {
-            params: DhParams::new(a, alpha, d, theta),
-            joint,
-            convention,
-        };
-        use DhConvention::{Modified as M, Standard as S};
-        use JointKind::{Prismatic as P, Revolute as R};
-        SerialChain::new(
-            "mixed",
-            [
-                l(0.1, 0.7, 0.2, 0.3, R, S),
-                l(0.25, -1.2, 0.05, -0.4, R, M),
-                l(0.0, 1.4, 0.1, 0.2, P, S),
-                l(0.3, 0.3, -0.1, 1.0, R, S),
-                l(0.05, -0.9, 0.02, 0.0, R, M),
-                l(0.2, 0.0, 0.07, -0.5, R, S),
-            ],
-            [JointLimits::unlimited(); 6],
-        )
-        .unwrap()
-    }
-
-    /// The reference: the product of kin-core's link transforms, as 4x4 matrices.
-    fn reference_frames<const N: usize>(chain: &SerialChain<N>, q: &SVector<f64, N>) -> Vec<Matrix4<f64>> {
-        let mut t = Matrix4::identity();
-        let mut out = vec![t];
-        for (i, l) in chain.links().iter().enumerate() {
-            t *= l.transform(q[i]).to_homogeneous();
-            out.push(t);
-        }
-        out
-    }
-
-    fn config() -> impl Strategy<Value = SVector<f64, 6>> {
-        proptest::array::uniform6(-4.0..4.0f64).prop_map(SVector::from)
-    }
-
-    proptest! {
-        #[test]
-        fn every_frame_matches_the_reference_product(q in config()) {
-            let chain = mixed_chain();
-            let frames = chain.forward(&q).unwrap();
-            let reference = reference_frames(&chain, &q);
-            for (i, r) in reference.iter().enumerate() {
-                // Both are products of six rounded matrices, associated differently (and the
-                // reference goes through quaternions): a few ulps of the unit-size entries.
-                assert_relative_eq!(frames.frame(i).to_homogeneous(), *r, epsilon = 4e-15);
-            }
-            assert_eq!(chain.end_pose(&q).unwrap(), frames.end());
-        }
-
-        #[test]
-        fn jacobian_matches_finite_differences(q in config()) {
-            let chain = mixed_chain();
-            let j = chain.jacobian(&q).unwrap();
-            // Linear rows: d p / d q.
-            let jp = fd::jacobian(|x| chain.end_pose_unchecked(x).translation, &q, tol::FD_STEP);
-            assert_relative_eq!(j.fixed_rows::<3>(0).into_owned(), jp, epsilon = tol::FD_DERIVATIVE);
-            // Angular rows: the axial vector of Ṙ Rᵀ for each unit joint rate.
-            let r0 = chain.end_pose_unchecked(&q).rotation;
-            for k in 0..6 {
-                let mut e = SVector::<f64, 6>::zeros();
-                e[k] = 1.0;
-                let rd = fd::derivative(|t| chain.end_pose_unchecked(&(q + e * t)).rotation, 0.0, tol::FD_STEP);
-                let w = rd * r0.transpose();
-                let omega = Vector3::new(w[(2, 1)], w[(0, 2)], w[(1, 0)]);
-                assert_relative_eq!(j.fixed_view::<3, 1>(3, k).into_owned(), omega, epsilon = tol::FD_DERIVATIVE);
-            }
-        }
-
-        #[test]
-        fn jacobian_derivative_matches_finite_differences(q in config(), qd in config()) {
-            let chain = mixed_chain();
-            let jd = chain.jacobian_dot(&q, &qd).unwrap();
-            let fdj = fd::derivative(|t| chain.jacobian_unchecked(&(q + qd * t)), 0.0, tol::FD_STEP);
-            assert_relative_eq!(jd, fdj, epsilon = 1e-6 * (1.0 + qd.norm_squared()));
-        }
-
-        #[test]
-        fn bad_joint_values_are_errors_not_nan(q in config(), k in 0usize..6, bad in prop_oneof![Just(f64::NAN), Just(f64::INFINITY)]) {
-            let chain = mixed_chain();
-            let mut q = q;
-            q[k] = bad;
-            let is_named = |e: ArmError| matches!(e, ArmError::NonFinite { index, .. } if index == k);
-            prop_assert!(is_named(chain.forward(&q).unwrap_err()));
-            prop_assert!(is_named(chain.jacobian(&q).unwrap_err()));
-            prop_assert!(chain.check_limits(&q).is_err());
-        }
-    }
-
-    #[test]
-    fn toml_and_json_round_trip() {
-        let chain = mixed_chain()
-            .with_limits(core::array::from_fn(|i| JointLimits::new(-1.0 - i as f64 * 0.1, 2.0).unwrap()))
-            .unwrap();
-        let back = SerialChain::<6>::from_toml(&chain.to_toml().unwrap()).unwrap();
-        let back_json = SerialChain::<6>::from_json(&chain.to_json().unwrap()).unwrap();
-        for b in [back, back_json] {
-            for i in 0..6 {
-                let (x, y) = (chain.links()[i], b.links()[i]);
-                assert_eq!((x.joint, x.convention), (y.joint, y.convention));
-                // Degrees at the file boundary: one rounding each way.
-                assert_relative_eq!(x.params.alpha, y.params.alpha, epsilon = tol::EXACT);
-                assert_relative_eq!(x.params.theta, y.params.theta, epsilon = tol::EXACT);
-                assert_eq!((x.params.a, x.params.d), (y.params.a, y.params.d));
-                assert_relative_eq!(chain.limits()[i].lower, b.limits()[i].lower, epsilon = tol::EXACT);
-            }
-        }
-    }
-
-    #[test]
-    fn bad_chain_files_are_clear_errors() {
-        let one = "name = \"x\"\n[[joints]]\nconvention = \"standard\"\njoint = \"revolute\"\na_m = 0.1\n\
-                   alpha_deg = 0.0\nd_m = 0.0\n";
-        assert!(SerialChain::<1>::from_toml(one).is_ok());
-        let e = SerialChain::<2>::from_toml(one).unwrap_err().to_string();
-        assert!(e.contains("1 joints, 2 expected"), "{e}");
-        let crossed = format!("{one}range_deg = [10.0, -10.0]\n");
-        assert!(SerialChain::<1>::from_toml(&crossed).unwrap_err().to_string().contains("crossed"));
-        let wrong_unit = format!("{one}range_m = [0.0, 1.0]\n");
-        assert!(SerialChain::<1>::from_toml(&wrong_unit).unwrap_err().to_string().contains("range_deg"));
-        let typo = one.replace("a_m", "a_mm");
-        assert!(SerialChain::<1>::from_toml(&typo).is_err());
-        let nan = one.replace("a_m = 0.1", "a_m = nan");
-        assert!(SerialChain::<1>::from_toml(&nan).unwrap_err().to_string().contains("finite"));
-    }
-
-    #[test]
-    fn limits_are_checked_and_clamped() {
-        let chain = mixed_chain().with_limits([JointLimits::new(-1.0, 1.0).unwrap(); 6]).unwrap();
-        let q = SVector::<f64, 6>::from([0.0, 0.5, 1.5, 0.0, 0.0, 0.0]);
-        assert!(matches!(chain.check_limits(&q), Err(ArmError::OutOfLimits { joint: 2, .. })));
-        assert!(chain.within_limits(&chain.clamp(&q)));
-        assert!(JointLimits::new(1.0, 0.0).is_err());
-    }
-}
+pub(crate) mod tests;

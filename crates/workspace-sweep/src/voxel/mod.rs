@@ -5,12 +5,19 @@
 //! by a boundary layer of order `h * area` when the sampling is dense, and underestimates
 //! interior holes when it is sparse; [`volume_convergence`] reports it at halving sizes so a
 //! reader sees where it settles.
+//!
+//! Two containers: [`VoxelSet`], a hash set of cells over an unbounded domain, and
+//! [`OccupancyGrid`] ([`dense`]), a bit per cell of a bounded cube, faster when the points are
+//! known to lie in a box (a workspace inside its reach).
 
 use std::collections::HashSet;
 
 use nalgebra::Point3;
 
 use crate::sweep::Reduce;
+
+pub mod dense;
+pub use dense::OccupancyGrid;
 
 /// The set of occupied voxels of side `size`, keyed by integer cell coordinates.
 ///

@@ -32,8 +32,8 @@
 //! the trunk. The transverse axis of both arm segments is the elbow's flexion axis, the
 //! sagittal axis completes the right-handed frame.
 
+use super::model::KorayemGeometry;
 use crate::dynamics::{DynamicChain, DynamicsError, LinkInertia, Result};
-use crate::korayem::KorayemGeometry;
 use kin_core::dh::DhLink;
 use nalgebra::{Isometry3, Matrix3, Point3, SVector, Vector3};
 use serde::{Deserialize, Serialize};
@@ -85,15 +85,9 @@ impl Default for BodyParams {
 impl BodyParams {
     /// Checks the body mass lies in [1, 500] kg and the stature in [0.3, 3] m.
     pub fn validate(&self) -> Result<()> {
-        let check = |name, value: f64, min, max| {
-            if value.is_finite() && (min..=max).contains(&value) {
-                Ok(())
-            } else {
-                Err(DynamicsError::OutOfRange { name, value, min, max })
-            }
-        };
-        check("body mass (kg)", self.mass_kg, 1.0, 500.0)?;
-        check("stature (m)", self.height_m, 0.3, 3.0)
+        kin_core::input::in_range("body mass (kg)", self.mass_kg, 1.0, 500.0)?;
+        kin_core::input::in_range("stature (m)", self.height_m, 0.3, 3.0)?;
+        Ok(())
     }
 }
 
@@ -158,7 +152,7 @@ impl SegmentParams {
     /// stature relative to de Leva's reference subject.
     ///
     /// ```
-    /// use serial_arm_dh::anthropometry::{BodyParams, Segment, SegmentParams};
+    /// use serial_arm_dh::korayem::anthropometry::{BodyParams, Segment, SegmentParams};
     /// let s = SegmentParams::scaled(Segment::UpperArm, &BodyParams::default()).unwrap();
     /// assert!((s.mass - 0.0271 * 73.0).abs() < 1e-12 && (s.length - 0.2817).abs() < 1e-12);
     /// ```
@@ -183,10 +177,10 @@ impl SegmentParams {
         let len = axis.norm();
         let u = axis / len;
         let t_raw = transverse - u * u.dot(&transverse);
-        if len.is_nan() || len <= 1e-9 || t_raw.norm().is_nan() || t_raw.norm() <= 1e-9 {
-            return Err(DynamicsError::Kinematics(format!(
-                "segment from {proximal:?} to {distal:?} with transverse axis {transverse:?} is degenerate"
-            )));
+        if !(len > 1e-9 && len <= crate::error::MAX_LENGTH_M && t_raw.norm() > 1e-9) {
+            return Err(DynamicsError::Segment {
+                reason: "zero or non-finite length, or a transverse axis along the segment",
+            });
         }
         let t = t_raw.normalize();
         let s = t.cross(&u);
@@ -250,9 +244,9 @@ fn placement_in_link<const N: usize>(
     p: &SegmentPlacement,
 ) -> Result<(Vector3<f64>, Vector3<f64>, Vector3<f64>)> {
     if p.from >= p.to || p.to > N || p.transverse_joint == 0 || p.transverse_joint > N {
-        return Err(DynamicsError::Kinematics(format!(
-            "segment placement {p:?} is invalid for a {N}-joint chain"
-        )));
+        return Err(DynamicsError::Segment {
+            reason: "the placement needs from < to <= joints and 1 <= transverse_joint <= joints",
+        });
     }
     let local = |q: &SVector<f64, N>| {
         let f = all_frames(links, q);
@@ -265,10 +259,9 @@ fn placement_in_link<const N: usize>(
     let a = local(&SVector::zeros());
     let b = local(&SVector::from_fn(|i, _| 0.3 + 0.17 * i as f64));
     if (a.0 - b.0).norm() > 1e-12 || (a.2 - b.2).norm() > 1e-12 {
-        return Err(DynamicsError::Kinematics(format!(
-            "segment {p:?}: the proximal joint centre or the flexion axis is not fixed in link {}'s frame",
-            p.to
-        )));
+        return Err(DynamicsError::Segment {
+            reason: "the proximal joint centre or the flexion axis is not fixed in the carrying link's frame",
+        });
     }
     Ok(a)
 }
@@ -294,7 +287,7 @@ pub fn korayem_inertia(links: &[DhLink; 6], body: &BodyParams) -> Result<[LinkIn
     Ok(out)
 }
 
-/// Korayem's arm ([`crate::korayem::KorayemGeometry`], the matrices (3-1)) with de Leva's
+/// Korayem's arm ([`KorayemGeometry`], the matrices (3-1)) with de Leva's
 /// inertias and gravity [`KORAYEM_GRAVITY`], ready for the dynamics.
 pub fn korayem_dynamic_chain_with(geometry: &KorayemGeometry, body: &BodyParams) -> Result<DynamicChain<6>> {
     geometry.validate()?;
@@ -303,7 +296,7 @@ pub fn korayem_dynamic_chain_with(geometry: &KorayemGeometry, body: &BodyParams)
 }
 
 /// Gravity in Korayem's base frame (m/s²): along **+z**. The text calls z cranial, but the
-/// kinematic reading this crate takes (`crate::korayem`, `crate::path`) hangs the arm along +z in
+/// kinematic reading this crate takes ([`super::model`], [`super::path`]) hangs the arm along +z in
 /// the base position of Table 2 and puts the hand rim (centre z = +0.45 m) below the shoulder,
 /// where alone it is reachable; so +z points down. Recorded in docs/errata.md.
 pub const KORAYEM_GRAVITY: Vector3<f64> = Vector3::new(0.0, 0.0, crate::dynamics::STANDARD_GRAVITY);
@@ -311,7 +304,7 @@ pub const KORAYEM_GRAVITY: Vector3<f64> = Vector3::new(0.0, 0.0, crate::dynamics
 /// Korayem's arm with the paper's lengths and de Leva's inertias for `body`.
 ///
 /// ```
-/// use serial_arm_dh::anthropometry::{korayem_dynamic_chain, BodyParams};
+/// use serial_arm_dh::korayem::anthropometry::{korayem_dynamic_chain, BodyParams};
 /// let arm = korayem_dynamic_chain(&BodyParams::default()).unwrap();
 /// // Upper arm, forearm and hand of de Leva's 73 kg man: 4.94 % of his mass.
 /// assert!((arm.total_mass() - 0.0494 * 73.0).abs() < 1e-12);

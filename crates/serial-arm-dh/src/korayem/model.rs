@@ -22,7 +22,8 @@ use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
 use crate::chain::{JointLimits, SerialChain};
-use crate::error::{ArmError, Result, check_positive};
+use crate::error::{Result, check_positive};
+use crate::workspace::Torso;
 
 /// The joint vector of the 6-DOF arm (rad).
 pub type Joints = SVector<f64, 6>;
@@ -58,13 +59,12 @@ impl KorayemGeometry {
         check_positive("shoulder link a2 (m)", self.shoulder_m)?;
         check_positive("upper arm a5 (m)", self.upper_arm_m)?;
         check_positive("forearm a6 (m)", self.forearm_m)?;
-        if !self.shoulder_offset_m.is_finite() {
-            return Err(ArmError::NonFinite {
-                name: "shoulder offset d2 (m)",
-                index: 0,
-                value: self.shoulder_offset_m,
-            });
-        }
+        kin_core::input::in_range(
+            "shoulder offset d2 (m)",
+            self.shoulder_offset_m,
+            -crate::error::MAX_LENGTH_M,
+            crate::error::MAX_LENGTH_M,
+        )?;
         Ok(())
     }
 
@@ -148,6 +148,27 @@ pub fn link_vectors(chain: &KorayemArm, q: &Joints) -> Result<[nalgebra::Vector3
     let f = chain.forward(q)?;
     let o = |i| f.frame(i).translation;
     Ok([o(2) - o(0), o(5) - o(4), o(6) - o(5)])
+}
+
+/// The body of Korayem's workspace figures, an elliptical cylinder with its axis parallel to z
+/// (Sec. "Workspace Analysis": "the body approximated by an elliptical cylinder"; the paper gives
+/// no dimensions, so these are this crate's assumption).
+///
+/// In the arm's base frame (origin at the inner shoulder joint, +x towards the shoulder, +y
+/// anterior, +z the direction the arm hangs in the base position): chest half breadth 0.15 m and
+/// half depth 0.10 m (adult chest breadth about 0.30 m and depth about 0.20 m), centred 0.025 m
+/// medial of the inner shoulder joint and 0.12 m behind it (its front surface 0.02 m behind the
+/// joint, so that the shoulder link clears it over the whole θ1, θ2 box), from 0.10 m above the
+/// joint (z = -0.10) to 0.60 m below it (z = 0.60, about the seat).
+pub fn torso() -> Torso {
+    Torso {
+        centre_x_m: -0.025,
+        centre_y_m: -0.12,
+        semi_axis_x_m: 0.15,
+        semi_axis_y_m: 0.10,
+        z_min_m: -0.10,
+        z_max_m: 0.60,
+    }
 }
 
 #[cfg(test)]

@@ -1,0 +1,126 @@
+//! The general workspace sweep on Korayem's arm and torso.
+
+use crate::korayem;
+use crate::workspace::*;
+use collision::Shape;
+use collision::query::distance;
+use nalgebra::{Isometry3, Vector3};
+
+#[test]
+fn exact_segment_test_agrees_with_the_collision_crate() {
+    let torso = korayem::torso();
+    let (pose, shape) = torso.collision_shape().unwrap();
+    let mut checked = 0;
+    for i in 0..400u64 {
+        let r = |k: u64| crate::sampling::radical_inverse(i * 7 + k + 1, [2, 3, 5, 7, 11, 13][k as usize]);
+        let a = Vector3::new(0.8 * r(0) - 0.4, 0.6 * r(1) - 0.45, 0.9 * r(2) - 0.2);
+        let b = Vector3::new(0.8 * r(3) - 0.4, 0.6 * r(4) - 0.45, 0.9 * r(5) - 0.2);
+        let seg = Shape::capsule(a, b, 0.0).unwrap();
+        let d = distance(&pose, &shape, &Isometry3::identity(), &seg).unwrap();
+        // Away from grazing contact (where GJK's tolerance decides) the two must agree.
+        if d > 1e-6 {
+            assert!(!torso.segment_passes_through(&a, &b), "{a:?} {b:?} d = {d}");
+            checked += 1;
+        } else if d == 0.0 {
+            let mid_inside = torso.contains(&((a + b) * 0.5));
+            if mid_inside {
+                assert!(torso.segment_passes_through(&a, &b));
+                checked += 1;
+            }
+        }
+    }
+    assert!(checked > 200, "{checked}");
+}
+
+#[test]
+fn the_default_torso_is_cleared_by_the_shoulder_link_over_the_inner_shoulder_box() {
+    let arm = korayem::arm();
+    let torso = korayem::torso();
+    for i in 0..=20 {
+        for j in 0..=20 {
+            let q = korayem::Joints::from([
+                (-20.0 + 2.0 * i as f64).to_radians(),
+                (-20.0 + 2.0 * j as f64).to_radians(),
+                0.0,
+                -std::f64::consts::FRAC_PI_2,
+                std::f64::consts::FRAC_PI_2,
+                0.0,
+            ]);
+            let f = arm.forward(&q).unwrap();
+            assert!(!torso.segment_passes_through(&Vector3::zeros(), &f.frame(2).translation));
+        }
+    }
+}
+
+fn small_spec() -> WorkspaceSpec {
+    WorkspaceSpec {
+        samples: 60_000,
+        coarsest_voxel_m: 0.08,
+        levels: 2,
+        torso: korayem::torso(),
+        section_z_m: 0.0,
+    }
+}
+
+#[test]
+fn sweep_is_identical_for_any_thread_count() {
+    let arm = korayem::arm();
+    let run = |threads| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap()
+            .install(|| sweep(&arm, &small_spec()).unwrap())
+    };
+    assert_eq!(run(1), run(2));
+}
+
+#[test]
+fn sweep_stays_within_reach_and_the_torso_only_removes() {
+    let arm = korayem::arm();
+    let w = sweep(&arm, &small_spec()).unwrap();
+    let reach = 0.11 + 0.27 + 0.23;
+    assert!(w.bbox_free.min.amin() >= -reach && w.bbox_free.max.amax() <= reach);
+    // The shoulder centre moves on a sphere of radius 0.11 about the origin and the wrist is
+    // within 0.5 m of it: |x| = 0.61 is reached along +x only (θ1 = θ2 = 0 is allowed).
+    assert!(w.bbox_free.max.x > 0.60);
+    assert!(w.clear > 0 && w.clear < w.samples);
+    for (f, t) in w.free.iter().zip(&w.with_torso) {
+        assert!(t.len() <= f.len() && f.volume() < 4.0 / 3.0 * std::f64::consts::PI * reach.powi(3));
+        assert!(t.centres().iter().all(|c| f.contains(c)));
+    }
+}
+
+#[test]
+fn monte_carlo_volume_lies_below_the_coarse_voxel_volume() {
+    let arm = korayem::arm();
+    let w = sweep(&arm, &small_spec()).unwrap();
+    let (v, se) = monte_carlo_volume(&arm, &w.bbox_free, 300, 1e-9).unwrap();
+    // Voxels of 0.08 m overestimate by a boundary layer; the membership estimate does not.
+    let voxel = w.free[0].volume();
+    assert!(v > 0.3 && v < voxel && se < 0.05, "MC {v} ± {se}, voxel {voxel}");
+    assert!(monte_carlo_volume(&arm, &w.bbox_free, 0, 1e-9).is_err());
+}
+
+#[test]
+fn converged_volume_takes_the_finest_size_under_tolerance() {
+    let row = |n, h, v| ConvergenceRow { samples: n, voxel_m: h, volume_free_m3: v, volume_torso_m3: v };
+    let rows = [row(1, 0.04, 1.0), row(1, 0.02, 0.8), row(2, 0.04, 1.005), row(2, 0.02, 0.9)];
+    let (h, v, ..) = converged_volume(&rows, 0.01).unwrap();
+    assert_eq!((h, v), (0.04, 1.005));
+    assert!(converged_volume(&rows, 0.001).is_none());
+}
+
+#[test]
+fn bad_specs_are_errors() {
+    let arm = korayem::arm();
+    for spec in [
+        WorkspaceSpec { samples: 0, ..small_spec() },
+        WorkspaceSpec { coarsest_voxel_m: -1.0, ..small_spec() },
+        WorkspaceSpec { torso: Torso { semi_axis_x_m: 0.0, ..korayem::torso() }, ..small_spec() },
+        WorkspaceSpec { torso: Torso { z_min_m: 1.0, ..korayem::torso() }, ..small_spec() },
+        WorkspaceSpec { section_z_m: f64::NAN, ..small_spec() },
+    ] {
+        assert!(sweep(&arm, &spec).is_err(), "{spec:?}");
+    }
+}

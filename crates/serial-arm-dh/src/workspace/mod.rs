@@ -1,0 +1,357 @@
+//! The reachable workspace of a chain's end point: a deterministic rayon sweep of the joint
+//! ranges, its voxel volume without and with a body ([`Torso`], an elliptical cylinder), the
+//! bounding box, a plan-view section, and the convergence of the volume in sample count and
+//! voxel size (Korayem's Figs. 3-4 are this sweep of his arm, [`crate::korayem::figures`]).
+//!
+//! Joint samples are a Halton sequence of the joint box ([`crate::sampling`]), so the first `n`
+//! samples of `2n` are the same and doubling the count refines the same estimate. A sample
+//! counts "with the torso" only if no link segment (the lines between consecutive frame
+//! origins) passes through the body, decided by collision's exact
+//! [`EllipticCylinder::segment_enters_interior`]. Voxels are
+//! [`workspace_sweep::voxel::OccupancyGrid`]s.
+
+use collision::{EllipticCylinder, Shape};
+use nalgebra::{Isometry3, Point3, SVector, Vector3};
+use serde::{Deserialize, Serialize};
+use workspace_sweep::sweep::{Reduce, reduce};
+use workspace_sweep::voxel::OccupancyGrid;
+
+use crate::chain::{Frames, SerialChain};
+use crate::error::{ArmError, MAX_LENGTH_M, Result, check_positive};
+use crate::sampling::halton_joints_towards_limits;
+
+mod monte_carlo;
+pub use monte_carlo::monte_carlo_volume;
+
+/// Most joint samples of one sweep.
+pub const MAX_SAMPLES: usize = 1 << 32;
+
+/// A body as an elliptical cylinder with its axis parallel to z, given by the centre of its
+/// cross-section, its semi-axes and its z range (base-frame metres). Korayem's body is one
+/// ([`crate::korayem::torso`] gives the dimensions assumed for the paper's figures).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Torso {
+    /// Centre of the cross-section, x (m).
+    pub centre_x_m: f64,
+    /// Centre of the cross-section, y (m).
+    pub centre_y_m: f64,
+    /// Semi-axis along x (m).
+    pub semi_axis_x_m: f64,
+    /// Semi-axis along y (m).
+    pub semi_axis_y_m: f64,
+    /// Smallest z of the cylinder (m).
+    pub z_min_m: f64,
+    /// Largest z of the cylinder (m).
+    pub z_max_m: f64,
+}
+
+impl Torso {
+    /// Checks: coordinates finite and within ±[`MAX_LENGTH_M`], positive semi-axes,
+    /// `z_min < z_max`.
+    pub fn validate(&self) -> Result<()> {
+        let all = [self.centre_x_m, self.centre_y_m, self.z_min_m, self.z_max_m];
+        kin_core::input::bounded_all("torso coordinate (m)", &all, MAX_LENGTH_M)?;
+        check_positive("torso semi-axis x (m)", self.semi_axis_x_m)?;
+        check_positive("torso semi-axis y (m)", self.semi_axis_y_m)?;
+        kin_core::input::in_range("torso z_min (m)", self.z_min_m, -MAX_LENGTH_M, self.z_max_m)?;
+        if !(self.z_min_m < self.z_max_m) {
+            return Err(ArmError::InvalidChain { reason: "torso z_min must be below z_max".into() });
+        }
+        Ok(())
+    }
+
+    /// The torso as collision's solid ([`collision::EllipticCylinder`], centred on its local
+    /// origin) and the base-frame position of that origin.
+    pub fn cylinder(&self) -> (EllipticCylinder, Vector3<f64>) {
+        let cyl = EllipticCylinder {
+            semi_axis_x: self.semi_axis_x_m,
+            semi_axis_y: self.semi_axis_y_m,
+            half_height: 0.5 * (self.z_max_m - self.z_min_m),
+        };
+        (cyl, Vector3::new(self.centre_x_m, self.centre_y_m, 0.5 * (self.z_min_m + self.z_max_m)))
+    }
+
+    /// Whether `p` lies strictly inside ([`EllipticCylinder::contains_strictly`]).
+    pub fn contains(&self, p: &Vector3<f64>) -> bool {
+        let (cyl, centre) = self.cylinder();
+        cyl.contains_strictly(&(p - centre))
+    }
+
+    /// Whether the segment `a`-`b` passes through the interior (touching the surface does not
+    /// count): collision's exact [`EllipticCylinder::segment_enters_interior`].
+    pub fn segment_passes_through(&self, a: &Vector3<f64>, b: &Vector3<f64>) -> bool {
+        let (cyl, centre) = self.cylinder();
+        cyl.segment_enters_interior(&(a - centre), &(b - centre))
+    }
+
+    /// The torso as a [`collision`] shape and its pose, for clearance queries with thick links.
+    pub fn collision_shape(&self) -> Result<(Isometry3<f64>, Shape)> {
+        self.validate()?;
+        let (cyl, centre) = self.cylinder();
+        let shape = Shape::elliptic_cylinder(cyl.semi_axis_x, cyl.semi_axis_y, cyl.half_height)
+            .map_err(|e| ArmError::InvalidChain { reason: format!("torso: {e}") })?;
+        Ok((Isometry3::translation(centre.x, centre.y, centre.z), shape))
+    }
+}
+
+/// What to sweep.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct WorkspaceSpec {
+    /// Joint samples (Halton points of the joint box).
+    pub samples: usize,
+    /// Largest voxel side (m); the ladder halves it `levels - 1` times.
+    pub coarsest_voxel_m: f64,
+    /// Number of voxel sizes.
+    pub levels: usize,
+    /// The body.
+    pub torso: Torso,
+    /// Height of the plan-view section (m).
+    pub section_z_m: f64,
+}
+
+impl WorkspaceSpec {
+    /// Checks the counts, sizes and torso.
+    pub fn validate(&self) -> Result<()> {
+        kin_core::input::count("workspace samples", self.samples, 1, MAX_SAMPLES)?;
+        kin_core::input::count("voxel levels", self.levels, 1, 8)?;
+        check_positive("coarsest voxel (m)", self.coarsest_voxel_m)?;
+        kin_core::input::in_range("section height (m)", self.section_z_m, -MAX_LENGTH_M, MAX_LENGTH_M)?;
+        self.torso.validate()
+    }
+}
+
+/// An axis-aligned bounding box.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BoundingBox {
+    /// Smallest coordinates (m).
+    pub min: Vector3<f64>,
+    /// Largest coordinates (m).
+    pub max: Vector3<f64>,
+}
+
+impl BoundingBox {
+    /// A box from its corners: finite, within ±[`MAX_LENGTH_M`], `min <= max` componentwise.
+    pub fn new(min: Vector3<f64>, max: Vector3<f64>) -> Result<Self> {
+        let b = Self { min, max };
+        b.validate()?;
+        Ok(b)
+    }
+
+    /// Checks the corners: finite, within ±[`MAX_LENGTH_M`], `min <= max` componentwise (an
+    /// empty sweep's box, `+inf..-inf`, fails).
+    pub fn validate(&self) -> Result<()> {
+        kin_core::input::bounded_all("bounding box min (m)", self.min.as_slice(), MAX_LENGTH_M)?;
+        kin_core::input::bounded_all("bounding box max (m)", self.max.as_slice(), MAX_LENGTH_M)?;
+        for k in 0..3 {
+            kin_core::input::in_range_at("bounding box max (m)", k, self.max[k], self.min[k], MAX_LENGTH_M)?;
+        }
+        Ok(())
+    }
+
+    fn empty() -> Self {
+        Self { min: Vector3::repeat(f64::INFINITY), max: Vector3::repeat(f64::NEG_INFINITY) }
+    }
+    fn add(&mut self, p: &Vector3<f64>) {
+        self.min = self.min.inf(p);
+        self.max = self.max.sup(p);
+    }
+    fn merge(&mut self, o: &Self) {
+        self.min = self.min.inf(&o.min);
+        self.max = self.max.sup(&o.max);
+    }
+    /// Edge lengths (m).
+    pub fn extent(&self) -> Vector3<f64> {
+        self.max - self.min
+    }
+}
+
+/// A bound on the distance of any frame origin from the base: the sum of |a| + |d| (plus the
+/// largest prismatic travel) over the links.
+pub fn reach_bound<const N: usize>(chain: &SerialChain<N>) -> f64 {
+    chain
+        .links()
+        .iter()
+        .zip(chain.limits())
+        .map(|(l, lim)| {
+            let travel = match l.joint {
+                kin_core::dh::JointKind::Revolute => 0.0,
+                kin_core::dh::JointKind::Prismatic => lim.lower.abs().max(lim.upper.abs()).min(1e3),
+            };
+            l.params.a.abs() + l.params.d.abs() + travel
+        })
+        .sum()
+}
+
+/// The result of one sweep.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Workspace {
+    /// Occupancy of all wrist points, largest voxel first.
+    pub free: Vec<OccupancyGrid>,
+    /// Occupancy of the wrist points whose arm clears the torso.
+    pub with_torso: Vec<OccupancyGrid>,
+    /// Bounding box of all wrist points.
+    pub bbox_free: BoundingBox,
+    /// Bounding box of the clear ones.
+    pub bbox_torso: BoundingBox,
+    /// Samples swept.
+    pub samples: usize,
+    /// Samples whose arm clears the torso.
+    pub clear: usize,
+}
+
+/// One evaluated sample: the wrist point and whether the arm clears the torso.
+type Sample = (Vector3<f64>, bool);
+
+impl Reduce<Sample> for Workspace {
+    fn add(&mut self, index: usize, item: &Sample) {
+        let _ = index;
+        let (p, clear) = item;
+        let point = Point3::from(*p);
+        for g in &mut self.free {
+            g.insert(&point);
+        }
+        self.bbox_free.add(p);
+        self.samples += 1;
+        if *clear {
+            for g in &mut self.with_torso {
+                g.insert(&point);
+            }
+            self.bbox_torso.add(p);
+            self.clear += 1;
+        }
+    }
+    fn merge(&mut self, later: Self) {
+        for (a, b) in self.free.iter_mut().zip(later.free) {
+            a.merge_from(b);
+        }
+        for (a, b) in self.with_torso.iter_mut().zip(later.with_torso) {
+            a.merge_from(b);
+        }
+        self.bbox_free.merge(&later.bbox_free);
+        self.bbox_torso.merge(&later.bbox_torso);
+        self.samples += later.samples;
+        self.clear += later.clear;
+    }
+}
+
+/// Whether no link segment of the chain at `q` passes through the torso.
+pub fn clears_torso<const N: usize>(
+    chain: &SerialChain<N>,
+    q: &SVector<f64, N>,
+    torso: &Torso,
+) -> Result<bool> {
+    torso.validate()?;
+    chain.check_limits(q)?;
+    Ok(frames_clear(&chain.forward_unchecked(q), &torso.cylinder()))
+}
+
+/// Whether no segment between consecutive frame origins passes through the cylinder (centred
+/// at `centre`).
+#[inline]
+fn frames_clear<const N: usize>(f: &Frames<N>, (cyl, centre): &(EllipticCylinder, Vector3<f64>)) -> bool {
+    let mut prev = -centre;
+    for i in 1..=N {
+        let o = f.frame(i).translation - centre;
+        if cyl.segment_enters_interior(&prev, &o) {
+            return false;
+        }
+        prev = o;
+    }
+    true
+}
+
+/// Sweeps the first `spec.samples` Halton samples of the chain's joint box. Deterministic: the
+/// same result for any thread count.
+pub fn sweep<const N: usize>(chain: &SerialChain<N>, spec: &WorkspaceSpec) -> Result<Workspace> {
+    spec.validate()?;
+    let half = reach_bound(chain) + spec.coarsest_voxel_m;
+    let ladder = (0..spec.levels)
+        .map(|k| OccupancyGrid::new(spec.coarsest_voxel_m / f64::powi(2.0, k as i32), half))
+        .collect::<core::result::Result<Vec<_>, _>>()?;
+    let make = || Workspace {
+        free: ladder.clone(),
+        with_torso: ladder.clone(),
+        bbox_free: BoundingBox::empty(),
+        bbox_torso: BoundingBox::empty(),
+        samples: 0,
+        clear: 0,
+    };
+    let limits = *chain.limits();
+    let body = spec.torso.cylinder();
+    let mut w = reduce(spec.samples, make, |i| {
+        let q = halton_joints_towards_limits(&limits, i as u64);
+        let f = chain.forward_unchecked(&q);
+        (f.end().translation, frames_clear(&f, &body))
+    });
+    w.free = w.free.into_iter().map(OccupancyGrid::settled).collect();
+    w.with_torso = w.with_torso.into_iter().map(OccupancyGrid::settled).collect();
+    Ok(w)
+}
+
+/// One row of the convergence table.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ConvergenceRow {
+    /// Joint samples.
+    pub samples: usize,
+    /// Voxel side (m).
+    pub voxel_m: f64,
+    /// Volume of all wrist points (m^3).
+    pub volume_free_m3: f64,
+    /// Volume with the torso (m^3).
+    pub volume_torso_m3: f64,
+}
+
+/// The volume at `counts` samples (ascending) and every voxel size of the spec's ladder.
+pub fn convergence<const N: usize>(
+    chain: &SerialChain<N>,
+    spec: &WorkspaceSpec,
+    counts: &[usize],
+) -> Result<Vec<ConvergenceRow>> {
+    let mut rows = Vec::new();
+    for &n in counts {
+        let w = sweep(chain, &WorkspaceSpec { samples: n, ..*spec })?;
+        for (f, t) in w.free.iter().zip(&w.with_torso) {
+            rows.push(ConvergenceRow {
+                samples: n,
+                voxel_m: f.size(),
+                volume_free_m3: f.volume(),
+                volume_torso_m3: t.volume(),
+            });
+        }
+    }
+    Ok(rows)
+}
+
+/// The converged volume: at the largest sample count, the finest voxel size at which doubling
+/// the samples changed the volume by under `rel_tol` (both without and with the torso).
+/// Returns `(voxel_m, volume_free_m3, volume_torso_m3, change_free, change_torso)`, or `None`
+/// when no size has converged.
+pub fn converged_volume(rows: &[ConvergenceRow], rel_tol: f64) -> Option<(f64, f64, f64, f64, f64)> {
+    let n_max = rows.iter().map(|r| r.samples).max()?;
+    let n_half = rows.iter().map(|r| r.samples).filter(|&n| 2 * n == n_max).max()?;
+    let at = |n: usize, h: f64| rows.iter().find(|r| r.samples == n && r.voxel_m == h);
+    let mut best: Option<(f64, f64, f64, f64, f64)> = None;
+    for r in rows.iter().filter(|r| r.samples == n_max) {
+        let prev = at(n_half, r.voxel_m)?;
+        let cf = (r.volume_free_m3 - prev.volume_free_m3).abs() / r.volume_free_m3;
+        let ct = (r.volume_torso_m3 - prev.volume_torso_m3).abs() / r.volume_torso_m3;
+        if cf < rel_tol && ct < rel_tol && best.is_none_or(|(h, ..)| r.voxel_m < h) {
+            best = Some((r.voxel_m, r.volume_free_m3, r.volume_torso_m3, cf, ct));
+        }
+    }
+    best
+}
+
+/// The plan-view section: centres `(x, y)` of the voxels (of ladder level `level`) cut by the
+/// plane `z`, with whether the voxel is also reachable with the torso.
+pub fn plan_section(w: &Workspace, level: usize, z: f64) -> Vec<(f64, f64, bool)> {
+    let (Some(free), Some(torso)) = (w.free.get(level), w.with_torso.get(level)) else {
+        return Vec::new();
+    };
+    let h = free.size();
+    // The layer of cells holding the plane: centre - z in (-h/2, h/2].
+    let slab = |c: &Point3<f64>| c.z - z > -0.5 * h && c.z - z <= 0.5 * h;
+    free.centres().into_iter().filter(slab).map(|c| (c.x, c.y, torso.contains(&c))).collect()
+}

@@ -1,0 +1,221 @@
+//! A dense occupancy grid: one bit per cube of side `size` over the cube `[-half, half]^3`, so
+//! that a sweep of millions of samples spends its time in the kinematics, not in set insertions.
+//!
+//! As a [`Reduce`] accumulator it buffers the cell indices of its chunk and sets the bits when
+//! merged, so that only the final accumulator holds the bit array. Every query sees the buffered
+//! cells too.
+//!
+//! ```
+//! use workspace_sweep::voxel::OccupancyGrid;
+//! use nalgebra::Point3;
+//! let mut g = OccupancyGrid::new(0.1, 1.0).unwrap();
+//! g.insert(&Point3::new(0.05, 0.05, 0.05));
+//! g.insert(&Point3::new(0.06, 0.01, 0.09)); // the same cell
+//! g.insert(&Point3::new(5.0, 0.0, 0.0)); // outside the grid: ignored
+//! assert_eq!(g.len(), 1);
+//! assert!((g.volume() - 1e-3).abs() < 1e-15);
+//! assert!(OccupancyGrid::new(1e-9, 1.0).is_err()); // 2e9 cells per axis: refused
+//! ```
+
+use kin_core::input::{self, InputError};
+use nalgebra::Point3;
+
+use crate::sweep::Reduce;
+
+/// Most cells per axis: `MAX_CELLS_PER_AXIS^3` cells fit a 32-bit index (and 512 MB of bits).
+pub const MAX_CELLS_PER_AXIS: usize = 1600;
+
+/// The largest half-width of a grid (m or any length unit).
+pub const MAX_HALF_WIDTH: f64 = 1e9;
+
+/// Occupancy of the cubes of side `size` over `[-half, half]^3`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct OccupancyGrid {
+    size: f64,
+    half: f64,
+    n: usize,
+    bits: Vec<u64>,
+    pending: Vec<u32>,
+}
+
+impl OccupancyGrid {
+    /// A grid of cubes of side `size` covering `[-half, half]^3`: both finite and positive,
+    /// `half` at most [`MAX_HALF_WIDTH`], and at most [`MAX_CELLS_PER_AXIS`] cells per axis
+    /// (`ceil(2 half / size) + 1`); the bit array is allocated on the first settled insert.
+    pub fn new(size: f64, half: f64) -> Result<Self, InputError> {
+        input::positive("grid half-width", half, MAX_HALF_WIDTH)?;
+        let smallest = 2.0 * half / (MAX_CELLS_PER_AXIS - 1) as f64;
+        input::in_range("voxel size", size, smallest, f64::MAX)?;
+        let per_axis = (2.0 * half / size).ceil() as usize + 1;
+        let n = input::count("voxels per axis", per_axis, 1, MAX_CELLS_PER_AXIS)?;
+        Ok(Self { size, half, n, bits: Vec::new(), pending: Vec::new() })
+    }
+
+    /// Voxel side.
+    pub fn size(&self) -> f64 {
+        self.size
+    }
+
+    /// Half-width of the covered cube.
+    pub fn half(&self) -> f64 {
+        self.half
+    }
+
+    /// Cells per axis.
+    pub fn cells_per_axis(&self) -> usize {
+        self.n
+    }
+
+    /// The cell index of `p`, if inside the grid (NaN fails the range test).
+    #[inline]
+    fn index(&self, p: &Point3<f64>) -> Option<u32> {
+        let mut idx = 0usize;
+        for k in (0..3).rev() {
+            let c = ((p[k] + self.half) / self.size).floor();
+            if !(c >= 0.0 && c < self.n as f64) {
+                return None;
+            }
+            // n <= 1600, so idx < 1600^3 < 2^32: no overflow.
+            idx = idx * self.n + c as usize;
+        }
+        Some(idx as u32)
+    }
+
+    /// The cell coordinates of an index.
+    fn coords(&self, idx: usize) -> [usize; 3] {
+        [idx % self.n, (idx / self.n) % self.n, idx / (self.n * self.n)]
+    }
+
+    /// Marks the cell holding `p` (points outside the grid or not finite are ignored).
+    #[inline]
+    pub fn insert(&mut self, p: &Point3<f64>) {
+        if let Some(i) = self.index(p) {
+            self.pending.push(i);
+        }
+    }
+
+    /// Moves the buffered cells into the bit array.
+    pub fn settle(&mut self) {
+        if self.pending.is_empty() {
+            return;
+        }
+        if self.bits.is_empty() {
+            self.bits = vec![0; (self.n * self.n * self.n).div_ceil(64)];
+        }
+        for &i in &self.pending {
+            self.bits[i as usize / 64] |= 1 << (i % 64);
+        }
+        self.pending.clear();
+    }
+
+    /// The grid with every buffered cell settled.
+    pub fn settled(mut self) -> Self {
+        self.settle();
+        self
+    }
+
+    fn bit(&self, i: u32) -> bool {
+        self.bits.get(i as usize / 64).is_some_and(|w| w >> (i % 64) & 1 == 1)
+    }
+
+    /// Whether the cell holding `p` is occupied.
+    pub fn contains(&self, p: &Point3<f64>) -> bool {
+        self.index(p).is_some_and(|i| self.bit(i) || self.pending.contains(&i))
+    }
+
+    /// Occupied cells.
+    pub fn len(&self) -> usize {
+        if self.pending.is_empty() {
+            self.bits.iter().map(|w| w.count_ones() as usize).sum()
+        } else {
+            self.clone().settled().len()
+        }
+    }
+
+    /// Whether no cell is occupied.
+    pub fn is_empty(&self) -> bool {
+        self.pending.is_empty() && self.bits.iter().all(|&w| w == 0)
+    }
+
+    /// Occupied volume, `len * size^3`.
+    pub fn volume(&self) -> f64 {
+        self.len() as f64 * self.size.powi(3)
+    }
+
+    /// Centres of the occupied cells, in index order (x fastest).
+    pub fn centres(&self) -> Vec<Point3<f64>> {
+        if !self.pending.is_empty() {
+            return self.clone().settled().centres();
+        }
+        let centre = |c: usize| (c as f64 + 0.5) * self.size - self.half;
+        let mut out = Vec::new();
+        for (w, &bits) in self.bits.iter().enumerate() {
+            for b in (0..64).filter(|b| bits >> b & 1 == 1) {
+                let c = self.coords(w * 64 + b);
+                out.push(Point3::new(centre(c[0]), centre(c[1]), centre(c[2])));
+            }
+        }
+        out
+    }
+
+    /// Adds the cells of `later` (a grid of the same size and extent; a different one is
+    /// ignored, as the sweep never builds one).
+    pub fn merge_from(&mut self, mut later: Self) {
+        if later.n != self.n || later.size != self.size || later.half != self.half {
+            return;
+        }
+        self.settle();
+        later.settle();
+        if self.bits.is_empty() {
+            self.bits = later.bits;
+        } else {
+            for (a, b) in self.bits.iter_mut().zip(&later.bits) {
+                *a |= b;
+            }
+        }
+    }
+}
+
+impl Reduce<Option<Point3<f64>>> for OccupancyGrid {
+    fn add(&mut self, _index: usize, item: &Option<Point3<f64>>) {
+        if let Some(p) = item {
+            self.insert(p);
+        }
+    }
+    fn merge(&mut self, later: Self) {
+        self.merge_from(later);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sweep::reduce;
+
+    #[test]
+    fn dense_grid_agrees_with_the_hash_set() {
+        let pts: Vec<Point3<f64>> = (0..5000)
+            .map(|i| {
+                let f = |k: f64| (i as f64 * k).sin() * 0.9;
+                Point3::new(f(1.3), f(2.7), f(0.77))
+            })
+            .collect();
+        let grid = reduce(pts.len(), || OccupancyGrid::new(0.1, 1.0).unwrap(), |i| Some(pts[i]));
+        let set = reduce(pts.len(), || super::super::VoxelSet::new(0.1).unwrap(), |i| Some(pts[i]));
+        // The grid's cells are offset by `half` = 10 cells: the same partition of space.
+        assert_eq!(grid.len(), set.len());
+        for c in grid.centres() {
+            assert!(set.contains(&c));
+        }
+    }
+
+    #[test]
+    fn bad_sizes_are_refused() {
+        for (size, half) in [(0.0, 1.0), (f64::NAN, 1.0), (0.1, f64::INFINITY), (0.1, -1.0), (1e-300, 1.0)] {
+            assert!(OccupancyGrid::new(size, half).is_err(), "{size} {half}");
+        }
+        let mut g = OccupancyGrid::new(0.5, 1.0).unwrap();
+        g.insert(&Point3::new(f64::NAN, 0.0, 0.0));
+        assert!(g.is_empty());
+    }
+}
