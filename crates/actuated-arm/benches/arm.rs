@@ -12,14 +12,14 @@ use kin_core::rotation::zyx;
 fn benches(c: &mut Criterion) {
     let arm = Arm::new(&Design::default()).unwrap_or_else(|e| panic!("{e}"));
     let r = zyx(0.4, 0.3, -0.2);
-    let lengths = arm.shoulder.lengths(&r);
-    c.bench_function("shoulder_ik_three_lengths", |b| b.iter(|| arm.shoulder.lengths(black_box(&r))));
+    let lengths = arm.shoulder().lengths(&r);
+    c.bench_function("shoulder_ik_three_lengths", |b| b.iter(|| arm.shoulder().lengths(black_box(&r))));
     let prev = zyx(0.41, 0.29, -0.19);
     c.bench_function("shoulder_fk_tracker_nearby", |b| {
-        b.iter(|| arm.shoulder_fk.track(black_box(lengths), black_box(&prev)))
+        b.iter(|| arm.shoulder_fk().track(black_box(lengths), black_box(&prev)))
     });
     c.bench_function("shoulder_fk_all_assemblies", |b| {
-        b.iter(|| arm.shoulder_fk.solve_all(black_box(lengths)))
+        b.iter(|| arm.shoulder_fk().solve_all(black_box(lengths)))
     });
     let x = actuated_arm::figures::FIG10_INPUTS;
     c.bench_function("arm_fk_all_fig10", |b| b.iter(|| arm.forward_all(black_box(&x))));
@@ -30,7 +30,7 @@ fn benches(c: &mut Criterion) {
     g.bench_function("algorithm1_1e6_rotations", |b| {
         b.iter(|| {
             dexterity(
-                &arm.shoulder,
+                arm.shoulder(),
                 &DexterityParams { samples: 1_000_000, seed: 1, bodies: None, clearances_mm: &[] },
             )
         })

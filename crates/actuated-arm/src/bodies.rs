@@ -12,14 +12,18 @@
 //!
 //! Checked pairs: every actuator against the other two, the ball, both posts, the upper arm and
 //! both plates; the upper arm against the base plate. An actuator is never checked against its
-//! own rod-end (the capsule stops short of the joint by the rod-end length). Distances between capsules come from [`collision::segment_segment`] and
-//! [`collision::point_segment`].
+//! own rod-end (the capsule stops short of the joint by the rod-end length). Every distance is
+//! the collision crate's: [`collision::segment_segment`], [`collision::point_segment`] and, for
+//! the plates, [`collision::disc::segment_disc`].
 
 use nalgebra::{Rotation3, Vector3};
 
+use collision::disc::{Disc, segment_disc};
 use collision::{point_segment, segment_segment};
+use kin_core::input;
 
 use crate::design::{BodyDesign, ShoulderDesign};
+use crate::error::{ArmError, Result};
 
 /// Which two bodies are closest.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -67,61 +71,6 @@ pub struct Clearance {
     pub pair: BodyPair,
 }
 
-/// A flat disc: centre, unit normal, radius (mm).
-#[derive(Debug, Clone, Copy, PartialEq)]
-struct Disc {
-    centre: Vector3<f64>,
-    normal: Vector3<f64>,
-    radius: f64,
-}
-
-/// Distance from a point to a disc (closed form).
-#[inline]
-fn point_disc(p: &Vector3<f64>, d: &Disc) -> f64 {
-    let v = p - d.centre;
-    let h = v.dot(&d.normal);
-    let r = (v - d.normal * h).norm();
-    if r <= d.radius { h.abs() } else { h.hypot(r - d.radius) }
-}
-
-/// Distance from segment `a`-`b` to a disc.
-///
-/// LOCAL HELPER (would belong in the collision crate, which has no disc yet): the distance to a
-/// convex set along a segment is a convex function of the segment parameter, so golden-section
-/// search finds its minimum; a crossing of the disc's interior is detected exactly first.
-fn segment_disc(a: &Vector3<f64>, b: &Vector3<f64>, d: &Disc) -> f64 {
-    let (ha, hb) = ((a - d.centre).dot(&d.normal), (b - d.centre).dot(&d.normal));
-    if ha * hb <= 0.0 && ha != hb {
-        let t = ha / (ha - hb);
-        let p = a + (b - a) * t;
-        if point_disc(&p, d) <= 1e-12 {
-            return 0.0;
-        }
-    }
-    const INV_PHI: f64 = 0.618_033_988_749_894_9;
-    let f = |t: f64| point_disc(&(a + (b - a) * t), d);
-    let (mut lo, mut hi) = (0.0f64, 1.0f64);
-    let mut x1 = hi - INV_PHI * (hi - lo);
-    let mut x2 = lo + INV_PHI * (hi - lo);
-    let (mut f1, mut f2) = (f(x1), f(x2));
-    for _ in 0..48 {
-        if f1 < f2 {
-            hi = x2;
-            x2 = x1;
-            f2 = f1;
-            x1 = hi - INV_PHI * (hi - lo);
-            f1 = f(x1);
-        } else {
-            lo = x1;
-            x1 = x2;
-            f1 = f2;
-            x2 = lo + INV_PHI * (hi - lo);
-            f2 = f(x2);
-        }
-    }
-    f(0.0).min(f(1.0)).min(f1.min(f2))
-}
-
 /// The bodies of a shoulder design, ready for clearance queries.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ShoulderBodies {
@@ -142,23 +91,45 @@ fn plane(points: &[Vector3<f64>; 3]) -> (Vector3<f64>, Vector3<f64>) {
     (c, if n.dot(&c) < 0.0 { -n } else { n })
 }
 
+fn disc(centre: Vector3<f64>, normal: Vector3<f64>, radius: f64) -> Result<Disc> {
+    Disc::new(centre, normal, radius).map_err(|_| ArmError::InvalidDesign {
+        field: "bodies".into(),
+        value: radius,
+        requirement: "the plates must be discs the collision crate accepts (coordinates within 1e9 mm)",
+    })
+}
+
 impl ShoulderBodies {
-    /// The bodies of a design.
-    pub fn new(shoulder: &ShoulderDesign, sizes: &BodyDesign) -> Self {
+    /// The bodies of a design (both parts validated first).
+    pub fn new(shoulder: &ShoulderDesign, sizes: &BodyDesign) -> Result<Self> {
+        shoulder.validate()?;
+        sizes.validate()?;
         let (pc, pn) = plane(&shoulder.platform_mm);
         let (bc, bn) = plane(&shoulder.base_mm);
         let (pc, bc) = (pc + pn * sizes.plate_standoff_mm, bc + bn * sizes.plate_standoff_mm);
-        Self {
+        Ok(Self {
             base: shoulder.base_mm,
             platform: shoulder.platform_mm,
             sizes: *sizes,
-            platform_disc: Disc { centre: pc, normal: pn, radius: sizes.platform_radius_mm },
-            base_disc: Disc { centre: bc, normal: bn, radius: sizes.base_radius_mm },
-        }
+            platform_disc: disc(pc, pn, sizes.platform_radius_mm)?,
+            base_disc: disc(bc, bn, sizes.base_radius_mm)?,
+        })
     }
 
-    /// The smallest clearance over all checked pairs at `R_e^s = r`.
-    pub fn clearance(&self, r: &Rotation3<f64>) -> Clearance {
+    /// The smallest clearance over all checked pairs at `R_e^s = r`, checked: `r` must be a
+    /// finite rotation matrix (orthonormal to 1e-9). A NaN pose is an error, never "infinitely
+    /// clear".
+    pub fn clearance(&self, r: &Rotation3<f64>) -> Result<Clearance> {
+        input::finite_all("rotation matrix entries", r.matrix().as_slice())?;
+        let err = (r.matrix().transpose() * r.matrix() - nalgebra::Matrix3::identity()).norm();
+        input::in_range("rotation orthonormality error", err, 0.0, 1e-9)?;
+        let c = self.clearance_unchecked(r);
+        crate::error::finite_output("clearance (mm)", &[c.clearance_mm])?;
+        Ok(c)
+    }
+
+    /// [`Self::clearance`] without the check, for sweeps over generated rotations.
+    pub(crate) fn clearance_unchecked(&self, r: &Rotation3<f64>) -> Clearance {
         let s = &self.sizes;
         let ra = 0.5 * s.actuator_diameter_mm;
         let half_plate = 0.5 * s.plate_thickness_mm;
@@ -177,11 +148,10 @@ impl ShoulderBodies {
             (b + u * cut, p - u * cut)
         });
         let origin = Vector3::zeros();
-        let pc = r * self.platform_disc.centre;
-        let pn = r * self.platform_disc.normal;
+        let pdisc = self.platform_disc.rotated(r);
+        let (pc, pn) = (pdisc.centre(), pdisc.normal());
         let arm_top = pc + pn * s.upper_arm_length_mm;
-        let pdisc = Disc { centre: pc, normal: pn, radius: self.platform_disc.radius };
-        let bc = self.base_disc.centre;
+        let bc = self.base_disc.centre();
         for i in 0..3 {
             let (a0, a1) = (&seg[i].0, &seg[i].1);
             for (j, sj) in seg.iter().enumerate().skip(i + 1) {
@@ -212,32 +182,14 @@ mod tests {
     use crate::design::Design;
 
     #[test]
-    fn point_and_segment_disc_distances() {
-        let d = Disc { centre: Vector3::zeros(), normal: Vector3::z(), radius: 1.0 };
-        assert!((point_disc(&Vector3::new(0.5, 0.0, 2.0), &d) - 2.0).abs() < 1e-15);
-        assert!((point_disc(&Vector3::new(4.0, 0.0, 4.0), &d) - 5.0).abs() < 1e-15);
-        // A segment crossing the disc.
-        assert_eq!(segment_disc(&Vector3::new(0.2, 0.0, -1.0), &Vector3::new(0.2, 0.0, 1.0), &d), 0.0);
-        // A segment passing outside the rim, parallel to the normal: distance 1 to the rim.
-        let s = segment_disc(&Vector3::new(2.0, 0.0, -1.0), &Vector3::new(2.0, 0.0, 1.0), &d);
-        assert!((s - 1.0).abs() < 1e-9, "{s}");
-        // A segment over the disc, slanted: the nearer end.
-        let s = segment_disc(&Vector3::new(0.0, 0.0, 1.0), &Vector3::new(3.0, 0.0, 4.0), &d);
-        assert!((s - 1.0).abs() < 1e-9, "{s}");
-        // Brute force on a skew segment.
-        let (a, b) = (Vector3::new(-2.0, 1.5, 0.7), Vector3::new(2.5, -0.3, 0.2));
-        let brute =
-            (0..=100_000).map(|k| point_disc(&(a + (b - a) * (k as f64 / 1e5)), &d)).fold(f64::MAX, f64::min);
-        assert!((segment_disc(&a, &b, &d) - brute).abs() < 1e-6);
-    }
-
-    #[test]
     fn the_home_pose_is_free_and_a_large_tilt_collides() {
         let d = Design::default();
-        let b = ShoulderBodies::new(&d.shoulder, &d.bodies);
-        let home = b.clearance(&Rotation3::identity());
+        let b = ShoulderBodies::new(&d.shoulder, &d.bodies).unwrap();
+        let home = b.clearance(&Rotation3::identity()).unwrap();
         assert!(home.clearance_mm > 0.0, "{home:?}");
-        let tilted = b.clearance(&kin_core::rotation::rot_y(80f64.to_radians()));
+        let tilted = b.clearance(&kin_core::rotation::rot_y(80f64.to_radians())).unwrap();
         assert!(tilted.clearance_mm < 0.0, "{tilted:?}");
+        let nan = Rotation3::from_matrix_unchecked(nalgebra::Matrix3::from_element(f64::NAN));
+        assert!(b.clearance(&nan).is_err());
     }
 }

@@ -5,26 +5,34 @@
 //! in `docs/errata.md`. Lengths are in millimetres (the paper's unit), angles in
 //! degrees in the file (fields end in `_deg`) and radians inside.
 //!
-//! A design is read from TOML or JSON (serde) and checked by [`Design::validate`]; a file may
-//! give only the fields it changes (the rest are the paper's), and unknown fields are errors:
+//! A design is a serde type: a file is parsed by the workspace's one design parser,
+//! [`workspace_sweep::figure::DesignFile::parse`], and checked by [`Design::validate`]. A file
+//! may give only the fields it changes (the rest are the paper's); every table rejects unknown
+//! fields:
 //!
 //! ```
 //! use actuated_arm::design::Design;
-//! let d = Design::default();
-//! let text = toml::to_string(&d).unwrap();
-//! let back: Design = toml::from_str(&text).unwrap();
-//! assert_eq!(back, d);
-//! assert!(back.validate().is_ok());
+//! use workspace_sweep::figure::DesignFile;
+//! let file = DesignFile { path: "mine.toml".into(), text: "[chain]\nd0_mm = 400.0\n".into() };
+//! let d: Design = file.parse().unwrap();
+//! d.validate().unwrap();
+//! assert_eq!(d.chain.d0_mm, 400.0);
+//! assert_eq!(d.shoulder, Design::default().shoulder);
+//! let typo = DesignFile { path: "typo.toml".into(), text: "[chain]\nd0_m = 400.0\n".into() };
+//! assert!(typo.parse::<Design>().unwrap_err().to_string().contains("d0_m"));
 //! ```
 
 use nalgebra::{Vector2, Vector3};
 use serde::{Deserialize, Serialize};
 
-use crate::error::{ArmError, Result, finite, non_negative, positive};
+use kin_core::input;
+
+use crate::error::{ArmError, Result};
 
 /// The stroke of a linear actuator: the distance between its two joint centres, retracted and
 /// extended (mm).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Stroke {
     /// Retracted length (mm).
     pub min_mm: f64,
@@ -56,19 +64,6 @@ impl Stroke {
             Err(ArmError::OutOfStroke { actuator, length_mm, min_mm: self.min_mm, max_mm: self.max_mm })
         }
     }
-
-    fn validate(&self, field: &str) -> Result<()> {
-        positive(&format!("{field}.min_mm"), self.min_mm)?;
-        positive(&format!("{field}.max_mm"), self.max_mm)?;
-        if self.max_mm <= self.min_mm {
-            return Err(ArmError::InvalidDesign {
-                field: format!("{field}.max_mm"),
-                value: self.max_mm,
-                requirement: "must exceed min_mm",
-            });
-        }
-        Ok(())
-    }
 }
 
 /// The shoulder: three linear actuators (the deltoids) between a base and a platform turning
@@ -90,6 +85,7 @@ pub struct ShoulderDesign {
 /// `fixed_mm` on the proximal link to `moving_mm` on the distal link, both in the joint's plane,
 /// relative to the joint axis.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct DriveDesign {
     /// Attachment on the proximal link (`r^e` of the elbow, `r_3^f` of the wrist), (x, y) mm.
     pub fixed_mm: Vector2<f64>,
@@ -293,17 +289,24 @@ impl Default for Design {
     }
 }
 
-fn check_range_deg(field: &str, r: [f64; 2]) -> Result<()> {
-    finite(&format!("{field}[0]"), r[0])?;
-    finite(&format!("{field}[1]"), r[1])?;
-    if r[1] <= r[0] {
+/// Largest magnitude of any design length (mm): 1 km, far beyond an arm, small enough that
+/// squared lengths and the eighth-degree univariate of the shoulder stay finite.
+pub const MAX_SIZE_MM: f64 = 1e6;
+
+/// Largest magnitude of a design angle (deg): two turns either way.
+pub const MAX_ANGLE_DEG: f64 = 720.0;
+
+fn check_range_deg(name: &'static str, field: &str, r: [f64; 2]) -> Result<()> {
+    input::in_range_at(name, 0, r[0], -MAX_ANGLE_DEG, MAX_ANGLE_DEG)?;
+    input::in_range_at(name, 1, r[1], -MAX_ANGLE_DEG, MAX_ANGLE_DEG)?;
+    if !(r[1] > r[0]) {
         return Err(ArmError::InvalidDesign {
             field: format!("{field}[1]"),
             value: r[1],
             requirement: "must exceed the lower end",
         });
     }
-    if r[1] - r[0] > 360.0 {
+    if !(r[1] - r[0] <= 360.0) {
         return Err(ArmError::InvalidDesign {
             field: format!("{field}[1]"),
             value: r[1],
@@ -313,27 +316,169 @@ fn check_range_deg(field: &str, r: [f64; 2]) -> Result<()> {
     Ok(())
 }
 
+/// The names a drive's numbers carry in messages.
+struct DriveNames {
+    field: &'static str,
+    fixed: &'static str,
+    moving: &'static str,
+    stroke: [&'static str; 2],
+}
+
+impl Stroke {
+    fn validate(&self, names: [&'static str; 2], field: &str) -> Result<()> {
+        input::positive(names[0], self.min_mm, MAX_SIZE_MM)?;
+        input::positive(names[1], self.max_mm, MAX_SIZE_MM)?;
+        if !(self.max_mm > self.min_mm) {
+            return Err(ArmError::InvalidDesign {
+                field: format!("{field}.max_mm"),
+                value: self.max_mm,
+                requirement: "must exceed min_mm",
+            });
+        }
+        Ok(())
+    }
+}
+
 impl DriveDesign {
-    fn validate(&self, field: &str) -> Result<()> {
-        for (k, v) in [("fixed_mm", self.fixed_mm), ("moving_mm", self.moving_mm)] {
-            for (c, x) in v.iter().enumerate() {
-                finite(&format!("{field}.{k}[{c}]"), *x)?;
-            }
-            if v.norm() == 0.0 {
+    fn validate(&self, n: &DriveNames) -> Result<()> {
+        for (name, key, v) in [(n.fixed, "fixed_mm", self.fixed_mm), (n.moving, "moving_mm", self.moving_mm)]
+        {
+            input::bounded_all(name, v.as_slice(), MAX_SIZE_MM)?;
+            if !(v.norm() > 1e-9) {
                 return Err(ArmError::InvalidDesign {
-                    field: format!("{field}.{k}"),
-                    value: 0.0,
-                    requirement: "must not lie on the joint axis",
+                    field: format!("{}.{key}", n.field),
+                    value: v.norm(),
+                    requirement: "must not lie on the joint axis (distance > 1e-9 mm)",
                 });
             }
         }
-        self.stroke.validate(&format!("{field}.stroke"))
+        self.stroke.validate(n.stroke, &format!("{}.stroke", n.field))
+    }
+}
+
+impl ShoulderDesign {
+    /// Checks the shoulder's numbers (see [`Design::validate`]).
+    pub fn validate(&self) -> Result<()> {
+        for (name, field, pts) in [
+            ("shoulder.base_mm (mm; entry 3 i + k is point i, axis k)", "shoulder.base_mm", &self.base_mm),
+            (
+                "shoulder.platform_mm (mm; entry 3 i + k is point i, axis k)",
+                "shoulder.platform_mm",
+                &self.platform_mm,
+            ),
+        ] {
+            for (i, p) in pts.iter().enumerate() {
+                for (k, x) in p.iter().enumerate() {
+                    input::in_range_at(name, 3 * i + k, *x, -MAX_SIZE_MM, MAX_SIZE_MM)?;
+                }
+                if !(p.norm() > 1e-9) {
+                    return Err(ArmError::InvalidDesign {
+                        field: format!("{field}[{i}]"),
+                        value: p.norm(),
+                        requirement: "must not be the spherical joint's centre (distance > 1e-9 mm)",
+                    });
+                }
+            }
+            for i in 0..3 {
+                for j in i + 1..3 {
+                    let gap = (pts[i] - pts[j]).norm();
+                    if !(gap >= 1e-6) {
+                        return Err(ArmError::InvalidDesign {
+                            field: format!("{field}[{j}]"),
+                            value: gap,
+                            requirement: "attachment points must be distinct (distance to another > 1e-6 mm)",
+                        });
+                    }
+                }
+            }
+        }
+        self.stroke.validate(["shoulder.stroke.min_mm", "shoulder.stroke.max_mm"], "shoulder.stroke")
+    }
+}
+
+fn drive(
+    field: &'static str,
+    fixed: &'static str,
+    moving: &'static str,
+    min: &'static str,
+    max: &'static str,
+) -> DriveNames {
+    DriveNames { field, fixed, moving, stroke: [min, max] }
+}
+
+impl ElbowDesign {
+    /// Checks the elbow's numbers (see [`Design::validate`]).
+    pub fn validate(&self) -> Result<()> {
+        self.l1.validate(&drive(
+            "elbow.l1",
+            "elbow.l1.fixed_mm (mm)",
+            "elbow.l1.moving_mm (mm)",
+            "elbow.l1.stroke.min_mm",
+            "elbow.l1.stroke.max_mm",
+        ))?;
+        self.l2.validate(&drive(
+            "elbow.l2",
+            "elbow.l2.fixed_mm (mm)",
+            "elbow.l2.moving_mm (mm)",
+            "elbow.l2.stroke.min_mm",
+            "elbow.l2.stroke.max_mm",
+        ))?;
+        check_range_deg("elbow.range_deg", "elbow.range_deg", self.range_deg)
+    }
+}
+
+impl WristDesign {
+    /// Checks the wrist's numbers (see [`Design::validate`]).
+    pub fn validate(&self) -> Result<()> {
+        self.l3.validate(&drive(
+            "wrist.l3",
+            "wrist.l3.fixed_mm (mm)",
+            "wrist.l3.moving_mm (mm)",
+            "wrist.l3.stroke.min_mm",
+            "wrist.l3.stroke.max_mm",
+        ))?;
+        check_range_deg("wrist.range_deg", "wrist.range_deg", self.range_deg)
+    }
+}
+
+impl ChainDesign {
+    /// Checks the chain's numbers (see [`Design::validate`]).
+    pub fn validate(&self) -> Result<()> {
+        input::positive("chain.d0_mm", self.d0_mm, MAX_SIZE_MM)?;
+        input::in_range("chain.a1_mm", self.a1_mm, -MAX_SIZE_MM, MAX_SIZE_MM)?;
+        input::positive("chain.d2_mm", self.d2_mm, MAX_SIZE_MM)?;
+        input::in_range("chain.a3_mm", self.a3_mm, 0.0, MAX_SIZE_MM)?;
+        input::in_range("chain.elbow_offset_deg", self.elbow_offset_deg, -MAX_ANGLE_DEG, MAX_ANGLE_DEG)?;
+        input::in_range("chain.wrist_offset_deg", self.wrist_offset_deg, -MAX_ANGLE_DEG, MAX_ANGLE_DEG)?;
+        check_range_deg("chain.servo_range_deg", "chain.servo_range_deg", self.servo_range_deg)
+    }
+}
+
+impl BodyDesign {
+    /// Checks the body sizes: each finite, in `[0, MAX_SIZE_MM]`.
+    pub fn validate(&self) -> Result<()> {
+        for (name, v) in [
+            ("bodies.actuator_diameter_mm", self.actuator_diameter_mm),
+            ("bodies.rod_end_mm", self.rod_end_mm),
+            ("bodies.ball_diameter_mm", self.ball_diameter_mm),
+            ("bodies.post_diameter_mm", self.post_diameter_mm),
+            ("bodies.upper_arm_diameter_mm", self.upper_arm_diameter_mm),
+            ("bodies.upper_arm_length_mm", self.upper_arm_length_mm),
+            ("bodies.platform_radius_mm", self.platform_radius_mm),
+            ("bodies.base_radius_mm", self.base_radius_mm),
+            ("bodies.plate_standoff_mm", self.plate_standoff_mm),
+            ("bodies.plate_thickness_mm", self.plate_thickness_mm),
+        ] {
+            input::in_range(name, v, 0.0, MAX_SIZE_MM)?;
+        }
+        Ok(())
     }
 }
 
 impl Design {
-    /// Checks every number: finite, sizes positive, strokes ordered, ranges ordered and at most
-    /// a turn, attachment points off the rotation centre and the three legs distinct.
+    /// Checks every number: finite and within [`MAX_SIZE_MM`] / [`MAX_ANGLE_DEG`], sizes
+    /// positive, strokes ordered, ranges ordered and at most a turn, attachment points off the
+    /// rotation centre and the three legs distinct.
     ///
     /// ```
     /// let mut d = actuated_arm::design::Design::default();
@@ -342,138 +487,10 @@ impl Design {
     /// assert!(msg.contains("shoulder.stroke.max_mm = 100"), "{msg}");
     /// ```
     pub fn validate(&self) -> Result<()> {
-        let s = &self.shoulder;
-        for (name, pts) in [("shoulder.base_mm", &s.base_mm), ("shoulder.platform_mm", &s.platform_mm)] {
-            for (i, p) in pts.iter().enumerate() {
-                for (c, x) in p.iter().enumerate() {
-                    finite(&format!("{name}[{i}][{c}]"), *x)?;
-                }
-                if p.norm() == 0.0 {
-                    return Err(ArmError::InvalidDesign {
-                        field: format!("{name}[{i}]"),
-                        value: 0.0,
-                        requirement: "must not be the spherical joint's centre",
-                    });
-                }
-            }
-            for i in 0..3 {
-                for j in i + 1..3 {
-                    let gap = (pts[i] - pts[j]).norm();
-                    if gap < 1e-6 {
-                        return Err(ArmError::InvalidDesign {
-                            field: format!("{name}[{j}]"),
-                            value: gap,
-                            requirement: "attachment points must be distinct (distance to another > 1e-6 mm)",
-                        });
-                    }
-                }
-            }
-        }
-        s.stroke.validate("shoulder.stroke")?;
-        self.elbow.l1.validate("elbow.l1")?;
-        self.elbow.l2.validate("elbow.l2")?;
-        check_range_deg("elbow.range_deg", self.elbow.range_deg)?;
-        self.wrist.l3.validate("wrist.l3")?;
-        check_range_deg("wrist.range_deg", self.wrist.range_deg)?;
-        let c = &self.chain;
-        positive("chain.d0_mm", c.d0_mm)?;
-        finite("chain.a1_mm", c.a1_mm)?;
-        positive("chain.d2_mm", c.d2_mm)?;
-        non_negative("chain.a3_mm", c.a3_mm)?;
-        finite("chain.elbow_offset_deg", c.elbow_offset_deg)?;
-        finite("chain.wrist_offset_deg", c.wrist_offset_deg)?;
-        check_range_deg("chain.servo_range_deg", c.servo_range_deg)?;
-        let b = &self.bodies;
-        for (name, v) in [
-            ("bodies.actuator_diameter_mm", b.actuator_diameter_mm),
-            ("bodies.rod_end_mm", b.rod_end_mm),
-            ("bodies.ball_diameter_mm", b.ball_diameter_mm),
-            ("bodies.post_diameter_mm", b.post_diameter_mm),
-            ("bodies.upper_arm_diameter_mm", b.upper_arm_diameter_mm),
-            ("bodies.upper_arm_length_mm", b.upper_arm_length_mm),
-            ("bodies.platform_radius_mm", b.platform_radius_mm),
-            ("bodies.base_radius_mm", b.base_radius_mm),
-            ("bodies.plate_standoff_mm", b.plate_standoff_mm),
-            ("bodies.plate_thickness_mm", b.plate_thickness_mm),
-        ] {
-            non_negative(name, v)?;
-        }
-        Ok(())
-    }
-
-    /// The design parsed from TOML text and validated.
-    pub fn from_toml(text: &str) -> Result<Self> {
-        let d: Design =
-            toml::from_str(text).map_err(|e| ArmError::Parse { format: "TOML", message: e.to_string() })?;
-        d.validate()?;
-        Ok(d)
-    }
-
-    /// The design parsed from JSON text and validated.
-    pub fn from_json(text: &str) -> Result<Self> {
-        let d: Design = serde_json::from_str(text)
-            .map_err(|e| ArmError::Parse { format: "JSON", message: e.to_string() })?;
-        d.validate()?;
-        Ok(d)
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn the_default_is_the_papers_table_and_valid() {
-        let d = Design::default();
-        d.validate().unwrap();
-        // Sec. III-B: base on a 200 mm circle, platform on a 35 mm circle, 120° apart.
-        for i in 0..3 {
-            let b = d.shoulder.base_mm[i];
-            let p = d.shoulder.platform_mm[i];
-            assert!((b.xy().norm() - 200.0).abs() < 1e-3 && (p.xy().norm() - 35.0).abs() < 1e-3);
-            let ang = (b.y.atan2(b.x) - p.y.atan2(p.x)).abs();
-            assert!(ang < 1e-5);
-        }
-        assert_eq!(d.elbow.l1.stroke, Stroke { min_mm: 197.0, max_mm: 347.0 });
-        assert_eq!(d.wrist.l3.stroke, Stroke { min_mm: 147.0, max_mm: 247.0 });
-    }
-
-    #[test]
-    fn toml_and_json_round_trip() {
-        let d = Design::default();
-        let t = toml::to_string(&d).unwrap();
-        assert_eq!(Design::from_toml(&t).unwrap(), d);
-        let j = serde_json::to_string(&d).unwrap();
-        assert_eq!(Design::from_json(&j).unwrap(), d);
-    }
-
-    #[test]
-    fn bad_designs_give_named_errors() {
-        let mut d = Design::default();
-        d.shoulder.platform_mm[1] = d.shoulder.platform_mm[0];
-        let e = d.validate().unwrap_err().to_string();
-        assert!(e.contains("shoulder.platform_mm[1]"), "{e}");
-
-        let mut d = Design::default();
-        d.elbow.range_deg = [0.0, -10.0];
-        assert!(d.validate().unwrap_err().to_string().contains("elbow.range_deg[1]"));
-
-        let mut d = Design::default();
-        d.chain.d2_mm = f64::NAN;
-        assert!(d.validate().unwrap_err().to_string().contains("chain.d2_mm"));
-
-        let mut d = Design::default();
-        d.wrist.l3.moving_mm = Vector2::zeros();
-        assert!(d.validate().unwrap_err().to_string().contains("wrist.l3.moving_mm"));
-
-        let mut d = Design::default();
-        d.bodies.actuator_diameter_mm = -1.0;
-        assert!(d.validate().unwrap_err().to_string().contains("actuator_diameter_mm"));
-
-        assert!(Design::from_toml("shoulder = 3").is_err());
-        assert!(Design::from_toml("[chain]\nd0_m = 3.0").unwrap_err().to_string().contains("d0_m"));
-        let partial = Design::from_toml("[chain]\nd0_mm = 400.0").unwrap();
-        assert_eq!(partial.chain.d0_mm, 400.0);
-        assert_eq!(partial.shoulder, ShoulderDesign::default());
+        self.shoulder.validate()?;
+        self.elbow.validate()?;
+        self.wrist.validate()?;
+        self.chain.validate()?;
+        self.bodies.validate()
     }
 }

@@ -19,7 +19,10 @@ use kin_core::rotation::rot_z;
 use kin_core::so3::random_rotation;
 use workspace_sweep::sweep::{Coverage, Extremum, Reduce, reduce};
 
+use kin_core::input;
+
 use crate::bodies::ShoulderBodies;
+use crate::error::Result;
 use crate::shoulder::Shoulder;
 
 /// The tilt (rad, in [0, π]) of the arm axis `R e_z` off the shoulder's z axis.
@@ -40,6 +43,9 @@ pub fn swing_twist(azimuth: f64, tilt: f64, twist: f64) -> Rotation3<f64> {
 }
 
 /// Settings of the dexterity search.
+///
+/// The default is the figure's: 10^6 rotations of seed 2017, strokes only (Algorithm 1 as
+/// printed).
 #[derive(Debug, Clone, Copy)]
 pub struct DexterityParams<'a> {
     /// Number of random rotations.
@@ -51,6 +57,18 @@ pub struct DexterityParams<'a> {
     /// Required clearances (mm) at which the collision-free share is reported.
     pub clearances_mm: &'a [f64],
 }
+
+impl Default for DexterityParams<'_> {
+    fn default() -> Self {
+        Self { samples: 1_000_000, seed: 2017, bodies: None, clearances_mm: &[] }
+    }
+}
+
+/// Most rotations a single search draws.
+pub const MAX_SAMPLES: usize = 100_000_000;
+
+/// Largest magnitude of a required clearance (mm).
+pub const MAX_CLEARANCE_MM: f64 = 1e6;
 
 /// The collision-free part of 𝒟 at one required clearance.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -133,11 +151,17 @@ pub const MAX_CLEARANCES: usize = 8;
 /// ```
 /// use actuated_arm::{design::Design, shoulder::Shoulder, dexterity::{dexterity, DexterityParams}};
 /// let s = Shoulder::new(&Design::default().shoulder).unwrap();
-/// let rep = dexterity(&s, &DexterityParams { samples: 20_000, seed: 1, bodies: None, clearances_mm: &[] });
+/// let rep = dexterity(&s, &DexterityParams { samples: 20_000, seed: 1, bodies: None, clearances_mm: &[] })?;
 /// assert!(rep.fraction > 0.2 && rep.fraction < 0.35); // about 26% of SO(3)
+/// # Ok::<(), actuated_arm::ArmError>(())
 /// ```
-pub fn dexterity(shoulder: &Shoulder, params: &DexterityParams) -> DexterityReport {
-    let k = params.clearances_mm.len().min(MAX_CLEARANCES);
+///
+/// Errors: `samples` outside `[1, MAX_SAMPLES]`, more than [`MAX_CLEARANCES`] clearances, a
+/// clearance not finite or beyond [`MAX_CLEARANCE_MM`].
+pub fn dexterity(shoulder: &Shoulder, params: &DexterityParams) -> Result<DexterityReport> {
+    input::count("dexterity samples", params.samples, 1, MAX_SAMPLES)?;
+    let k = input::count("clearances", params.clearances_mm.len(), 0, MAX_CLEARANCES)?;
+    input::bounded_all("required clearance (mm)", params.clearances_mm, MAX_CLEARANCE_MM)?;
     let mut thresholds = [f64::INFINITY; MAX_CLEARANCES];
     thresholds[..k].copy_from_slice(&params.clearances_mm[..k]);
     let bodies = params.bodies;
@@ -153,7 +177,7 @@ pub fn dexterity(shoulder: &Shoulder, params: &DexterityParams) -> DexterityRepo
         let rotation = random_rotation(seed, i as u64).to_rotation_matrix();
         let inside = shoulder.in_stroke(&rotation);
         let clearance = match (inside, bodies) {
-            (true, Some(b)) => b.clearance(&rotation).clearance_mm,
+            (true, Some(b)) => b.clearance_unchecked(&rotation).clearance_mm,
             _ => f64::NAN,
         };
         Sample { inside, tilt: tilt(&rotation), clearance, rotation }
@@ -170,14 +194,14 @@ pub fn dexterity(shoulder: &Shoulder, params: &DexterityParams) -> DexterityRepo
     } else {
         Vec::new()
     };
-    DexterityReport {
+    Ok(DexterityReport {
         samples: params.samples,
         fraction: acc.coverage.fraction(),
         standard_error: acc.coverage.standard_error(),
         max_tilt: acc.tilt.value().unwrap_or(0.0),
         max_tilt_rotation: acc.tilt.sample().copied(),
         collision_free,
-    }
+    })
 }
 
 /// Resolution of the planar and section scans.
@@ -217,7 +241,8 @@ impl Reachable<'_> {
     /// Whether `r` is in stroke (and free of collisions when bodies are given).
     #[inline]
     pub fn contains(&self, r: &Rotation3<f64>) -> bool {
-        self.shoulder.in_stroke(r) && self.bodies.is_none_or(|(b, c)| b.clearance(r).clearance_mm >= c)
+        self.shoulder.in_stroke(r)
+            && self.bodies.is_none_or(|(b, c)| b.clearance_unchecked(r).clearance_mm >= c)
     }
 
     fn any_twist(&self, azimuth: f64, tilt: f64, twist_steps: usize) -> bool {
@@ -352,7 +377,8 @@ mod tests {
     fn monte_carlo_agrees_with_the_haar_grid() {
         let s = shoulder();
         let rep =
-            dexterity(&s, &DexterityParams { samples: 100_000, seed: 3, bodies: None, clearances_mm: &[] });
+            dexterity(&s, &DexterityParams { samples: 100_000, seed: 3, bodies: None, clearances_mm: &[] })
+                .unwrap();
         let g = So3Grid::with_about(100_000).unwrap();
         let inside: f64 =
             (0..g.len()).map(|i| g.sample(i)).filter(|w| s.in_stroke(&w.rotation)).map(|w| w.weight).sum();
@@ -368,9 +394,9 @@ mod tests {
     fn dexterity_is_deterministic() {
         let s = shoulder();
         let p = DexterityParams { samples: 30_000, seed: 9, bodies: None, clearances_mm: &[] };
-        let a = dexterity(&s, &p);
+        let a = dexterity(&s, &p).unwrap();
         let pool = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
-        let b = pool.install(|| dexterity(&s, &p));
+        let b = pool.install(|| dexterity(&s, &p)).unwrap();
         assert_eq!(a, b);
     }
 }

@@ -21,13 +21,14 @@ pub struct Elbow {
 }
 
 impl Elbow {
-    /// The elbow of a design.
-    pub fn new(d: &ElbowDesign) -> Self {
-        Self {
+    /// The elbow of a design (validated first, [`ElbowDesign::validate`]).
+    pub fn new(d: &ElbowDesign) -> Result<Self> {
+        d.validate()?;
+        Ok(Self {
             l1: LinearDrive::new("L1", d.l1),
             l2: LinearDrive::new("L2", d.l2),
             range: [d.range_deg[0].to_radians(), d.range_deg[1].to_radians()],
-        }
+        })
     }
 
     /// `(|L_1|, |L_2|)` (mm) at θ (rad), Sec. III-C; errors if θ is outside the mechanical range
@@ -118,7 +119,7 @@ mod tests {
     use proptest::prelude::*;
 
     fn elbow() -> Elbow {
-        Elbow::new(&Design::default().elbow)
+        Elbow::new(&Design::default().elbow).unwrap()
     }
 
     /// Sec. III-C: "an allowable range of -180° <= θ <= -50.34°". The lower end is the

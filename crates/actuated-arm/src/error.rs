@@ -1,32 +1,32 @@
 //! The error type of actuated-arm: every rejected input names the value and the valid range.
 
+use kin_core::KinError;
+use kin_core::input::{InputError, Sci};
 use thiserror::Error;
 
 /// Something actuated-arm cannot compute, or a design it rejects.
 #[derive(Debug, Clone, PartialEq, Error)]
 #[non_exhaustive]
 pub enum ArmError {
-    /// A design value is invalid (non-finite, non-positive where a size is needed, crossed
-    /// stroke limits, coincident attachment points, ...).
-    #[error("design value {field} = {value} is invalid: {requirement}")]
+    /// Caller input that is non-finite, out of its valid range or an invalid count.
+    #[error(transparent)]
+    Input(#[from] InputError),
+    /// A design whose numbers are each valid but which is inconsistent (crossed stroke limits,
+    /// coincident attachment points, an attachment point on a rotation centre, ...).
+    #[error("design value {field} = {} is invalid: {requirement}", Sci(*value))]
     InvalidDesign {
-        /// Which field of the design (for example `"shoulder.stroke.min_mm"`).
+        /// Which field of the design (for example `"shoulder.stroke.max_mm"`).
         field: String,
         /// The value given.
         value: f64,
         /// What it must satisfy.
         requirement: &'static str,
     },
-    /// A design file that does not parse (the parser's message names the line and field).
-    #[error("{format} design does not parse: {message}")]
-    Parse {
-        /// `"TOML"` or `"JSON"`.
-        format: &'static str,
-        /// The parser's message.
-        message: String,
-    },
     /// An actuator length outside the actuator's stroke.
-    #[error("{actuator} length {length_mm} mm is outside its stroke [{min_mm}, {max_mm}] mm")]
+    #[error(
+        "{actuator} length {} mm is outside its stroke [{}, {}] mm",
+        Sci(*length_mm), Sci(*min_mm), Sci(*max_mm)
+    )]
     OutOfStroke {
         /// Which actuator (`"S1"`, `"L1"`, ...).
         actuator: &'static str,
@@ -39,7 +39,8 @@ pub enum ArmError {
     },
     /// A length that no joint angle inside the joint's allowed range produces.
     #[error(
-        "{actuator} length {length_mm} mm is reached by no angle in the joint range [{min_deg}, {max_deg}] deg"
+        "{actuator} length {} mm is reached by no angle in the joint range [{}, {}] deg",
+        Sci(*length_mm), Sci(*min_deg), Sci(*max_deg)
     )]
     NoAngleInRange {
         /// Which actuator.
@@ -53,7 +54,10 @@ pub enum ArmError {
     },
     /// A length reached by two angles of the joint range (the map folds back): the caller must
     /// choose, e.g. with [`crate::revolute::LinearDrive::angles_from_length`].
-    #[error("{actuator} length {length_mm} mm is reached by two angles, {first_deg} and {second_deg} deg")]
+    #[error(
+        "{actuator} length {} mm is reached by two angles, {} and {} deg",
+        Sci(*length_mm), Sci(*first_deg), Sci(*second_deg)
+    )]
     AmbiguousAngle {
         /// Which actuator.
         actuator: &'static str,
@@ -65,7 +69,10 @@ pub enum ArmError {
         second_deg: f64,
     },
     /// A joint angle outside the joint's allowed range.
-    #[error("{joint} angle {angle_deg} deg is outside its range [{min_deg}, {max_deg}] deg")]
+    #[error(
+        "{joint} angle {} deg is outside its range [{}, {}] deg",
+        Sci(*angle_deg), Sci(*min_deg), Sci(*max_deg)
+    )]
     AngleOutOfRange {
         /// Which joint.
         joint: &'static str,
@@ -78,7 +85,8 @@ pub enum ArmError {
     },
     /// The two elbow actuators disagree: L2 is not the length L1's angle implies.
     #[error(
-        "elbow actuators disagree: L1 = {l1_mm} mm puts the elbow at {angle_deg} deg, where L2 must be {l2_expected_mm} mm, not {l2_mm} mm"
+        "elbow actuators disagree: L1 = {} mm puts the elbow at {} deg, where L2 must be {} mm, not {} mm",
+        Sci(*l1_mm), Sci(*angle_deg), Sci(*l2_expected_mm), Sci(*l2_mm)
     )]
     ElbowMismatch {
         /// The L1 length given (mm).
@@ -91,7 +99,7 @@ pub enum ArmError {
         l2_mm: f64,
     },
     /// Shoulder lengths for which no real assembly exists.
-    #[error("shoulder lengths ({s1_mm}, {s2_mm}, {s3_mm}) mm have no real assembly")]
+    #[error("shoulder lengths ({}, {}, {}) mm have no real assembly", Sci(*s1_mm), Sci(*s2_mm), Sci(*s3_mm))]
     NotAssemblable {
         /// S1 (mm).
         s1_mm: f64,
@@ -100,9 +108,10 @@ pub enum ArmError {
         /// S3 (mm).
         s3_mm: f64,
     },
-    /// A goal pose the serial chain cannot reach (wrist centre too near or too far).
+    /// A goal whose wrist centre is too near or too far from the shoulder for the chain.
     #[error(
-        "goal unreachable: wrist centre at {distance_mm} mm from the shoulder, reachable [{min_mm}, {max_mm}] mm"
+        "goal unreachable: wrist centre at {} mm from the shoulder, reachable [{}, {}] mm",
+        Sci(*distance_mm), Sci(*min_mm), Sci(*max_mm)
     )]
     Unreachable {
         /// Distance of the goal's wrist centre from the shoulder centre (mm).
@@ -112,8 +121,15 @@ pub enum ArmError {
         /// Farthest reachable distance (mm).
         max_mm: f64,
     },
+    /// A goal at a reachable distance that no joint solution attains within the joint ranges
+    /// (for example an elbow angle outside the allowed elbow range).
+    #[error("no inverse-kinematics solution: {reason}")]
+    NoInverseSolution {
+        /// Why no candidate survived.
+        reason: &'static str,
+    },
     /// An iterative solver did not converge.
-    #[error("{what} did not converge: residual {residual} after {iterations} iterations")]
+    #[error("{what} did not converge: residual {} after {iterations} iterations", Sci(*residual))]
     NotConverged {
         /// Which solver.
         what: &'static str,
@@ -122,39 +138,37 @@ pub enum ArmError {
         /// The final residual.
         residual: f64,
     },
-    /// An error of kin-core (bad input to a shared routine).
-    #[error(transparent)]
-    Kin(#[from] kin_core::KinError),
+    /// A computation on valid input whose result is not finite (an overflow).
+    #[error("{what} is not finite for this input (an overflow)")]
+    NonFiniteResult {
+        /// Which result.
+        what: &'static str,
+    },
+    /// A kin-core routine failed on valid input (degenerate geometry, crossed solver bounds, a
+    /// non-finite residual).
+    #[error("shared kinematics routine failed: {0}")]
+    Kin(KinError),
+}
+
+impl From<KinError> for ArmError {
+    /// One condition, one variant: kin-core's input errors become [`ArmError::Input`], its
+    /// non-convergence [`ArmError::NotConverged`], the rest [`ArmError::Kin`].
+    fn from(e: KinError) -> Self {
+        match e {
+            KinError::Input(i) => ArmError::Input(i),
+            KinError::NotConverged { what, iterations, residual } => {
+                ArmError::NotConverged { what, iterations, residual }
+            }
+            other => ArmError::Kin(other),
+        }
+    }
 }
 
 /// Result alias of actuated-arm.
 pub type Result<T, E = ArmError> = core::result::Result<T, E>;
 
-/// Checks that `value` is finite.
-pub(crate) fn finite(field: &str, value: f64) -> Result<f64> {
-    if value.is_finite() {
-        Ok(value)
-    } else {
-        Err(ArmError::InvalidDesign { field: field.into(), value, requirement: "must be finite" })
-    }
-}
-
-/// Checks that `value` is finite and strictly positive.
-pub(crate) fn positive(field: &str, value: f64) -> Result<f64> {
-    finite(field, value)?;
-    if value > 0.0 {
-        Ok(value)
-    } else {
-        Err(ArmError::InvalidDesign { field: field.into(), value, requirement: "must be > 0" })
-    }
-}
-
-/// Checks that `value` is finite and not negative.
-pub(crate) fn non_negative(field: &str, value: f64) -> Result<f64> {
-    finite(field, value)?;
-    if value >= 0.0 {
-        Ok(value)
-    } else {
-        Err(ArmError::InvalidDesign { field: field.into(), value, requirement: "must be >= 0" })
-    }
+/// Checks that every number of an output is finite ("`Ok` means finite").
+#[inline]
+pub(crate) fn finite_output(what: &'static str, values: &[f64]) -> Result<()> {
+    if values.iter().all(|v| v.is_finite()) { Ok(()) } else { Err(ArmError::NonFiniteResult { what }) }
 }

@@ -99,7 +99,7 @@ fn scan(ctx: &FigureContext) -> ScanResolution {
 fn fig3_sections(ctx: &FigureContext) -> Result<Figure, FigureError> {
     let d = design(ctx)?;
     let shoulder = Shoulder::new(&d.shoulder).map_err(compute)?;
-    let bodies = ShoulderBodies::new(&d.shoulder, &d.bodies);
+    let bodies = ShoulderBodies::new(&d.shoulder, &d.bodies).map_err(compute)?;
     let res = scan(ctx);
     let n_az = ctx.resolution.pick(24, 120);
     let az: Vec<f64> = (0..=n_az).map(|i| 2.0 * PI * i as f64 / n_az as f64).collect();
@@ -188,13 +188,14 @@ fn fig3_sections(ctx: &FigureContext) -> Result<Figure, FigureError> {
 fn fig3_clearance(ctx: &FigureContext) -> Result<Figure, FigureError> {
     let d = design(ctx)?;
     let shoulder = Shoulder::new(&d.shoulder).map_err(compute)?;
-    let bodies = ShoulderBodies::new(&d.shoulder, &d.bodies);
+    let bodies = ShoulderBodies::new(&d.shoulder, &d.bodies).map_err(compute)?;
     let clearances = [0.0, 1.0, 2.0, 5.0, 10.0];
     let samples = ctx.resolution.pick(20_000, 1_000_000);
     let rep = dexterity(
         &shoulder,
         &DexterityParams { samples, seed: 2017, bodies: Some(&bodies), clearances_mm: &clearances },
-    );
+    )
+    .map_err(compute)?;
     let mut table = Table::new(vec![
         Column::new("required_clearance", "mm", 1),
         Column::new("fraction_of_SO3", "1", 4),
@@ -259,7 +260,7 @@ fn fig3_clearance(ctx: &FigureContext) -> Result<Figure, FigureError> {
 fn fig5(ctx: &FigureContext) -> Result<Figure, FigureError> {
     let d = design(ctx)?;
     let arm = Arm::new(&d).map_err(compute)?;
-    let e = &arm.elbow;
+    let e = arm.elbow();
     let step = ctx.resolution.pick(5.0, 0.5);
     let [lo, hi] = d.elbow.range_deg;
     let mut table = Table::new(vec![
@@ -307,7 +308,7 @@ fn fig5(ctx: &FigureContext) -> Result<Figure, FigureError> {
 fn fig7(ctx: &FigureContext) -> Result<Figure, FigureError> {
     let d = design(ctx)?;
     let arm = Arm::new(&d).map_err(compute)?;
-    let w = &arm.wrist;
+    let w = arm.wrist();
     let step = ctx.resolution.pick(5.0, 0.5);
     let [lo, hi] = d.wrist.range_deg;
     let mut table = Table::new(vec![
@@ -379,7 +380,7 @@ fn pose_figure(ctx: &FigureContext, x: ActuatorInputs, title: &str) -> Result<Fi
         Column::new("phi_zyx", "deg", 3),
     ]);
     for (k, p) in poses.iter().enumerate() {
-        let frames = arm.chain.frames(&p.joints);
+        let frames = arm.chain().frames(&p.joints);
         for (name, g) in FRAME_NAMES.iter().zip(frames.iter()) {
             let e = kin_core::rotation::EulerZyx::from_rotation(&g.rotation.to_rotation_matrix());
             let v = g.translation.vector;
@@ -405,7 +406,7 @@ fn pose_figure(ctx: &FigureContext, x: ActuatorInputs, title: &str) -> Result<Fi
         series,
         equal_axes: true,
     };
-    let n_shoulder = arm.shoulder_fk.solve_all(x.shoulder_mm).map_err(compute)?.len();
+    let n_shoulder = arm.shoulder_fk().solve_all(x.shoulder_mm).map_err(compute)?.len();
     let tilt_min =
         poses.iter().map(|p| crate::dexterity::tilt(&p.joints.shoulder)).fold(f64::INFINITY, f64::min);
     let headlines = vec![

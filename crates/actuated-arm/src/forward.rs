@@ -67,7 +67,7 @@ impl LeastSquares<3, 3> for LengthResidual<'_> {
         let e = EulerZyx::new(x[0], x[1], x[2]);
         let r = e.to_rotation();
         let parts = e.partials();
-        let legs = &self.shoulder.legs;
+        let legs = &self.shoulder.legs();
         SMatrix::<f64, 3, 3>::from_fn(|i, k| {
             let s = r * legs.platform[i] - legs.base[i];
             let l = s.norm();
@@ -134,13 +134,13 @@ impl ShoulderForward {
     /// degenerate design; lengths with no real assembly give an empty set.
     pub fn solve_all(&self, lengths: [f64; 3]) -> Result<Assemblies> {
         self.shoulder.check_lengths(lengths)?;
-        Ok(self.shoulder.legs.solve_all(lengths)?)
+        Ok(self.shoulder.legs().solve_all(lengths)?)
     }
 
     /// The assembly nearest `previous`, by Newton from it (the tracker).
     pub fn track(&self, lengths: [f64; 3], previous: &Rotation3<f64>) -> Result<TrackStep> {
         self.shoulder.check_lengths(lengths)?;
-        Ok(self.shoulder.legs.track(lengths, previous, &self.track_params)?)
+        Ok(self.shoulder.legs().track(lengths, previous, &self.track_params)?)
     }
 }
 

@@ -53,22 +53,32 @@ impl EulerConvention {
     }
 }
 
-/// The shoulder: the spherical wrist and the actuators' stroke.
+/// The shoulder: the spherical wrist and the actuators' stroke (built from a validated design
+/// by [`Shoulder::new`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Shoulder {
-    /// The three-leg spherical wrist (base `r_i^s`, platform `r_i^e`, mm).
-    pub legs: ThreeLegSpherical,
-    /// The stroke of each actuator.
-    pub stroke: Stroke,
+    legs: ThreeLegSpherical,
+    stroke: Stroke,
 }
 
 /// Names of the shoulder actuators, for messages.
 pub const SHOULDER_ACTUATORS: [&str; 3] = ["S1", "S2", "S3"];
 
 impl Shoulder {
-    /// The shoulder of a design.
+    /// The shoulder of a design (validated first, [`ShoulderDesign::validate`]).
     pub fn new(d: &ShoulderDesign) -> Result<Self> {
+        d.validate()?;
         Ok(Self { legs: ThreeLegSpherical::new(d.base_mm, d.platform_mm)?, stroke: d.stroke })
+    }
+
+    /// The three-leg spherical wrist (base `r_i^s`, platform `r_i^e`, mm).
+    pub fn legs(&self) -> &ThreeLegSpherical {
+        &self.legs
+    }
+
+    /// The stroke of each actuator.
+    pub fn stroke(&self) -> Stroke {
+        self.stroke
     }
 
     /// `(d_S1, d_S2, d_S3) = |R r_i^e - r_i^s|` (mm) for `R = R_e^s`: Sec. III-B's

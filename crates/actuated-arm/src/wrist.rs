@@ -19,12 +19,13 @@ pub struct Wrist {
 }
 
 impl Wrist {
-    /// The wrist of a design.
-    pub fn new(d: &WristDesign) -> Self {
-        Self {
+    /// The wrist of a design (validated first, [`WristDesign::validate`]).
+    pub fn new(d: &WristDesign) -> Result<Self> {
+        d.validate()?;
+        Ok(Self {
             l3: LinearDrive::new("L3", d.l3),
             range: [d.range_deg[0].to_radians(), d.range_deg[1].to_radians()],
-        }
+        })
     }
 
     /// `|L_3|` (mm) at θ (rad); errors outside the range or the stroke.
@@ -63,7 +64,7 @@ mod tests {
     use crate::error::ArmError;
 
     fn wrist() -> Wrist {
-        Wrist::new(&Design::default().wrist)
+        Wrist::new(&Design::default().wrist).unwrap()
     }
 
     /// Sec. III-D: "-90° <= θ <= 45° under the constraint L_min <= L <= L_max": the whole range

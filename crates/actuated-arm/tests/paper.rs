@@ -20,7 +20,7 @@ fn arm() -> Arm {
 #[test]
 fn fig8_and_fig12_sign_ambiguity() {
     let a = arm();
-    let all = a.shoulder_fk.solve_all([260.0; 3]).unwrap();
+    let all = a.shoulder_fk().solve_all([260.0; 3]).unwrap();
     assert_eq!(all.len(), 2);
     let psi = ((65126.16 - 260.0f64 * 260.0) / 14000.0).acos();
     for s in [1.0, -1.0] {
@@ -31,8 +31,8 @@ fn fig8_and_fig12_sign_ambiguity() {
     pos.lower[0] = 0.0;
     let mut neg = EulerBounds::default();
     neg.upper[0] = 0.0;
-    let p = a.shoulder_fk.levenberg_marquardt([260.0; 3], &pos, None).unwrap();
-    let n = a.shoulder_fk.levenberg_marquardt([260.0; 3], &neg, None).unwrap();
+    let p = a.shoulder_fk().levenberg_marquardt([260.0; 3], &pos, None).unwrap();
+    let n = a.shoulder_fk().levenberg_marquardt([260.0; 3], &neg, None).unwrap();
     assert!(
         (p.angles.z - psi).abs() < 1e-5 && p.angles.y.abs() < 1e-5 && p.angles.x.abs() < 1e-5,
         "{:?}",
@@ -47,7 +47,7 @@ fn fig8_and_fig12_sign_ambiguity() {
 #[test]
 fn fig10_all_assemblies() {
     let a = arm();
-    let all = a.shoulder_fk.solve_all([286.0, 197.0, 197.0]).unwrap();
+    let all = a.shoulder_fk().solve_all([286.0, 197.0, 197.0]).unwrap();
     assert_eq!(all.len(), 4);
     assert_eq!(all.complex_roots, 4);
     let mut tilts: Vec<f64> = all.as_slice().iter().map(|x| tilt(&x.rotation).to_degrees()).collect();
@@ -63,10 +63,10 @@ fn fig10_all_assemblies() {
     }
     // The paper's LM: f is not convex (from the middle of the default bounds it stalls in a local
     // minimum with 12.7 mm residual); bounds around one assembly, ψ >= 0, find it.
-    let stalled = a.shoulder_fk.levenberg_marquardt([286.0, 197.0, 197.0], &EulerBounds::default(), None);
+    let stalled = a.shoulder_fk().levenberg_marquardt([286.0, 197.0, 197.0], &EulerBounds::default(), None);
     assert!(matches!(stalled, Err(actuated_arm::ArmError::NotConverged { .. })));
     let b = EulerBounds { lower: [0.0, -PI / 2.0, -PI / 2.0], upper: [PI / 2.0, 0.0, 0.0] };
-    let lm = a.shoulder_fk.levenberg_marquardt([286.0, 197.0, 197.0], &b, None).unwrap();
+    let lm = a.shoulder_fk().levenberg_marquardt([286.0, 197.0, 197.0], &b, None).unwrap();
     let (_, d) = all.nearest(&lm.rotation).unwrap();
     assert!(d < 1e-8 && (tilt(&lm.rotation).to_degrees() - 50.498).abs() < 1e-3, "{:?}", lm.angles);
 }
@@ -103,16 +103,17 @@ fn simulation_cases_round_trip() {
 fn dexterity_numbers() {
     let a = arm();
     let rep = actuated_arm::dexterity::dexterity(
-        &a.shoulder,
+        a.shoulder(),
         &actuated_arm::dexterity::DexterityParams {
             samples: 200_000,
             seed: 5,
             bodies: None,
             clearances_mm: &[],
         },
-    );
+    )
+    .unwrap();
     assert!((rep.fraction - 0.2625).abs() < 4.0 * rep.standard_error + 0.002, "{}", rep.fraction);
-    let reach = Reachable { shoulder: &a.shoulder, bodies: None };
+    let reach = Reachable { shoulder: a.shoulder(), bodies: None };
     let res = ScanResolution { tilt_steps: 720, twist_steps: 72 };
     let narrow = planar_range(&reach, PI / 2.0, res);
     let width = (narrow.any_twist_interval[1] - narrow.any_twist_interval[0]).to_degrees();
@@ -129,7 +130,7 @@ fn dexterity_numbers() {
 #[test]
 fn collisions_limit_the_cone_to_about_45_degrees() {
     let a = arm();
-    let bodies = ShoulderBodies::new(&a.design.shoulder, &a.design.bodies);
+    let bodies = ShoulderBodies::new(&a.design().shoulder, &a.design().bodies).unwrap();
     let res = ScanResolution { tilt_steps: 360, twist_steps: 72 };
     let az: Vec<f64> = (0..12).map(|i| PI * i as f64 / 6.0).collect();
     let cone = |reach: &Reachable| {
@@ -138,8 +139,8 @@ fn collisions_limit_the_cone_to_about_45_degrees() {
             .map(|r| r.boundary_tilt.to_degrees())
             .fold(f64::INFINITY, f64::min)
     };
-    let free = cone(&Reachable { shoulder: &a.shoulder, bodies: None });
-    let coll = cone(&Reachable { shoulder: &a.shoulder, bodies: Some((&bodies, 0.0)) });
+    let free = cone(&Reachable { shoulder: a.shoulder(), bodies: None });
+    let coll = cone(&Reachable { shoulder: a.shoulder(), bodies: Some((&bodies, 0.0)) });
     assert!((free - 68.5).abs() <= 0.5, "{free}");
     assert!((coll - 44.5).abs() <= 0.5, "{coll}");
     assert!((coll - 45.0).abs() <= 1.0);

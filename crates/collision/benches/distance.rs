@@ -86,7 +86,8 @@ fn bench(c: &mut Criterion) {
         })
     });
     // A three-leg platform with a central leg and a torso: 5 struts + 1 elliptic cylinder, 14 pairs.
-    let model = collision::BodyModel::from_json(MODEL).expect("valid model");
+    let spec: collision::BodyModelSpec = serde_json::from_str(MODEL).expect("valid JSON");
+    let model = collision::BodyModel::from_spec(&spec).expect("valid model");
     let poses = [Isometry3::identity(), Isometry3::translation(0.01, 0.0, 0.15)];
     c.bench_function("BodyModel::min_distance (6 bodies, 14 pairs)", |b| {
         b.iter(|| black_box(model.min_distance(black_box(&poses)).ok()))

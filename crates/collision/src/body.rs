@@ -166,19 +166,6 @@ impl BodyModel {
         Ok(Self { frames, bodies, pairs })
     }
 
-    /// Parses a TOML description and builds the model.
-    pub fn from_toml(text: &str) -> Result<Self> {
-        let spec: BodyModelSpec = toml::from_str(text).map_err(|e| CollisionError::Parse(e.to_string()))?;
-        Self::from_spec(&spec)
-    }
-
-    /// Parses a JSON description and builds the model.
-    pub fn from_json(text: &str) -> Result<Self> {
-        let spec: BodyModelSpec =
-            serde_json::from_str(text).map_err(|e| CollisionError::Parse(e.to_string()))?;
-        Self::from_spec(&spec)
-    }
-
     /// The frame names, in the order poses are given.
     pub fn frames(&self) -> &[String] {
         &self.frames
@@ -351,6 +338,11 @@ mod tests {
         clearance = 0.001
     "#;
 
+    /// The model of a TOML description (parsing is the caller's: here the test's).
+    fn platform(text: &str) -> Result<BodyModel> {
+        BodyModel::from_spec(&toml::from_str::<BodyModelSpec>(text).unwrap())
+    }
+
     fn poses(i: u64, height: f64) -> [Isometry3<f64>; 2] {
         let tilt = random_rotation(1, i).scaled_axis() * 0.4;
         let platform = Isometry3::from_parts(
@@ -362,7 +354,7 @@ mod tests {
 
     #[test]
     fn pairs_exclude_the_ignored_ones_and_carry_their_clearances() {
-        let m = BodyModel::from_toml(PLATFORM).unwrap();
+        let m = platform(PLATFORM).unwrap();
         assert_eq!(m.bodies().len(), 5);
         assert_eq!(m.pairs().len(), 10 - 1);
         let (central, plate) = (m.body_index("central").unwrap(), m.body_index("plate").unwrap());
@@ -374,7 +366,7 @@ mod tests {
 
     #[test]
     fn strut_distances_are_the_closed_form_minus_radii() {
-        let m = BodyModel::from_toml(PLATFORM).unwrap();
+        let m = platform(PLATFORM).unwrap();
         for i in 0..200 {
             let ps = poses(i, 0.15);
             let all = m.pair_distances(&ps).unwrap();
@@ -410,7 +402,7 @@ mod tests {
     /// against the plate. Legs 1..3 tie; the first in pair order (leg1) is reported.
     #[test]
     fn flat_platform_minimum_is_a_leg_under_the_plate() {
-        let m = BodyModel::from_toml(PLATFORM).unwrap();
+        let m = platform(PLATFORM).unwrap();
         let flat = [Isometry3::identity(), Isometry3::identity()];
         let min = m.min_distance(&flat).unwrap().unwrap();
         assert_eq!(m.pair_names(min.a, min.b), Some(("leg1", "plate")));
@@ -423,7 +415,7 @@ mod tests {
         assert!(((w2 - w1).norm() - p.distance).abs() < 1e-12);
         assert!((w1.z - 0.01).abs() < 1e-12 && (w2.z - 0.015).abs() < 1e-12);
         // mounting the plate 8 mm lower puts its face (z = 0.007) into the legs (top z = 0.01)
-        let low = BodyModel::from_toml(&PLATFORM.replace("[0.0, 0.0, 0.02]", "[0.0, 0.0, 0.012]")).unwrap();
+        let low = platform(&PLATFORM.replace("[0.0, 0.0, 0.02]", "[0.0, 0.0, 0.012]")).unwrap();
         assert!(low.proximity(&flat, min.a, min.b).unwrap().in_contact);
         assert_eq!(low.min_distance(&flat).unwrap().unwrap().distance, 0.0);
         assert!(!low.is_collision_free(&flat, 0.0).unwrap());
@@ -435,14 +427,14 @@ mod tests {
         let json = serde_json::to_string(&spec).unwrap();
         let back: BodyModelSpec = serde_json::from_str(&json).unwrap();
         assert_eq!(spec, back);
-        let (a, b) = (BodyModel::from_spec(&spec).unwrap(), BodyModel::from_json(&json).unwrap());
+        let (a, b) = (BodyModel::from_spec(&spec).unwrap(), BodyModel::from_spec(&back).unwrap());
         let ps = poses(3, 0.12);
         assert_eq!(a.pair_distances(&ps).unwrap(), b.pair_distances(&ps).unwrap());
     }
 
     #[test]
     fn bad_descriptions_are_errors_that_name_the_problem() {
-        let err = |text: String| BodyModel::from_toml(&text).unwrap_err();
+        let err = |text: String| platform(&text).unwrap_err();
         let e = err(PLATFORM.replace("radius = 0.015", "radius = -0.015"));
         assert_eq!(e.to_string(), "radius of body `central` = -0.015 is invalid: must be in [0, 1e9]");
         let e =
@@ -462,14 +454,14 @@ mod tests {
         assert!(matches!(e, CollisionError::InvalidClearance { .. }));
         let e = err(PLATFORM.replace("half_height = 0.005", "half_height = nan"));
         assert!(matches!(e, CollisionError::InvalidDimension { .. }), "{e}");
-        let e = err(PLATFORM.replace("radius = 0.06", "radius = 0.06, colour = 3"));
-        assert!(matches!(e, CollisionError::Parse(_)), "{e}");
-        assert!(matches!(BodyModel::from_json("{"), Err(CollisionError::Parse(_))));
+        // Unknown fields are the parser's error: every table of the description denies them.
+        let typo = PLATFORM.replace("radius = 0.06", "radius = 0.06, colour = 3");
+        assert!(toml::from_str::<BodyModelSpec>(&typo).unwrap_err().to_string().contains("colour"));
     }
 
     #[test]
     fn bad_poses_are_errors() {
-        let m = BodyModel::from_toml(PLATFORM).unwrap();
+        let m = platform(PLATFORM).unwrap();
         let e = m.min_distance(&[Isometry3::identity()]).unwrap_err();
         assert_eq!(e, CollisionError::PoseCount { given: 1, needed: 2 });
         let nan = Isometry3::translation(0.0, f64::NAN, 0.0);

@@ -1,6 +1,8 @@
 //! The serde description of a mechanism's bodies, so users can give their own actuator diameters,
-//! torso size and clearances (TOML or JSON). Lengths are in the caller's unit (the papers use
-//! metres); rotations in radians.
+//! torso size and clearances. It is a serde type only: reading a file (TOML or JSON) is the
+//! caller's, through the workspace's one design parser (`workspace_sweep::figure::DesignFile`)
+//! or any serde format. Lengths are in the caller's unit (the papers use metres); rotations in
+//! radians.
 //!
 //! ```
 //! let toml = r#"
@@ -27,7 +29,8 @@
 //! b = "torso"
 //! clearance = 0.0
 //! "#;
-//! let model = collision::BodyModel::from_toml(toml).unwrap();
+//! let spec: collision::BodyModelSpec = toml::from_str(toml).unwrap();
+//! let model = collision::BodyModel::from_spec(&spec).unwrap();
 //! assert_eq!(model.bodies().len(), 2);
 //! assert_eq!(model.pairs().len(), 0); // the only pair is ignored
 //! ```

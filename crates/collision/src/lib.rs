@@ -45,6 +45,7 @@
 
 pub mod body;
 pub mod description;
+pub mod disc;
 pub mod error;
 pub mod query;
 pub mod segment;

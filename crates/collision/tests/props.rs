@@ -123,7 +123,7 @@ proptest! {
                 "shape": {{"type": "elliptic_cylinder", "semi_axis_x": 0.15, "semi_axis_y": 0.1, "half_height": 0.3}}}}
             ]}}"#);
         // NaN and infinity are not JSON: those give a parse error, the rest a model or an error
-        if let Ok(m) = BodyModel::from_json(&text) {
+        if let Some(m) = serde_json::from_str::<collision::BodyModelSpec>(&text).ok().and_then(|s| BodyModel::from_spec(&s).ok()) {
             let poses = [Isometry3::identity(), Isometry3::from_parts(Translation3::from(pose_t), UnitQuaternion::identity())];
             if let Ok(Some(min)) = m.min_distance(&poses) {
                 prop_assert!(min.distance.is_finite() && min.distance >= 0.0);
