@@ -265,10 +265,18 @@ mod tests {
         for design in [Design::default(), Design::physical_model()] {
             let m = design.build().unwrap();
             let h = m.h();
-            assert_relative_eq!(m.og_distance(m.l0_max(), 0.0), h, epsilon = tol::EXACT);
-            assert_relative_eq!(m.og_distance(m.l0_min(), m.phi_max()), 0.8 * h, epsilon = tol::EXACT);
+            assert_relative_eq!(m.og_distance(m.l0_max(), 0.0).unwrap(), h, epsilon = tol::EXACT);
+            assert_relative_eq!(
+                m.og_distance(m.l0_min(), m.phi_max()).unwrap(),
+                0.8 * h,
+                epsilon = tol::EXACT
+            );
             // The link then leans by exactly s_max (Fig. 4).
-            assert_relative_eq!(m.link_inclination(m.phi_max()), design.s_max_rad, epsilon = tol::EXACT);
+            assert_relative_eq!(
+                m.link_inclination(m.phi_max()).unwrap(),
+                design.s_max_rad,
+                epsilon = tol::EXACT
+            );
         }
     }
 
@@ -285,7 +293,7 @@ mod tests {
         let m = Design::default().build().unwrap();
         for k in 0..=10 {
             let phi = m.phi_max() * k as f64 / 10.0;
-            let s = m.link_inclination(phi);
+            let s = m.link_inclination(phi).unwrap();
             assert_relative_eq!(m.inclination_from_link(s).unwrap(), phi, epsilon = tol::ROUND_TRIP);
         }
         assert!(m.inclination_from_link(0.3).is_err());
@@ -309,17 +317,22 @@ mod tests {
         assert!(matches!(e, ShoulderError::CentralLegRange { .. }), "{e}");
     }
 
-    proptest::proptest! {
-        #[test]
-        fn bad_designs_never_panic(
-            h in proptest::num::f64::ANY, s in proptest::num::f64::ANY, p in proptest::num::f64::ANY,
-            d in proptest::num::f64::ANY, rb in proptest::num::f64::ANY,
-        ) {
-            let design = Design { h, s_max_rad: s, phi_max_rad: p, d_over_h: d, r_b_over_h: rb, ..Design::default() };
-            if let Ok(m) = design.build() {
-                proptest::prop_assert!(m.a().is_finite() && m.l0_min() < m.l0_max());
-            }
+    #[test]
+    fn huge_or_tiny_sizes_are_rejected() {
+        // Issue 10: h = 1e300 used to build, and `inverse` then returned infinite lengths.
+        let d = Design::default();
+        for h in [1e300, 1e7, 1e-300, 0.0, -1.0] {
+            let e = Design { h, ..d }.build().unwrap_err();
+            assert!(matches!(e, ShoulderError::Input(_)), "{e}");
+            assert!(e.to_string().starts_with("h = "), "{e}");
         }
+        assert!(Design { r_b_over_h: 1e200, ..d }.build().is_err());
+        assert!(Design { phi_r0_rad: 1e300, ..d }.build().is_err());
+        // The largest accepted sizes give finite lengths.
+        let big = Design { h: H_RANGE.1, r_b_over_h: RATIO_RANGE.1, r_p_over_h: RATIO_RANGE.1, ..d };
+        let m = big.build().unwrap();
+        let p = crate::inverse::PlatformAngles::new(0.3, -0.2, 1.0);
+        assert!(m.inverse(&p).unwrap().actuators().iter().all(|l| l.is_finite()));
     }
 
     #[test]

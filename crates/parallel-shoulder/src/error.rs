@@ -76,6 +76,12 @@ pub enum ShoulderError {
         /// The threshold below which J is treated as singular.
         threshold: f64,
     },
+    /// The singular-value decomposition of a Jacobian did not converge.
+    #[error("no singular values: the SVD of the Jacobian did not converge in {iterations} sweeps")]
+    SvdNotConverged {
+        /// The sweeps allowed.
+        iterations: usize,
+    },
     /// The direct-kinematics tracker did not reach the given lengths from the previous pose.
     #[error(
         "the direct-kinematics tracker did not converge in {iterations} iterations (length residual {}); \

@@ -149,7 +149,8 @@ pub struct HumanCoverage {
 }
 
 impl Mechanism {
-    /// The platform pose for human shoulder angles. Errors: non-finite angles; for
+    /// The platform pose for human shoulder angles. Errors: non-finite angles; a mounting angle
+    /// outside [-π, π]; for
     /// [`HumanMapping::LinkDirection`], a link inclination beyond s_max (the mechanism cannot
     /// lean its link so far).
     pub fn platform_from_human(
@@ -158,6 +159,8 @@ impl Mechanism {
         mount: &BaseMounting,
         mapping: HumanMapping,
     ) -> Result<PlatformAngles> {
+        input::in_range("mount forward_rad", mount.forward_rad, -PI, PI)?;
+        input::in_range("mount upward_rad", mount.upward_rad, -PI, PI)?;
         finite("s_F (rad)", h.s_f)?;
         finite("s_A (rad)", h.s_a)?;
         finite("s_R (rad)", h.s_r)?;
@@ -171,7 +174,7 @@ impl Mechanism {
                 let u = base.inverse() * (rot_x(h.s_f) * rot_y(h.s_a) * Vector3::z());
                 let s = u.xy().norm().atan2(u.z);
                 let phi = self.inclination_from_link(s)?;
-                Ok(tilt_to_angles(phi, u.y.atan2(u.x), self.phi_r0() + h.s_r))
+                tilt_to_angles(phi, u.y.atan2(u.x), self.phi_r0() + h.s_r)
             }
         }
     }

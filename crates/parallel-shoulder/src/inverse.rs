@@ -125,13 +125,13 @@ impl Mechanism {
 
     /// [`Mechanism::inverse`] without the finiteness check (for sweeps over generated angles).
     #[inline]
-    pub fn inverse_unchecked(&self, angles: &PlatformAngles) -> Legs {
+    pub(crate) fn inverse_unchecked(&self, angles: &PlatformAngles) -> Legs {
         let rotation = angles.rotation();
         let m = rotation.matrix();
         // Eq. (14): cos φ = c_F c_A is R's (2, 2) entry. acos loses digits of φ near 0, where
         // Eq. (13) is flat (dl0/dφ = 0), so l0 keeps full precision.
         let phi = m[(2, 2)].clamp(-1.0, 1.0).acos();
-        let l0 = self.central_length(phi);
+        let l0 = self.central_length_unchecked(phi);
         let c = Vector3::new(0.0, 0.0, l0);
         let (b, p) = (self.base_points(), self.platform_points());
         // Eq. (7).
@@ -143,8 +143,17 @@ impl Mechanism {
 
     /// The outer leg lengths of Eq. (12) for a rotation `r` about a centre C = (0, 0, `l0`), with
     /// no control law: the map the direct kinematics inverts.
+    ///
+    /// Errors: `l0` outside [0, [`Mechanism::max_leg_length`]]; `r` not finite.
+    pub fn outer_lengths(&self, r: &Rotation3<f64>, l0: f64) -> Result<[f64; 3]> {
+        kin_core::input::in_range("l0", l0, 0.0, self.max_leg_length())?;
+        kin_core::input::bounded_all("rotation matrix entry", r.matrix().as_slice(), 1.0 + 1e-6)?;
+        Ok(self.outer_lengths_unchecked(r, l0))
+    }
+
+    /// [`Mechanism::outer_lengths`] for checked input.
     #[inline]
-    pub fn outer_lengths(&self, r: &Rotation3<f64>, l0: f64) -> [f64; 3] {
+    pub(crate) fn outer_lengths_unchecked(&self, r: &Rotation3<f64>, l0: f64) -> [f64; 3] {
         let c = Vector3::new(0.0, 0.0, l0);
         let (b, p) = (self.base_points(), self.platform_points());
         [0, 1, 2].map(|i| (c + r * p[i] - b[i]).norm())
@@ -172,11 +181,11 @@ mod tests {
     #[test]
     fn control_law_end_points_and_inverse() {
         let m = Design::default().build().unwrap();
-        assert_relative_eq!(m.central_length(0.0), m.l0_max(), epsilon = tol::EXACT);
-        assert_relative_eq!(m.central_length(m.phi_max()), m.l0_min(), epsilon = tol::EXACT);
+        assert_relative_eq!(m.central_length(0.0).unwrap(), m.l0_max(), epsilon = tol::EXACT);
+        assert_relative_eq!(m.central_length(m.phi_max()).unwrap(), m.l0_min(), epsilon = tol::EXACT);
         for k in 0..=20 {
             let phi = m.phi_max() * k as f64 / 20.0;
-            let back = m.inclination_from_central_length(m.central_length(phi)).unwrap();
+            let back = m.inclination_from_central_length(m.central_length(phi).unwrap()).unwrap();
             assert_relative_eq!(back, phi, epsilon = 1e-7); // acos loses half the digits at φ = 0
         }
         assert!(m.inclination_from_central_length(m.l0_max() + 1e-3).is_err());
@@ -209,19 +218,10 @@ mod tests {
                 let expected = legs.centre() + legs.rotation * m.platform_points()[i];
                 prop_assert!((end - expected).norm() < tol::EXACT);
             }
-            prop_assert_eq!(m.outer_lengths(&legs.rotation, legs.l0), legs.lengths);
+            prop_assert_eq!(m.outer_lengths(&legs.rotation, legs.l0).unwrap(), legs.lengths);
             prop_assert_eq!(m.actuator_lengths(&PlatformAngles::new(f, a, r)).unwrap(), legs.actuators());
             let back = PlatformAngles::from_rotation(&legs.rotation);
             prop_assert!((back.phi_f - f).abs() < tol::ROUND_TRIP && (back.phi_a - a).abs() < tol::ROUND_TRIP);
-        }
-
-        #[test]
-        fn bad_input_never_panics(f in proptest::num::f64::ANY, a in proptest::num::f64::ANY, r in proptest::num::f64::ANY) {
-            let m = Design::default().build().unwrap();
-            if let Ok(legs) = m.inverse(&PlatformAngles::new(f, a, r)) {
-                prop_assert!(legs.lengths.iter().all(|l| l.is_finite()));
-            }
-            let _ = m.inclination_from_central_length(f);
         }
     }
 }

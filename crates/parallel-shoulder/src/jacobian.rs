@@ -31,11 +31,20 @@ pub struct Conditioning {
 }
 
 impl Conditioning {
-    /// The singular values of `j` (allocation-free SVD of a stack matrix).
-    pub fn of(j: &Matrix3<f64>) -> Self {
-        let s = j.singular_values();
-        Self { sigma_min: s.min(), sigma_max: s.max() }
+    /// The singular values of `j` (allocation-free SVD of a stack matrix, at most
+    /// [`Conditioning::MAX_SVD_ITERATIONS`] sweeps).
+    ///
+    /// Errors: an entry not finite or above 1e100 in magnitude; an SVD that does not converge.
+    pub fn of(j: &Matrix3<f64>) -> Result<Self> {
+        kin_core::input::bounded_all("Jacobian entry", j.as_slice(), 1e100)?;
+        let svd = nalgebra::SVD::try_new(*j, false, false, f64::EPSILON, Self::MAX_SVD_ITERATIONS)
+            .ok_or(ShoulderError::SvdNotConverged { iterations: Self::MAX_SVD_ITERATIONS })?;
+        let s = svd.singular_values;
+        Ok(Self { sigma_min: s.min(), sigma_max: s.max() })
     }
+
+    /// The sweeps the SVD of [`Conditioning::of`] may take (a 3x3 needs a handful).
+    pub const MAX_SVD_ITERATIONS: usize = 1000;
 
     /// The 2-norm condition number σ_max / σ_min (infinite at a singularity).
     pub fn condition_number(&self) -> f64 {
@@ -56,8 +65,16 @@ fn sin_ratio(k: f64, phi: f64) -> f64 {
 
 /// The matrix of Eq. (19) mapping Euler rates (φ̇_F, φ̇_A, φ̇_R) to the platform's angular velocity
 /// in the base frame: its columns are `e_x`, `T_F e_y` and `T_F T_A e_z`.
+///
+/// Errors: a non-finite angle.
 #[inline]
-pub fn euler_rate_matrix(angles: &PlatformAngles) -> Matrix3<f64> {
+pub fn euler_rate_matrix(angles: &PlatformAngles) -> Result<Matrix3<f64>> {
+    angles.check()?;
+    Ok(euler_rate_matrix_unchecked(angles))
+}
+
+#[inline]
+fn euler_rate_matrix_unchecked(angles: &PlatformAngles) -> Matrix3<f64> {
     let (sf, cf) = angles.phi_f.sin_cos();
     let (sa, ca) = angles.phi_a.sin_cos();
     Matrix3::new(1.0, 0.0, sa, 0.0, cf, -sf * ca, 0.0, sf, cf * ca)
@@ -66,11 +83,14 @@ pub fn euler_rate_matrix(angles: &PlatformAngles) -> Matrix3<f64> {
 impl Mechanism {
     /// The gradient of the central leg (Eqs. 13-14) with respect to (φ_F, φ_A, φ_R):
     /// `dl0/dφ · (s_F c_A, c_F s_A, 0) / sin φ`, continuous at φ = 0 where it vanishes.
+    ///
+    /// Errors: a non-finite angle.
     #[inline]
-    pub fn central_gradient(&self, angles: &PlatformAngles) -> Vector3<f64> {
+    pub fn central_gradient(&self, angles: &PlatformAngles) -> Result<Vector3<f64>> {
+        angles.check()?;
         let (sf, cf) = angles.phi_f.sin_cos();
         let (sa, ca) = angles.phi_a.sin_cos();
-        self.central_gradient_parts(sf * ca, cf * sa, sa.hypot(sf * ca), cf * ca)
+        Ok(self.central_gradient_parts(sf * ca, cf * sa, sa.hypot(sf * ca), cf * ca))
     }
 
     /// [`Mechanism::central_gradient`] from `s_F c_A`, `c_F s_A`, `sin φ` and `cos φ`.
@@ -92,7 +112,7 @@ impl Mechanism {
     /// finite differences and against `lenarcic_platform_partials` in the tests), at a third of
     /// the cost.
     #[inline]
-    pub fn jacobian_of(&self, angles: &PlatformAngles, legs: &Legs, form: CentralLeg) -> Matrix3<f64> {
+    pub(crate) fn jacobian_of(&self, angles: &PlatformAngles, legs: &Legs, form: CentralLeg) -> Matrix3<f64> {
         let (sf, cf) = angles.phi_f.sin_cos();
         let r = legs.rotation.matrix();
         // Columns of Eq. (19)'s matrix: e_x, T_F e_y = (0, c_F, s_F), T_F T_A e_z = R e_z.
@@ -114,7 +134,7 @@ impl Mechanism {
     /// The total-derivative Jacobian from the fixed-l0 one: `J + (l_i,z / l_i) ∂l0/∂φ_j`, the
     /// motion of C = (0, 0, l0(φ)) seen along each leg.
     #[inline]
-    pub fn add_central_term(
+    pub(crate) fn add_central_term(
         &self,
         fixed: Matrix3<f64>,
         angles: &PlatformAngles,
@@ -136,7 +156,7 @@ impl Mechanism {
     /// let m = Design::default().build()?;
     /// // Eq. (15)'s J is singular at φ_F = φ_A = φ_R = 0 (Sec. 4).
     /// let (_, j) = m.jacobian(&PlatformAngles::new(0.0, 0.0, 0.0), CentralLeg::Fixed)?;
-    /// assert!(Conditioning::of(&j).sigma_min < 1e-15);
+    /// assert!(Conditioning::of(&j)?.sigma_min < 1e-15);
     /// # Ok::<(), parallel_shoulder::ShoulderError>(())
     /// ```
     #[inline]
@@ -159,10 +179,14 @@ impl Mechanism {
         kin_core::input::finite_all("leg rate", leg_rates.as_slice())?;
         let (_, j) = self.jacobian(angles, form)?;
         const THRESHOLD: f64 = 1e-12;
-        let c = Conditioning::of(&j);
+        let c = Conditioning::of(&j)?;
         let inv = j.try_inverse().filter(|_| c.sigma_min >= THRESHOLD);
         match inv {
-            Some(inv) => Ok(euler_rate_matrix(angles) * (inv * leg_rates)),
+            Some(inv) => {
+                let omega = euler_rate_matrix_unchecked(angles) * (inv * leg_rates);
+                kin_core::input::finite_output("angular velocity", omega.as_slice())?;
+                Ok(omega)
+            }
             None => Err(ShoulderError::Singular { sigma_min: c.sigma_min, threshold: THRESHOLD }),
         }
     }
@@ -184,7 +208,7 @@ mod tests {
         let p = angles_of(&x);
         let (legs, fixed) = m.jacobian(&p, CentralLeg::Fixed).unwrap();
         let num_fixed = fd::jacobian(
-            |y: &Vector3<f64>| Vector3::from(m.outer_lengths(&angles_of(y).rotation(), legs.l0)),
+            |y: &Vector3<f64>| Vector3::from(m.outer_lengths(&angles_of(y).rotation(), legs.l0).unwrap()),
             &x,
             tol::FD_STEP,
         );
@@ -201,7 +225,11 @@ mod tests {
             &x,
             tol::FD_STEP,
         );
-        assert_relative_eq!(m.central_gradient(&p).transpose(), num_l0, epsilon = tol::FD_DERIVATIVE);
+        assert_relative_eq!(
+            m.central_gradient(&p).unwrap().transpose(),
+            num_l0,
+            epsilon = tol::FD_DERIVATIVE
+        );
     }
 
     #[test]
@@ -251,13 +279,13 @@ mod tests {
         let (_, j) = m.jacobian(&PlatformAngles::new(0.0, 0.0, 0.0), CentralLeg::Fixed).unwrap();
         // The φ_R column vanishes: each leg is perpendicular to its platform point's tangent.
         assert!(j.column(2).norm() < 1e-15);
-        let c = Conditioning::of(&j);
+        let c = Conditioning::of(&j).unwrap();
         assert!(c.sigma_min < 1e-15 && c.condition_number() > 1e14);
         let e = m.angular_velocity(&PlatformAngles::new(0.0, 0.0, 0.0), &Vector3::x(), CentralLeg::Fixed);
         assert!(matches!(e, Err(ShoulderError::Singular { .. })));
         // The starting angle φ_R0 = -π/3 moves away from it.
         let (_, j) = m.jacobian(&PlatformAngles::new(0.0, 0.0, m.phi_r0()), CentralLeg::Fixed).unwrap();
-        assert!(Conditioning::of(&j).sigma_min > 0.1);
+        assert!(Conditioning::of(&j).unwrap().sigma_min > 0.1);
     }
 
     #[test]

@@ -18,8 +18,17 @@ pub struct SensitivityNorms {
 
 impl SensitivityNorms {
     /// The column norms of a Jacobian J of Eq. (15) (either [`crate::jacobian::CentralLeg`] form).
+    ///
+    /// Errors: an entry not finite or above 1e150 in magnitude (its square would overflow).
     #[inline]
-    pub fn of(j: &Matrix3<f64>) -> Self {
+    pub fn of(j: &Matrix3<f64>) -> crate::Result<Self> {
+        kin_core::input::bounded_all("Jacobian entry", j.as_slice(), 1e150)?;
+        Ok(Self::of_unchecked(j))
+    }
+
+    /// [`SensitivityNorms::of`] for a Jacobian of checked input (the sweeps).
+    #[inline]
+    pub(crate) fn of_unchecked(j: &Matrix3<f64>) -> Self {
         Self { delta_f: j.column(0).norm(), delta_a: j.column(1).norm(), delta_r: j.column(2).norm() }
     }
 
@@ -43,15 +52,15 @@ mod tests {
         let m = Design::default().build().unwrap();
         let p = PlatformAngles::new(0.1, -0.2, -1.0);
         let (legs, j) = m.jacobian(&p, CentralLeg::Fixed).unwrap();
-        let n = SensitivityNorms::of(&j);
+        let n = SensitivityNorms::of(&j).unwrap();
         // Eq. (22) by a finite difference of the leg lengths in φ_R alone.
         let h = tol::FD_STEP;
-        let plus = m.outer_lengths(&PlatformAngles::new(0.1, -0.2, -1.0 + h).rotation(), legs.l0);
-        let minus = m.outer_lengths(&PlatformAngles::new(0.1, -0.2, -1.0 - h).rotation(), legs.l0);
+        let plus = m.outer_lengths(&PlatformAngles::new(0.1, -0.2, -1.0 + h).rotation(), legs.l0).unwrap();
+        let minus = m.outer_lengths(&PlatformAngles::new(0.1, -0.2, -1.0 - h).rotation(), legs.l0).unwrap();
         let d: f64 = (0..3).map(|i| ((plus[i] - minus[i]) / (2.0 * h)).powi(2)).sum::<f64>().sqrt();
         assert!((d - n.delta_r).abs() < tol::FD_DERIVATIVE);
         // δ_R vanishes at the singular pose of Sec. 4.
         let (_, j0) = m.jacobian(&PlatformAngles::new(0.0, 0.0, 0.0), CentralLeg::Fixed).unwrap();
-        assert!(SensitivityNorms::of(&j0).delta_r < 1e-15);
+        assert!(SensitivityNorms::of(&j0).unwrap().delta_r < 1e-15);
     }
 }

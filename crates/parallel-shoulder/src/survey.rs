@@ -44,8 +44,8 @@ impl WorkspaceSurvey {
 fn evaluate(m: &Mechanism, p: &PlatformAngles) -> [f64; K] {
     let legs = m.inverse_unchecked(p);
     let j = m.jacobian_of(p, &legs, CentralLeg::Fixed);
-    let fixed = SensitivityNorms::of(&j).to_array();
-    let total = SensitivityNorms::of(&m.add_central_term(j, p, &legs)).to_array();
+    let fixed = SensitivityNorms::of_unchecked(&j).to_array();
+    let total = SensitivityNorms::of_unchecked(&m.add_central_term(j, p, &legs)).to_array();
     let d = m.leg_distances(&legs).to_array();
     let mut out = [0.0; K];
     out[..3].copy_from_slice(&fixed);
@@ -115,8 +115,8 @@ mod tests {
         let p = PlatformAngles::new(0.3, -0.2, m.phi_r0());
         let r = p.rotation();
         let conj = turn.inverse() * r * turn;
-        let l = m.outer_lengths(&r, m.central_length(p.inclination()));
-        let l_conj = m.outer_lengths(&conj, m.central_length(p.inclination()));
+        let l = m.outer_lengths(&r, m.central_length(p.inclination()).unwrap()).unwrap();
+        let l_conj = m.outer_lengths(&conj, m.central_length(p.inclination()).unwrap()).unwrap();
         assert!((l[1] - l_conj[0]).abs() < tol::EXACT, "the symmetry holds pose by pose");
         let phi_r_conj = PlatformAngles::from_rotation(&conj).phi_r;
         assert!((kin_core::wrap_to_pi(phi_r_conj - p.phi_r)).abs() > 0.01, "but moves Euler φ_R");

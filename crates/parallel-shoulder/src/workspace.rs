@@ -9,8 +9,8 @@
 //! [`WorkspaceGrid`] samples it in (inclination, azimuth of the platform normal, rotation),
 //! including both ends of every range, so extrema on the boundary are sampled exactly.
 
-use core::f64::consts::TAU;
-use kin_core::input::count;
+use core::f64::consts::{FRAC_PI_2, TAU};
+use kin_core::input::{count, in_range};
 
 pub use crate::design::WorkspaceLimits;
 
@@ -20,8 +20,19 @@ use crate::inverse::PlatformAngles;
 
 /// The inclination (rad) and azimuth (rad) of the platform normal to Eq. (11)'s (φ_F, φ_A):
 /// the normal `(s_A, -s_F c_A, c_F c_A)` is `(sin φ cos ψ, sin φ sin ψ, cos φ)`.
+///
+/// Errors: `inclination` outside [0, π/2] (Euler φ_F of Eq. 11 covers the upper hemisphere of
+/// normals), `azimuth` outside [-2π, 2π] or `phi_r` outside [-4π, 4π] (rad), or not finite.
+pub fn tilt_to_angles(inclination: f64, azimuth: f64, phi_r: f64) -> Result<PlatformAngles> {
+    in_range("inclination (rad)", inclination, 0.0, FRAC_PI_2)?;
+    in_range("azimuth (rad)", azimuth, -TAU, TAU)?;
+    in_range("phi_R (rad)", phi_r, -2.0 * TAU, 2.0 * TAU)?;
+    Ok(tilt_to_angles_unchecked(inclination, azimuth, phi_r))
+}
+
+/// [`tilt_to_angles`] for checked input.
 #[inline]
-pub fn tilt_to_angles(inclination: f64, azimuth: f64, phi_r: f64) -> PlatformAngles {
+pub(crate) fn tilt_to_angles_unchecked(inclination: f64, azimuth: f64, phi_r: f64) -> PlatformAngles {
     let (si, ci) = inclination.sin_cos();
     let (sz, cz) = azimuth.sin_cos();
     PlatformAngles::new((-si * sz).atan2(ci), (si * cz).clamp(-1.0, 1.0).asin(), phi_r)
@@ -63,7 +74,7 @@ pub fn random_pose(m: &Mechanism, seed: u64, index: u64) -> PlatformAngles {
     let inclination = m.workspace_inclination_max() * g.next_f64().sqrt();
     let azimuth = TAU * g.next_f64();
     let (lo, hi) = m.workspace_rotation_range();
-    tilt_to_angles(inclination, azimuth, lo + (hi - lo) * g.next_f64())
+    tilt_to_angles_unchecked(inclination, azimuth, lo + (hi - lo) * g.next_f64())
 }
 
 /// The largest [`WorkspaceGrid`]: 2^22 poses (41 times the full grid of Figs. 6-8), a survey of
@@ -154,7 +165,7 @@ impl WorkspaceGrid {
         let azimuth = TAU * j as f64 / self.n_azimuth as f64;
         let (lo, hi) = m.workspace_rotation_range();
         let phi_r = lo + (hi - lo) * k as f64 / (self.n_rotation - 1) as f64;
-        tilt_to_angles(inclination, azimuth, phi_r)
+        tilt_to_angles_unchecked(inclination, azimuth, phi_r)
     }
 }
 
@@ -168,7 +179,7 @@ mod tests {
     #[test]
     fn tilt_parametrisation_gives_the_inclination() {
         for &(inc, az) in &[(0.3, 0.0), (0.5, 1.0), (0.1, -2.5), (0.0, 1.3)] {
-            let p = tilt_to_angles(inc, az, 0.4);
+            let p = tilt_to_angles(inc, az, 0.4).unwrap();
             assert_relative_eq!(p.inclination(), inc, epsilon = tol::EXACT);
             let n = p.rotation() * nalgebra::Vector3::z();
             if inc > 0.0 {
