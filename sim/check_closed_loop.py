@@ -6,9 +6,12 @@ The reference data comes from our kinematics (`cargo xtask mjcf MODEL --poses N`
 * static: at every pose, every joint of the model is set from our inverse kinematics, then
   mj_forward; every loop closure (the two sites of each equality connect) must coincide to
   STATIC_TOL m and every listed body's orientation equal ours to STATIC_TOL rad;
-* dynamic: from the default configuration, the actuators are commanded to a pose's lengths and
-  the model simulated for SIM_TIME s; over the last HOLD_TIME s every listed body must stay within
-  DYNAMIC_TOL rad of the assembly our direct kinematics marks as the workspace one.
+* dynamic: from the default configuration, the actuators are commanded to a pose's lengths (a
+  linear ramp over RAMP_TIME s, then held) and the model simulated for SIM_TIME s; over the last
+  HOLD_TIME s every listed body must stay within DYNAMIC_TOL rad of the assembly our direct
+  kinematics gives for those lengths (Lenarčič: the unique workspace assembly; Suh: the assembly
+  tracked from the default configuration along the same ramp). The settling time is counted
+  from the end of the ramp.
 Prints the worst figures and exits non-zero on any failure.
 """
 
@@ -23,6 +26,7 @@ STATIC_TOL = 1e-9
 DYNAMIC_TOL = 1e-3
 SIM_TIME = 3.0
 HOLD_TIME = 0.5
+RAMP_TIME = 0.5  # the commands move linearly from the default configuration's values over this time
 SAMPLE_EVERY = 4  # steps between error samples in the dynamic run
 
 
@@ -50,8 +54,18 @@ def equality_rows_error(d):
     return float(np.max(np.abs(d.efc_pos[: d.nefc][rows]))) if rows.any() else 0.0
 
 
-def orientation_error(d, bodies):
-    return max(quat_angle(d.body(b).xquat, q) for b, q in bodies.items())
+def orientation_error(d, bodies, frame=None):
+    """Largest angle between a body's orientation and ours; ours are in the frame of body
+    `frame` (the model's base) when given, else in the world."""
+    worst = 0.0
+    for b, q in bodies.items():
+        expected = np.asarray(q, dtype=float)
+        if frame is not None:
+            e = np.empty(4)
+            mujoco.mju_mulQuat(e, d.body(frame).xquat, expected)
+            expected = e
+        worst = max(worst, quat_angle(d.body(b).xquat, expected))
+    return worst
 
 
 def set_qpos(m, d, qpos):
@@ -75,7 +89,7 @@ def static(m, ref):
         mujoco.mj_forward(m, d)
         worst_c = max(worst_c, closure_error(m, d, ref["closures"]))
         worst_e = max(worst_e, equality_rows_error(d))
-        worst_o = max(worst_o, orientation_error(d, pose["bodies"]))
+        worst_o = max(worst_o, orientation_error(d, pose["bodies"], ref.get("frame_body")))
     n = len(ref["static"])
     ok = worst_c <= STATIC_TOL and worst_e <= STATIC_TOL and worst_o <= STATIC_TOL
     print(f"  static  ({n} poses): worst closure error {worst_c:.3e} m (efc_pos {worst_e:.3e}), "
@@ -93,19 +107,22 @@ def dynamic(m, ref):
     for k, pose in enumerate(ref["dynamic"]):
         mujoco.mj_resetData(m, d)
         mujoco.mj_forward(m, d)
-        for name, value in pose["ctrl"].items():
-            d.actuator(name).ctrl[0] = value
+        names = list(pose["ctrl"])
+        ids = [d.actuator(n).id for n in names]
+        start_ctrl = np.array([d.actuator(n).length[0] for n in names])
+        goal = np.array([pose["ctrl"][n] for n in names])
         settled_at = 0.0
         hold_err = 0.0
         hold_closure = 0.0
         for i in range(1, steps + 1):
+            d.ctrl[ids] = start_ctrl + (goal - start_ctrl) * min(d.time / RAMP_TIME, 1.0)
             mujoco.mj_step(m, d)
             if i % SAMPLE_EVERY and i != steps:
                 continue
             t = i * dt
-            e = orientation_error(d, pose["bodies"])
+            e = orientation_error(d, pose["bodies"], ref.get("frame_body"))
             if e >= DYNAMIC_TOL:
-                settled_at = t
+                settled_at = max(t - RAMP_TIME, 0.0)
             if t >= hold_from - 1e-12:
                 hold_err = max(hold_err, e)
                 hold_closure = max(hold_closure, closure_error(m, d, ref["closures"]))

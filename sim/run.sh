@@ -14,7 +14,7 @@ mkdir -p "$out"
 cargo build --quiet -p xtask
 xtask="$root/target/debug/xtask"
 models=("$@")
-[ ${#models[@]} -gt 0 ] || models=(lenarcic korayem)
+[ ${#models[@]} -gt 0 ] || models=(lenarcic suh korayem)
 passed=0 failed=0
 for model in "${models[@]}"; do
   "$xtask" mjcf "$model" --poses 100 --out "$out/$model.xml" --reference "$out/$model.json"
