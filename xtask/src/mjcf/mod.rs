@@ -55,7 +55,7 @@ pub fn export(model: &str, design: Option<&DesignFile>, poses: usize) -> Result<
         "lenarcic" => lenarcic::export(design, poses),
         "suh" => suh::export(design, poses),
         "korayem" => korayem::export(design, poses),
-        other => Err(format!("unknown model `{}` for mjcf; known: {MODELS}", xml::escape(other))),
+        other => Err(format!("unknown model {other:?} for mjcf; known: {MODELS}")),
     }
 }
 
