@@ -307,7 +307,7 @@ pub fn export(design: Option<&DesignFile>, poses: usize) -> Result<Export, Strin
         }));
     }
     let mut dynamics = Vec::new();
-    for i in 0..(poses / 5).max(1) as u64 {
+    for i in 0..super::commanded(poses) as u64 {
         let p = s.random(DYNAMIC_SEED, i)?;
         let (r, assemblies) = s.workspace_assembly(p.lengths)?;
         dynamics.push(json!({

@@ -40,7 +40,16 @@ pub struct Export {
 pub const MODELS: &str = "lenarcic, suh, korayem";
 
 /// The largest number of reference poses or states one call writes.
-pub const MAX_POSES: usize = 100_000;
+pub const MAX_POSES: usize = 10_000;
+
+/// The number of commanded poses for `poses` static ones: a fifth, at least one, at most
+/// [`MAX_COMMANDED`].
+pub fn commanded(poses: usize) -> usize {
+    (poses / 5).clamp(1, MAX_COMMANDED)
+}
+
+/// The most commanded poses one call writes (each is a simulation of the dynamic check).
+pub const MAX_COMMANDED: usize = 100;
 
 /// The export for the command line: `model` one of [`MODELS`], an optional design file of that
 /// mechanism's design type, and `poses` reference poses (0: the model alone).
@@ -51,11 +60,33 @@ pub fn export(model: &str, design: Option<&DesignFile>, poses: usize) -> Result<
     if poses > MAX_POSES {
         return Err(format!("--poses {poses} is above the limit {MAX_POSES}"));
     }
-    match model {
+    let out = match model {
         "lenarcic" => lenarcic::export(design, poses),
         "suh" => suh::export(design, poses),
         "korayem" => korayem::export(design, poses),
         other => Err(format!("unknown model {other:?} for mjcf; known: {MODELS}")),
+    }?;
+    // A design can build and still overflow somewhere (a huge size squared in an inertia):
+    // `Ok` means every number written is finite.
+    if let Some(bad) = out.mjcf.split(|c: char| c == '"' || c.is_whitespace()).find(|t| *t == xml::NON_FINITE)
+    {
+        return Err(format!(
+            "the {model} model would hold a non-finite number ({bad}); check the design's magnitudes"
+        ));
+    }
+    if out.reference.as_ref().is_some_and(|r| !finite_json(r)) {
+        return Err(format!("the {model} reference data would hold a non-finite number; check the design"));
+    }
+    Ok(out)
+}
+
+fn finite_json(v: &serde_json::Value) -> bool {
+    match v {
+        serde_json::Value::Null => false,
+        serde_json::Value::Number(n) => n.as_f64().is_some_and(f64::is_finite),
+        serde_json::Value::Array(a) => a.iter().all(finite_json),
+        serde_json::Value::Object(o) => o.values().all(finite_json),
+        _ => true,
     }
 }
 

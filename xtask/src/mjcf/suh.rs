@@ -543,7 +543,7 @@ pub fn export(design: Option<&DesignFile>, poses: usize) -> Result<Export, Strin
         statics.push(json!({ "ctrl": ctrl(&lengths, servo), "bodies": bodies, "qpos": qpos }));
     }
     let mut dynamics = Vec::new();
-    for i in 0..(poses / 5).max(1) as u64 {
+    for i in 0..super::commanded(poses) as u64 {
         let c = s.random(DYNAMIC_SEED, i)?;
         let (lengths, servo) = s.actuators(&c)?;
         let tracked = s.forward(&lengths, servo)?;

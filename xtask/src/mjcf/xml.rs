@@ -3,6 +3,9 @@
 
 use std::fmt::Write as _;
 
+/// What [`num`] writes for a non-finite number (MuJoCo rejects it; `export` refuses it first).
+pub const NON_FINITE: &str = "nan";
+
 /// A number as MJCF reads it: the shorter of Rust's shortest round-trip decimal and its
 /// shortest round-trip scientific form (`1e-20`, not twenty zeros), `-0` as `0`.
 ///
@@ -19,7 +22,7 @@ use std::fmt::Write as _;
 /// ```
 pub fn num(x: f64) -> String {
     if !x.is_finite() {
-        return "nan".into();
+        return NON_FINITE.into();
     }
     if x == 0.0 {
         return "0".into();
