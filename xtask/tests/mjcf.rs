@@ -313,7 +313,7 @@ fn suh_reference_poses_reproduce_our_kinematics() {
             theta3: q["wrist"][0],
         };
         // The tool site is g_T^s of the serial chain (Sec. IV-C), in metres.
-        let tool = arm.chain.tool(&joints);
+        let tool = arm.chain().tool(&joints);
         let site = base.inverse() * t["tool"];
         assert!((site.translation.vector - tool.translation.vector * 1e-3).norm() < 1e-14);
         assert!(site.rotation.angle_to(&tool.rotation) < 1e-12);
@@ -350,7 +350,7 @@ fn korayem_sites_are_our_forward_kinematics() {
         }
     }
     // The inertias add up to the arm's mass (the placeholders of the massless links aside).
-    let chain = serial_arm_dh::anthropometry::korayem_dynamic_chain(&Default::default()).unwrap();
+    let chain = serial_arm_dh::korayem::anthropometry::korayem_dynamic_chain(&Default::default()).unwrap();
     let mass: f64 =
         root.all().into_iter().filter(|n| n.name == "inertial").map(|n| n.nums("mass").unwrap()[0]).sum();
     assert!((mass - chain.total_mass()).abs() < 1e-12);

@@ -13,7 +13,7 @@ impl EllipticCylinder {
     ///
     /// ```
     /// use collision::EllipticCylinder;
-    /// let c = EllipticCylinder { semi_axis_x: 0.15, semi_axis_y: 0.1, half_height: 0.35 };
+    /// let c = EllipticCylinder::new(0.15, 0.1, 0.35).unwrap();
     /// assert!(c.contains_strictly(&nalgebra::Vector3::new(0.1, 0.0, 0.3)));
     /// assert!(!c.contains_strictly(&nalgebra::Vector3::new(0.15, 0.0, 0.0))); // on the surface
     /// ```
@@ -33,7 +33,7 @@ impl EllipticCylinder {
     /// ```
     /// use collision::EllipticCylinder;
     /// use nalgebra::Vector3;
-    /// let c = EllipticCylinder { semi_axis_x: 0.15, semi_axis_y: 0.1, half_height: 0.35 };
+    /// let c = EllipticCylinder::new(0.15, 0.1, 0.35).unwrap();
     /// // Through the middle, from one side to the other.
     /// assert!(c.segment_enters_interior(&Vector3::new(-1.0, 0.0, 0.0), &Vector3::new(1.0, 0.0, 0.0)));
     /// // Passing beside it.
@@ -74,7 +74,7 @@ mod tests {
     /// solid is zero and it is not merely tangent (tested away from the surface).
     #[test]
     fn agrees_with_the_distance_search() {
-        let c = EllipticCylinder { semi_axis_x: 0.15, semi_axis_y: 0.1, half_height: 0.35 };
+        let c = EllipticCylinder::new(0.15, 0.1, 0.35).unwrap();
         let r = |i: u32, k: f64| (f64::from(i) * k).sin() * 0.6;
         for i in 0..4000 {
             let a = Vector3::new(r(i, 1.1), r(i, 2.3), r(i, 0.7));

@@ -35,9 +35,9 @@ pub(crate) fn check_dimension(body: &str, what: &'static str, value: f64) -> Res
 /// ellipse and `h sign(d_z)` along the axis.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct EllipticCylinder {
-    semi_axis_x: f64,
-    semi_axis_y: f64,
-    half_height: f64,
+    pub(crate) semi_axis_x: f64,
+    pub(crate) semi_axis_y: f64,
+    pub(crate) half_height: f64,
 }
 
 /// Most steps of the segment search: bisection alone shrinks the bracket below 1e-18 of the

@@ -20,9 +20,9 @@
 
 use nalgebra::{Isometry3, SMatrix, SVector, Vector3};
 use serde_json::{Value, json};
-use serial_arm_dh::anthropometry::korayem_dynamic_chain_with;
 use serial_arm_dh::dynamics::{DynamicChain, split_dh_link};
-use serial_arm_dh::urdf::KorayemDesign;
+use serial_arm_dh::korayem::anthropometry::korayem_dynamic_chain_with;
+use serial_arm_dh::korayem::urdf::KorayemDesign;
 use serial_arm_dh::workspace::Torso;
 use workspace_sweep::figure::DesignFile;
 
@@ -50,7 +50,7 @@ impl Arm {
     pub fn new(d: &KorayemDesign) -> Result<Self, String> {
         let chain = korayem_dynamic_chain_with(&d.geometry, &d.body).map_err(|e| e.to_string())?;
         let limits = serial_arm_dh::korayem::limits().map(|l| (l.lower, l.upper));
-        Ok(Self { chain, limits, torso: Torso::default() })
+        Ok(Self { chain, limits, torso: serial_arm_dh::korayem::torso() })
     }
 
     /// Joint frames J_k(q) in the base frame, and post_k (J_k to F_k), for k = 1..6.

@@ -126,7 +126,7 @@ impl SuhArm {
     }
 
     fn design(&self) -> &Design {
-        &self.arm.design
+        &self.arm.design()
     }
 
     /// The configuration of given design angles and shoulder rotation.
@@ -145,9 +145,9 @@ impl SuhArm {
         let mid = |r: [f64; 2]| 0.5 * (r[0] + r[1]);
         self.config(
             kin_core::rotation::rot_z(SHOULDER_TWIST),
-            mid(self.arm.elbow.allowed_hull()),
-            mid(self.arm.servo_range),
-            mid(self.arm.wrist.allowed_hull()),
+            mid(self.arm.elbow().allowed_hull()),
+            mid(self.arm.servo_range()),
+            mid(self.arm.wrist().allowed_hull()),
         )
     }
 
@@ -155,8 +155,8 @@ impl SuhArm {
     /// in metres: `[S1, S2, S3, L1, L2, L3]` and the servo angle.
     pub fn actuators(&self, c: &Config) -> Result<([f64; 6], f64), String> {
         let x: ActuatorInputs = self.arm.actuators_of(&c.joints).map_err(|e| e.to_string())?;
-        let [l1, l2] = self.arm.elbow.lengths(c.elbow).map_err(|e| e.to_string())?;
-        let l3 = self.arm.wrist.length(c.wrist).map_err(|e| e.to_string())?;
+        let [l1, l2] = self.arm.elbow().lengths(c.elbow).map_err(|e| e.to_string())?;
+        let l3 = self.arm.wrist().length(c.wrist).map_err(|e| e.to_string())?;
         let s = x.shoulder_mm;
         Ok(([s[0], s[1], s[2], l1, l2, l3].map(|v| v * M_PER_MM), x.theta2))
     }
@@ -193,11 +193,11 @@ impl SuhArm {
     }
 
     fn placed(&self, c: &Config) -> Placed {
-        let f = self.arm.chain.frames(&c.joints);
-        let links = self.arm.chain.links;
+        let f = self.arm.chain().frames(&c.joints);
+        let links = self.arm.chain().links();
         // The pre-joint frame of a modified-DH link: its frame at θ = 0 without the Tz(d).
         let plane = |q: JointAngles, k: usize, frame: usize| {
-            metres(&(self.arm.chain.frames(&q)[frame] * Translation3::new(0.0, 0.0, -links[k].params.d)))
+            metres(&(self.arm.chain().frames(&q)[frame] * Translation3::new(0.0, 0.0, -links[k].params.d)))
         };
         let q1 = JointAngles { theta1: 0.0, ..c.joints };
         let q3 = JointAngles { theta3: 0.0, ..c.joints };
@@ -244,9 +244,9 @@ impl SuhArm {
                 kin_core::rotation::zyx(u([SHOULDER_TWIST - a, SHOULDER_TWIST + a]), u([-b, b]), u([-b, b]));
             let c = self.config(
                 r,
-                u(self.arm.elbow.allowed_hull()),
-                u(self.arm.servo_range),
-                u(self.arm.wrist.allowed_hull()),
+                u(self.arm.elbow().allowed_hull()),
+                u(self.arm.servo_range()),
+                u(self.arm.wrist().allowed_hull()),
             );
             if self.actuators(&c).is_ok() {
                 return Ok(c);
@@ -355,7 +355,7 @@ fn build(s: &SuhArm) -> Result<Built, String> {
                 .attr("type", "hinge")
                 .attr("axis", "0 0 1")
                 .num("ref", n.joints.theta3)
-                .nums("range", &s.arm.wrist.range.map(|w| s.arm.theta3_of_wrist(w))),
+                .nums("range", &s.arm.wrist().range.map(|w| s.arm.theta3_of_wrist(w))),
         )
         .child(capsule("hand", [0.0; 3], arr(&hand_end), 0.5 * bones, "0.85 0.7 0.6 1"))
         .child(site("tool", arr(&hand_end), 0.01))
@@ -368,7 +368,7 @@ fn build(s: &SuhArm) -> Result<Built, String> {
                 .attr("type", "hinge")
                 .attr("axis", "0 0 1")
                 .num("ref", n.joints.theta2)
-                .nums("range", &s.arm.servo_range)
+                .nums("range", &s.arm.servo_range())
                 .num("armature", SERVO_ARMATURE),
         )
         .child(capsule("wrist_link", [0.0, 0.0, -0.05], [0.0; 3], 0.6 * bones, "0.7 0.7 0.75 1"));
@@ -383,8 +383,8 @@ fn build(s: &SuhArm) -> Result<Built, String> {
                 .nums(
                     "range",
                     &[
-                        s.arm.theta1_of_elbow(s.arm.elbow.range[0]),
-                        s.arm.theta1_of_elbow(s.arm.elbow.range[1]),
+                        s.arm.theta1_of_elbow(s.arm.elbow().range[0]),
+                        s.arm.theta1_of_elbow(s.arm.elbow().range[1]),
                     ],
                 ),
         )
@@ -473,7 +473,7 @@ fn build(s: &SuhArm) -> Result<Built, String> {
             .attr("joint", "wrist_servo")
             .num("kp", SERVO_KP)
             .num("kv", SERVO_KV)
-            .nums("ctrlrange", &s.arm.servo_range),
+            .nums("ctrlrange", &s.arm.servo_range()),
     );
     root.push(act);
     Ok(Built { root, legs })

@@ -63,33 +63,34 @@ impl Torso {
 
     /// The torso as collision's solid ([`collision::EllipticCylinder`], centred on its local
     /// origin) and the base-frame position of that origin.
-    pub fn cylinder(&self) -> (EllipticCylinder, Vector3<f64>) {
-        let cyl = EllipticCylinder {
-            semi_axis_x: self.semi_axis_x_m,
-            semi_axis_y: self.semi_axis_y_m,
-            half_height: 0.5 * (self.z_max_m - self.z_min_m),
-        };
-        (cyl, Vector3::new(self.centre_x_m, self.centre_y_m, 0.5 * (self.z_min_m + self.z_max_m)))
+    pub fn cylinder(&self) -> Result<(EllipticCylinder, Vector3<f64>)> {
+        self.validate()?;
+        let cyl = EllipticCylinder::new(
+            self.semi_axis_x_m,
+            self.semi_axis_y_m,
+            0.5 * (self.z_max_m - self.z_min_m),
+        )
+        .map_err(|e| ArmError::InvalidChain { reason: format!("torso: {e}") })?;
+        Ok((cyl, Vector3::new(self.centre_x_m, self.centre_y_m, 0.5 * (self.z_min_m + self.z_max_m))))
     }
 
     /// Whether `p` lies strictly inside ([`EllipticCylinder::contains_strictly`]).
+    /// False for an invalid torso ([`Torso::validate`] says why).
     pub fn contains(&self, p: &Vector3<f64>) -> bool {
-        let (cyl, centre) = self.cylinder();
-        cyl.contains_strictly(&(p - centre))
+        self.cylinder().is_ok_and(|(cyl, centre)| cyl.contains_strictly(&(p - centre)))
     }
 
     /// Whether the segment `a`-`b` passes through the interior (touching the surface does not
     /// count): collision's exact [`EllipticCylinder::segment_enters_interior`].
+    /// False for an invalid torso ([`Torso::validate`] says why).
     pub fn segment_passes_through(&self, a: &Vector3<f64>, b: &Vector3<f64>) -> bool {
-        let (cyl, centre) = self.cylinder();
-        cyl.segment_enters_interior(&(a - centre), &(b - centre))
+        self.cylinder().is_ok_and(|(cyl, centre)| cyl.segment_enters_interior(&(a - centre), &(b - centre)))
     }
 
     /// The torso as a [`collision`] shape and its pose, for clearance queries with thick links.
     pub fn collision_shape(&self) -> Result<(Isometry3<f64>, Shape)> {
-        self.validate()?;
-        let (cyl, centre) = self.cylinder();
-        let shape = Shape::elliptic_cylinder(cyl.semi_axis_x, cyl.semi_axis_y, cyl.half_height)
+        let (cyl, centre) = self.cylinder()?;
+        let shape = Shape::elliptic_cylinder(cyl.semi_axis_x(), cyl.semi_axis_y(), cyl.half_height())
             .map_err(|e| ArmError::InvalidChain { reason: format!("torso: {e}") })?;
         Ok((Isometry3::translation(centre.x, centre.y, centre.z), shape))
     }
@@ -242,9 +243,9 @@ pub fn clears_torso<const N: usize>(
     q: &SVector<f64, N>,
     torso: &Torso,
 ) -> Result<bool> {
-    torso.validate()?;
+    let body = torso.cylinder()?;
     chain.check_limits(q)?;
-    Ok(frames_clear(&chain.forward_unchecked(q), &torso.cylinder()))
+    Ok(frames_clear(&chain.forward_unchecked(q), &body))
 }
 
 /// Whether no segment between consecutive frame origins passes through the cylinder (centred
@@ -279,7 +280,7 @@ pub fn sweep<const N: usize>(chain: &SerialChain<N>, spec: &WorkspaceSpec) -> Re
         clear: 0,
     };
     let limits = *chain.limits();
-    let body = spec.torso.cylinder();
+    let body = spec.torso.cylinder()?;
     let mut w = reduce(spec.samples, make, |i| {
         let q = halton_joints_towards_limits(&limits, i as u64);
         let f = chain.forward_unchecked(&q);
