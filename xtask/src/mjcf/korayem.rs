@@ -27,7 +27,7 @@ use serial_arm_dh::workspace::Torso;
 use workspace_sweep::figure::DesignFile;
 
 use super::xml::Element;
-use super::{Export, arr, capsule, design_or, header, quat};
+use super::{Export, arr, body_at, capsule, design_or, header, quat};
 
 /// Mass (kg) and principal moments (kg m²) given to the links our model has massless: the least
 /// MuJoCo accepts is 1e-15 (`mjMINVAL`).
@@ -105,65 +105,52 @@ fn torso_mesh(t: &Torso) -> Element {
     Element::new("mesh").attr("name", "torso").nums("vertex", &v)
 }
 
+/// Body `link_{k+1}`: its placement at q = 0, inertia, hinge, the link's capsule and its DH
+/// frame's site (joint frames `j`, `post_k` as in [`Arm::joint_frames`]).
+fn link_body(arm: &Arm, k: usize, j: &[Isometry3<f64>; 6], post: &[Isometry3<f64>; 6]) -> Element {
+    let parent = if k == 0 { Isometry3::identity() } else { j[k - 1] };
+    let (mass, com, i) = arm.link_inertia(k, &post[k]);
+    let name = format!("link_{}", k + 1);
+    let mut body = body_at(&name, &parent, &j[k]);
+    body.push(if mass > 0.0 {
+        Element::new("inertial")
+            .nums("pos", &arr(&com))
+            .num("mass", mass)
+            .nums("fullinertia", &[i[(0, 0)], i[(1, 1)], i[(2, 2)], i[(0, 1)], i[(0, 2)], i[(1, 2)]])
+    } else {
+        Element::new("inertial")
+            .nums("pos", &[0.0; 3])
+            .num("mass", PLACEHOLDER_MASS)
+            .nums("diaginertia", &[PLACEHOLDER_MASS; 3])
+            .comment("massless in our model; MuJoCo needs some mass on a moving body")
+    });
+    let (lo, hi) = arm.limits[k];
+    // Korayem's joint values are the DH angles themselves (the placement is at q = 0): no `ref`.
+    let joint = Element::new("joint").attr("name", format!("joint_{}", k + 1)).attr("type", "hinge");
+    body.push(joint.attr("axis", "0 0 1").nums("range", &[lo, hi]));
+    // The link drawn from its joint to the next joint (or to the wrist for link 6).
+    let end = if k < 5 { (j[k].inverse() * j[k + 1]).translation.vector } else { post[5].translation.vector };
+    if end.norm() > 1e-9 {
+        body.push(capsule(&format!("{name}_geom"), [0.0; 3], arr(&end), 0.025, "0.8 0.6 0.5 1"));
+    }
+    body.push(
+        Element::new("site")
+            .attr("name", format!("dh_frame_{}", k + 1))
+            .nums("pos", &arr(&post[k].translation.vector))
+            .nums("quat", &quat(&post[k].rotation.to_rotation_matrix()))
+            .num("size", 0.01),
+    );
+    body
+}
+
 /// The MJCF model of the arm.
 pub fn model(arm: &Arm) -> Result<Element, String> {
-    let zero = SVector::<f64, 6>::zeros();
-    let (j, post) = arm.joint_frames(&zero);
+    let (j, post) = arm.joint_frames(&SVector::<f64, 6>::zeros());
     let wtb = world_t_base();
-    let g_world = wtb.rotation * arm.gravity();
-    let mut bodies: Vec<Element> = Vec::new();
-    for k in 0..6 {
-        let parent = if k == 0 { Isometry3::identity() } else { j[k - 1] };
-        let rel = parent.inverse() * j[k];
-        let (mass, com, inertia) = arm.link_inertia(k, &post[k]);
-        let name = format!("link_{}", k + 1);
-        let mut body = Element::new("body")
-            .attr("name", &name)
-            .nums("pos", &arr(&rel.translation.vector))
-            .nums("quat", &quat(&rel.rotation.to_rotation_matrix()));
-        if mass > 0.0 {
-            let i = inertia;
-            body.push(
-                Element::new("inertial")
-                    .nums("pos", &arr(&com))
-                    .num("mass", mass)
-                    .nums("fullinertia", &[i[(0, 0)], i[(1, 1)], i[(2, 2)], i[(0, 1)], i[(0, 2)], i[(1, 2)]]),
-            );
-        } else {
-            body.push(
-                Element::new("inertial")
-                    .nums("pos", &[0.0; 3])
-                    .num("mass", PLACEHOLDER_MASS)
-                    .nums("diaginertia", &[PLACEHOLDER_MASS; 3])
-                    .comment("massless in our model; MuJoCo needs some mass on a moving body"),
-            );
-        }
-        let (lo, hi) = arm.limits[k];
-        body.push(
-            Element::new("joint")
-                .attr("name", format!("joint_{}", k + 1))
-                .attr("type", "hinge")
-                .attr("axis", "0 0 1")
-                .nums("range", &[lo, hi]),
-        );
-        // The link drawn from its joint to the next joint (or to the wrist for link 6).
-        let end =
-            if k < 5 { (j[k].inverse() * j[k + 1]).translation.vector } else { post[5].translation.vector };
-        if end.norm() > 1e-9 {
-            body.push(capsule(&format!("{name}_geom"), [0.0; 3], arr(&end), 0.025, "0.8 0.6 0.5 1"));
-        }
-        body.push(
-            Element::new("site")
-                .attr("name", format!("dh_frame_{}", k + 1))
-                .nums("pos", &arr(&post[k].translation.vector))
-                .nums("quat", &quat(&post[k].rotation.to_rotation_matrix()))
-                .num("size", 0.01),
-        );
-        bodies.push(body);
-    }
     // Nest link_6 inside link_5 ... inside link_1.
-    let mut chain = bodies.pop().ok_or("empty chain")?;
-    while let Some(mut parent) = bodies.pop() {
+    let mut chain = link_body(arm, 5, &j, &post);
+    for k in (0..5).rev() {
+        let mut parent = link_body(arm, k, &j, &post);
         parent.push(chain);
         chain = parent;
     }
@@ -179,6 +166,7 @@ pub fn model(arm: &Arm) -> Result<Element, String> {
         )
         .child(Element::new("site").attr("name", "shoulder").num("size", 0.02))
         .child(chain);
+    let g_world = wtb.rotation * arm.gravity();
     let option = Element::new("option")
         .num("timestep", 0.001)
         .nums("gravity", &arr(&g_world))
@@ -192,11 +180,9 @@ pub fn model(arm: &Arm) -> Result<Element, String> {
     );
     root.push(Element::new("asset").child(torso_mesh(&arm.torso)));
     root.push(Element::new("worldbody").child(Element::new("light").attr("pos", "0 0 2")).child(base));
-    let mut act = Element::new("actuator");
-    for k in 1..=6 {
-        act.push(Element::new("motor").attr("name", format!("tau_{k}")).attr("joint", format!("joint_{k}")));
-    }
-    root.push(act);
+    root.push(Element::new("actuator").children((1..=6).map(|k| {
+        Element::new("motor").attr("name", format!("tau_{k}")).attr("joint", format!("joint_{k}"))
+    })));
     Ok(root)
 }
 

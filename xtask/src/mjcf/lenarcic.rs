@@ -28,7 +28,10 @@ use workspace_sweep::figure::DesignFile;
 
 use super::leg::Leg;
 use super::xml::Element;
-use super::{Export, GRAVITY, arr, capsule, cylinder_inertial, design_or, header, quat, site};
+use super::{
+    Export, GRAVITY, arr, capsule, closed_loop_option, cylinder_inertial, design_or, header, position, quat,
+    site,
+};
 
 /// Seeds of the reference poses (static and dynamic sets are disjoint streams).
 pub const STATIC_SEED: u64 = 14;
@@ -57,6 +60,10 @@ pub const SOLIMP: [f64; 5] = [0.9999, 0.9999, 0.001, 0.5, 2.0];
 /// The slides' armature (kg): the reflected inertia of a leg's drive (a ball screw and its
 /// motor); it keeps the stiff position loop stable at [`TIMESTEP`].
 pub const ARMATURE: f64 = 1.0;
+
+/// The plates' thickness, as a fraction of h (the platform's radius is 1.2 r_P, the base's
+/// 1.15 r_B).
+pub const PLATE: f64 = 0.04;
 
 /// The legs' housing radius, as a fraction of h (the rods are 0.6 of it).
 pub const LEG_RADIUS: f64 = 0.03;
@@ -166,17 +173,12 @@ fn outer_legs(s: &Shoulder, n: &PoseValues) -> Vec<Leg> {
         .collect()
 }
 
-/// The MJCF model of a shoulder.
-pub fn model(s: &Shoulder) -> Result<Element, String> {
-    let (h, a, b, p) = s.geometry();
-    let n = s.neutral()?;
+/// The platform on its ball joint at C, placed at the neutral rotation.
+fn platform_body(s: &Shoulder, n: &PoseValues) -> Element {
+    let (h, a, _, p) = s.geometry();
     let r_leg = LEG_RADIUS * h;
-    let ctrl = s.ranges.map(|r| widen(r, CTRL_MARGIN));
-    let joint = s.ranges.map(|r| widen(r, JOINT_MARGIN));
-    let legs = outer_legs(s, &n);
     let r_p = p[0].xy().norm();
-    let r_b = b[0].norm();
-    let plate = 0.04 * h;
+    let plate = PLATE * h;
     let (platform_inertial, _) = cylinder_inertial(DENSITY, 1.2 * r_p, plate, [0.0, 0.0, a]);
     let mut platform = Element::new("body")
         .attr("name", "platform")
@@ -196,10 +198,16 @@ pub fn model(s: &Shoulder) -> Result<Element, String> {
     for (i, pi) in p.iter().enumerate() {
         platform.push(site(&format!("platform_p{}", i + 1), arr(pi), 0.5 * r_leg));
     }
-    let l0n = n.lengths[0];
-    let l0_part = s.ranges[0].0;
-    let (rod_inertial, _) = cylinder_inertial(DENSITY, 0.6 * r_leg, l0_part, [0.0, 0.0, -0.5 * l0_part]);
-    let central = Element::new("body")
+    platform
+}
+
+/// The central leg's rod on its slide along the base z (Eq. 7), carrying the platform.
+fn central_rod(s: &Shoulder, n: &PoseValues) -> Element {
+    let r_leg = LEG_RADIUS * s.geometry().0;
+    let range = widen(s.ranges[0], JOINT_MARGIN);
+    let (l0n, part) = (n.lengths[0], s.ranges[0].0);
+    let (rod_inertial, _) = cylinder_inertial(DENSITY, 0.6 * r_leg, part, [0.0, 0.0, -0.5 * part]);
+    Element::new("body")
         .attr("name", "leg0_rod")
         .nums("pos", &[0.0, 0.0, l0n])
         .child(rod_inertial)
@@ -209,11 +217,18 @@ pub fn model(s: &Shoulder) -> Result<Element, String> {
                 .attr("type", "slide")
                 .attr("axis", "0 0 1")
                 .num("ref", l0n)
-                .nums("range", &[joint[0].0, joint[0].1])
+                .nums("range", &[range.0, range.1])
                 .num("armature", ARMATURE),
         )
-        .child(capsule("leg0_rod", [0.0, 0.0, -l0_part], [0.0, 0.0, 0.0], 0.6 * r_leg, "0.75 0.75 0.8 1"))
-        .child(platform);
+        .child(capsule("leg0_rod", [0.0, 0.0, -part], [0.0, 0.0, 0.0], 0.6 * r_leg, "0.75 0.75 0.8 1"))
+        .child(platform_body(s, n))
+}
+
+/// The fixed base: plate, the central leg's housing, the sites b_i, and every leg.
+fn base_body(s: &Shoulder, n: &PoseValues, legs: &[Leg]) -> Result<Element, String> {
+    let (h, _, b, _) = s.geometry();
+    let r_leg = LEG_RADIUS * h;
+    let plate = PLATE * h;
     let mut base = Element::new("body")
         .attr("name", "base")
         .child(
@@ -221,24 +236,26 @@ pub fn model(s: &Shoulder) -> Result<Element, String> {
                 .attr("name", "base_plate")
                 .attr("type", "cylinder")
                 .nums("pos", &[0.0, 0.0, -0.5 * plate])
-                .nums("size", &[1.15 * r_b, 0.5 * plate])
+                .nums("size", &[1.15 * b[0].norm(), 0.5 * plate])
                 .attr("rgba", "0.5 0.5 0.5 1"),
         )
-        .child(capsule("leg0_housing", [0.0; 3], [0.0, 0.0, l0_part], r_leg, "0.3 0.4 0.6 1"));
+        .child(capsule("leg0_housing", [0.0; 3], [0.0, 0.0, s.ranges[0].0], r_leg, "0.3 0.4 0.6 1"));
     for (i, bi) in b.iter().enumerate() {
         base.push(site(&format!("base_b{}", i + 1), arr(bi), 0.5 * r_leg));
     }
-    base.push(central);
-    for leg in &legs {
+    base.push(central_rod(s, n));
+    for leg in legs {
         base.push(leg.body()?);
     }
-    let option = Element::new("option")
-        .num("timestep", TIMESTEP)
-        .nums("gravity", &[-GRAVITY, 0.0, 0.0])
-        .attr("integrator", "implicitfast")
-        .attr("solver", "Newton")
-        .attr("iterations", "100")
-        .num("tolerance", 1e-12);
+    Ok(base)
+}
+
+/// The MJCF model of a shoulder.
+pub fn model(s: &Shoulder) -> Result<Element, String> {
+    let h = s.geometry().0;
+    let n = s.neutral()?;
+    let legs = outer_legs(s, &n);
+    let option = closed_loop_option(TIMESTEP, &Vector3::new(-GRAVITY, 0.0, 0.0));
     let mut root = header(
         "lenarcic_parallel_shoulder",
         "Lenarcic, Stanisic, Parenti-Castelli: the 4-DOF parallel shoulder, generated by `cargo xtask mjcf lenarcic`. \
@@ -247,27 +264,16 @@ pub fn model(s: &Shoulder) -> Result<Element, String> {
         vec![Element::new("equality").nums("solref", &SOLREF).nums("solimp", &SOLIMP)],
     );
     root.push(Element::new("statistic").num("extent", 2.0 * h).nums("center", &[0.0, 0.0, 0.5 * h]));
-    root.push(
-        Element::new("worldbody")
-            .child(Element::new("light").nums("pos", &[2.0 * h, 0.0, 3.0 * h]).attr("dir", "-0.5 0 -1"))
-            .child(base),
-    );
+    let light = Element::new("light").nums("pos", &[2.0 * h, 0.0, 3.0 * h]).attr("dir", "-0.5 0 -1");
+    root.push(Element::new("worldbody").child(light).child(base_body(s, &n, &legs)?));
     root.push(
         Element::new("equality")
             .children(legs.iter().enumerate().map(|(i, l)| l.closure(&format!("platform_p{}", i + 1)))),
     );
-    let mut act = Element::new("actuator");
-    for (i, r) in ctrl.iter().enumerate() {
-        act.push(
-            Element::new("position")
-                .attr("name", format!("l{i}"))
-                .attr("joint", format!("leg{i}_slide"))
-                .num("kp", ACTUATOR_KP)
-                .num("kv", ACTUATOR_KV)
-                .nums("ctrlrange", &[r.0, r.1]),
-        );
-    }
-    root.push(act);
+    let ctrl = s.ranges.map(|r| widen(r, CTRL_MARGIN));
+    root.push(Element::new("actuator").children(ctrl.iter().enumerate().map(|(i, r)| {
+        position(&format!("l{i}"), &format!("leg{i}_slide"), ACTUATOR_KP, ACTUATOR_KV, [r.0, r.1])
+    })));
     Ok(root)
 }
 

@@ -19,7 +19,7 @@ pub mod lenarcic;
 pub mod suh;
 pub mod xml;
 
-use nalgebra::{Rotation3, UnitQuaternion, Vector3};
+use nalgebra::{Isometry3, Rotation3, UnitQuaternion, Vector3};
 use std::path::Path;
 use workspace_sweep::figure::DesignFile;
 use xml::Element;
@@ -193,6 +193,48 @@ pub(crate) fn header(model: &str, comment: &str, option: Element, defaults: Vec<
                 .children(defaults),
         )
         .comment(comment)
+}
+
+/// A body named `name` placed at `child` relative to `parent` (both in one frame).
+pub(crate) fn body_at(name: &str, parent: &Isometry3<f64>, child: &Isometry3<f64>) -> Element {
+    let rel = parent.inverse() * child;
+    Element::new("body")
+        .attr("name", name)
+        .nums("pos", &arr(&rel.translation.vector))
+        .nums("quat", &quat(&rel.rotation.to_rotation_matrix()))
+}
+
+/// A hinge about the body's z axis whose value is `reference` at the default configuration,
+/// limited to `range`.
+pub(crate) fn hinge(name: &str, reference: f64, range: [f64; 2]) -> Element {
+    Element::new("joint")
+        .attr("name", name)
+        .attr("type", "hinge")
+        .attr("axis", "0 0 1")
+        .num("ref", reference)
+        .nums("range", &range)
+}
+
+/// A position actuator on `joint` with gains `kp`, `kv` and a control range.
+pub(crate) fn position(name: &str, joint: &str, kp: f64, kv: f64, range: [f64; 2]) -> Element {
+    Element::new("position")
+        .attr("name", name)
+        .attr("joint", joint)
+        .num("kp", kp)
+        .num("kv", kv)
+        .nums("ctrlrange", &range)
+}
+
+/// The solver options of both closed-loop models (see [`lenarcic::TIMESTEP`] for the reasons):
+/// `implicitfast`, Newton with 100 iterations and tolerance 1e-12, gravity `g` (world frame).
+pub(crate) fn closed_loop_option(timestep: f64, g: &Vector3<f64>) -> Element {
+    Element::new("option")
+        .num("timestep", timestep)
+        .nums("gravity", &arr(g))
+        .attr("integrator", "implicitfast")
+        .attr("solver", "Newton")
+        .attr("iterations", "100")
+        .num("tolerance", 1e-12)
 }
 
 /// `[x, y, z]` of a vector.

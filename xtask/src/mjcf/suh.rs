@@ -30,14 +30,16 @@
 //! Only this file calls `actuated_arm` (see [`SuhArm`]).
 
 use actuated_arm::Design;
-use actuated_arm::arm::{ActuatorInputs, Arm, JointAngles, joint_distance};
-use nalgebra::{Isometry3, Rotation3, Translation3, UnitQuaternion, Vector2, Vector3};
+use nalgebra::{Isometry3, Rotation3, Vector3};
 use serde_json::{Value, json};
 use workspace_sweep::figure::DesignFile;
 
 use super::leg::Leg;
 use super::xml::Element;
-use super::{Export, GRAVITY, arr, capsule, cylinder_inertial, design_or, header, quat, site};
+use super::{
+    Export, GRAVITY, arr, body_at, capsule, closed_loop_option, cylinder_inertial, design_or, header, hinge,
+    position, quat, site,
+};
 
 /// Metres per millimetre: the model is in metres.
 pub const M_PER_MM: f64 = 1e-3;
@@ -74,187 +76,15 @@ pub const SERVO_ARMATURE: f64 = 0.1;
 pub const SOLREF: [f64; 2] = super::lenarcic::SOLREF;
 /// `solimp` of the loop closures.
 pub const SOLIMP: [f64; 5] = super::lenarcic::SOLIMP;
+/// The slides' joint range: the stroke times these factors (a limit engaging in simulation
+/// would fight the actuator); the control range is the stroke.
+pub const STROKE_SLACK: (f64, f64) = (0.95, 1.05);
 /// Density of every part (kg/m³).
 pub const DENSITY: f64 = 1000.0;
 
-/// The arm and what the model needs of it: the only place this module meets `actuated_arm`.
-pub struct SuhArm {
-    arm: Arm,
-}
-
-/// One configuration: the chain's joints with the design angles of elbow and wrist.
-#[derive(Debug, Clone, Copy)]
-pub struct Config {
-    /// The serial chain's joints (shoulder rotation, DH θ_1, θ_2, θ_3).
-    pub joints: JointAngles,
-    /// The elbow's design angle (rad).
-    pub elbow: f64,
-    /// The wrist's design angle (rad).
-    pub wrist: f64,
-}
-
-/// The frames the model places bodies at, in s (metres): e, 1, 2, 3, T, and the drives'
-/// pre-joint planes of links 1 and 3.
-/// Attachment points in s (m): the shoulder's base points, its platform points, and the
-/// (fixed, moving) ends of L1, L2 and L3.
-type Points = ([Vector3<f64>; 3], [Vector3<f64>; 3], [[Vector3<f64>; 2]; 3]);
-
-struct Placed {
-    e: Isometry3<f64>,
-    f1: Isometry3<f64>,
-    f2: Isometry3<f64>,
-    f3: Isometry3<f64>,
-    tool: Isometry3<f64>,
-    elbow_plane: Isometry3<f64>,
-    wrist_plane: Isometry3<f64>,
-}
-
-fn metres(t: &Isometry3<f64>) -> Isometry3<f64> {
-    Isometry3::from_parts(Translation3::from(t.translation.vector * M_PER_MM), t.rotation)
-}
-
-fn in_plane(plane: &Isometry3<f64>, angle: f64, p: &Vector2<f64>) -> Vector3<f64> {
-    let turned =
-        UnitQuaternion::from_axis_angle(&Vector3::z_axis(), angle) * Vector3::new(p.x, p.y, 0.0) * M_PER_MM;
-    (plane * nalgebra::Point3::from(turned)).coords
-}
-
-impl SuhArm {
-    /// The arm of a design (default: the paper's).
-    pub fn new(design: &Design) -> Result<Self, String> {
-        Ok(Self { arm: Arm::new(design).map_err(|e| e.to_string())? })
-    }
-
-    fn design(&self) -> &Design {
-        &self.arm.design
-    }
-
-    /// The configuration of given design angles and shoulder rotation.
-    pub fn config(&self, shoulder: Rotation3<f64>, elbow: f64, servo: f64, wrist: f64) -> Config {
-        let joints = JointAngles {
-            shoulder,
-            theta1: self.arm.theta1_of_elbow(elbow),
-            theta2: servo,
-            theta3: self.arm.theta3_of_wrist(wrist),
-        };
-        Config { joints, elbow, wrist }
-    }
-
-    /// The default configuration (see the module doc).
-    pub fn neutral(&self) -> Config {
-        let mid = |r: [f64; 2]| 0.5 * (r[0] + r[1]);
-        self.config(
-            kin_core::rotation::rot_z(SHOULDER_TWIST),
-            mid(self.arm.elbow.allowed_hull()),
-            mid(self.arm.servo_range),
-            mid(self.arm.wrist.allowed_hull()),
-        )
-    }
-
-    /// The actuator variables of a configuration (Sec. VI), checked against strokes and ranges,
-    /// in metres: `[S1, S2, S3, L1, L2, L3]` and the servo angle.
-    pub fn actuators(&self, c: &Config) -> Result<([f64; 6], f64), String> {
-        let x: ActuatorInputs = self.arm.actuators_of(&c.joints).map_err(|e| e.to_string())?;
-        let [l1, l2] = self.arm.elbow.lengths(c.elbow).map_err(|e| e.to_string())?;
-        let l3 = self.arm.wrist.length(c.wrist).map_err(|e| e.to_string())?;
-        let s = x.shoulder_mm;
-        Ok(([s[0], s[1], s[2], l1, l2, l3].map(|v| v * M_PER_MM), x.theta2))
-    }
-
-    /// The configuration our direct kinematics reaches when the actuators move from the default
-    /// configuration's values to these on a straight line (the commanded ramp of the dynamic
-    /// check), followed in [`TRACK_STEPS`] steps, each taking the assembly of the complete direct
-    /// kinematics (`Arm::forward_all`) nearest the previous step (`arm::joint_distance`). The shoulder has several
-    /// assemblies close together (two within the sampled box at some poses), so the assembly is
-    /// the one connected to the start, as in a simulation.
-    pub fn forward(&self, lengths_m: &[f64; 6], servo: f64) -> Result<Config, String> {
-        let n = self.neutral();
-        let (start, servo0) = self.actuators(&n)?;
-        let mut prev = n.joints;
-        for k in 1..=TRACK_STEPS {
-            let t = k as f64 / TRACK_STEPS as f64;
-            let l = |i: usize| (start[i] + t * (lengths_m[i] - start[i])) / M_PER_MM;
-            let x = ActuatorInputs {
-                shoulder_mm: [l(0), l(1), l(2)],
-                l1_mm: l(3),
-                theta2: servo0 + t * (servo - servo0),
-                l3_mm: l(5),
-            };
-            let all = self.arm.forward_all(&x).map_err(|e| format!("tracking step {k}: {e}"))?;
-            prev = all
-                .iter()
-                .map(|p| p.joints)
-                .min_by(|a, b| joint_distance(a, &prev).total_cmp(&joint_distance(b, &prev)))
-                .ok_or_else(|| format!("tracking step {k}: no assembly"))?;
-        }
-        let elbow = prev.theta1 - self.arm.theta1_of_elbow(0.0);
-        let wrist = prev.theta3 - self.arm.theta3_of_wrist(0.0);
-        Ok(Config { joints: prev, elbow, wrist })
-    }
-
-    fn placed(&self, c: &Config) -> Placed {
-        let f = self.arm.chain.frames(&c.joints);
-        let links = self.arm.chain.links;
-        // The pre-joint frame of a modified-DH link: its frame at θ = 0 without the Tz(d).
-        let plane = |q: JointAngles, k: usize, frame: usize| {
-            metres(&(self.arm.chain.frames(&q)[frame] * Translation3::new(0.0, 0.0, -links[k].params.d)))
-        };
-        let q1 = JointAngles { theta1: 0.0, ..c.joints };
-        let q3 = JointAngles { theta3: 0.0, ..c.joints };
-        let half_turn = Isometry3::rotation(Vector3::z() * core::f64::consts::PI);
-        Placed {
-            e: metres(&f[0]),
-            f1: metres(&f[2]),
-            f2: metres(&f[3]),
-            f3: metres(&f[4]),
-            tool: metres(&f[5]),
-            elbow_plane: plane(q1, 0, 2),
-            wrist_plane: plane(q3, 2, 4) * half_turn,
-        }
-    }
-
-    /// Every attachment point in s (m): shoulder base and platform points, L1, L2 (fixed,
-    /// moving), L3 (fixed, moving).
-    fn points(&self, c: &Config) -> Points {
-        let d = self.design();
-        let p = self.placed(c);
-        let base = d.shoulder.base_mm.map(|b| b * M_PER_MM);
-        let plat =
-            d.shoulder.platform_mm.map(|r| p.e * nalgebra::Point3::from(r * M_PER_MM)).map(|q| q.coords);
-        let drive = |plane: &Isometry3<f64>, angle: f64, dd: &actuated_arm::design::DriveDesign| {
-            [in_plane(plane, 0.0, &dd.fixed_mm), in_plane(plane, angle, &dd.moving_mm)]
-        };
-        let drives = [
-            drive(&p.elbow_plane, c.elbow, &d.elbow.l1),
-            drive(&p.elbow_plane, c.elbow, &d.elbow.l2),
-            drive(&p.wrist_plane, c.wrist, &d.wrist.l3),
-        ];
-        (base, plat, drives)
-    }
-
-    /// Pose `index` of stream `seed`: a random shoulder rotation (ZYX angles in the box of
-    /// [`SHOULDER_SPREAD`]), elbow and wrist in their allowed hulls, servo in range; the
-    /// first of up to 64 draws whose actuators are all in stroke.
-    pub fn random(&self, seed: u64, index: u64) -> Result<Config, String> {
-        let mut g = kin_core::so3::SplitMix64::for_index(seed, index);
-        let mut u = |r: [f64; 2]| r[0] + (r[1] - r[0]) * g.next_f64();
-        for _ in 0..64 {
-            let [a, b] = SHOULDER_SPREAD;
-            let r =
-                kin_core::rotation::zyx(u([SHOULDER_TWIST - a, SHOULDER_TWIST + a]), u([-b, b]), u([-b, b]));
-            let c = self.config(
-                r,
-                u(self.arm.elbow.allowed_hull()),
-                u(self.arm.servo_range),
-                u(self.arm.wrist.allowed_hull()),
-            );
-            if self.actuators(&c).is_ok() {
-                return Ok(c);
-            }
-        }
-        Err(format!("no pose in stroke found for index {index}"))
-    }
-}
+mod geometry;
+use geometry::in_frame;
+pub use geometry::{Config, SuhArm};
 
 struct Built {
     root: Element,
@@ -312,21 +142,13 @@ fn legs_at(s: &SuhArm, n: &Config) -> Vec<(Leg, String)> {
     out
 }
 
-fn body_at(name: &str, parent: &Isometry3<f64>, child: &Isometry3<f64>) -> Element {
-    let rel = parent.inverse() * child;
-    Element::new("body")
-        .attr("name", name)
-        .nums("pos", &arr(&rel.translation.vector))
-        .nums("quat", &quat(&rel.rotation.to_rotation_matrix()))
-}
-
 fn local(frame: &Isometry3<f64>, p: &Vector3<f64>) -> [f64; 3] {
     arr(&(frame.inverse() * nalgebra::Point3::from(*p)).coords)
 }
 
+/// A uniform rod from `a` to `b` (body coordinates) as the body's inertia: a cylinder along
+/// that segment, its axes turned onto it with `quat`.
 fn link_inertial(a: [f64; 3], b: [f64; 3], radius: f64) -> Element {
-    // A uniform rod from a to b, as a cylinder along that segment (inertia in a frame aligned
-    // with it, written with `quat`).
     let (va, vb) = (Vector3::from(a), Vector3::from(b));
     let len = (vb - va).norm().max(radius);
     let rot = super::z_to(&(vb - va)).unwrap_or_else(|_| Rotation3::identity());
@@ -335,82 +157,73 @@ fn link_inertial(a: [f64; 3], b: [f64; 3], radius: f64) -> Element {
     inertial.nums("quat", &quat(&rot))
 }
 
-fn build(s: &SuhArm) -> Result<Built, String> {
-    let n = s.neutral();
-    s.actuators(&n)?;
-    let p = s.placed(&n);
-    let d = s.design();
-    let (base_pts, _, drives) = s.points(&n);
-    let legs = legs_at(s, &n);
-    let bones = 0.02;
-    let (e_to_1, one_to_2) =
-        ((p.e.inverse() * p.f1).translation.vector, (p.f1.inverse() * p.f2).translation.vector);
-    // hand: from the wrist to the tool point
-    let hand_end = (p.f3.inverse() * p.tool).translation.vector;
+/// The bone radius (m) of upper arm and forearm; the wrist link and hand are half of it.
+pub const BONE_RADIUS: f64 = 0.02;
+/// Length (m) drawn of the wrist link behind the wrist.
+const WRIST_LINK_M: f64 = 0.05;
+const SKIN: &str = "0.85 0.7 0.6 1";
+
+/// The forearm with the servo's wrist link, the wrist drive and the hand (DH frames 1-3).
+fn forearm(s: &SuhArm, n: &Config, legs: &[(Leg, String)]) -> Result<Element, String> {
+    let (p, (_, _, drives)) = (s.placed(n), s.points(n));
+    let (one_to_2, hand_end) =
+        ((p.f1.inverse() * p.f2).translation.vector, (p.f3.inverse() * p.tool).translation.vector);
+    let b = BONE_RADIUS;
+    let wrist_range = s.arm.wrist.range.map(|w| s.arm.theta3_of_wrist(w));
     let hand = body_at("hand", &p.f2, &p.f3)
-        .child(link_inertial([0.0; 3], arr(&hand_end), 0.5 * bones))
-        .child(
-            Element::new("joint")
-                .attr("name", "wrist")
-                .attr("type", "hinge")
-                .attr("axis", "0 0 1")
-                .num("ref", n.joints.theta3)
-                .nums("range", &s.arm.wrist.range.map(|w| s.arm.theta3_of_wrist(w))),
-        )
-        .child(capsule("hand", [0.0; 3], arr(&hand_end), 0.5 * bones, "0.85 0.7 0.6 1"))
+        .child(link_inertial([0.0; 3], arr(&hand_end), 0.5 * b))
+        .child(hinge("wrist", n.joints.theta3, wrist_range))
+        .child(capsule("hand", [0.0; 3], arr(&hand_end), 0.5 * b, SKIN))
         .child(site("tool", arr(&hand_end), 0.01))
         .child(site("hand_l3", local(&p.f3, &drives[2][1]), 0.005));
     let mut wrist_link = body_at("wrist_link", &p.f1, &p.f2)
-        .child(link_inertial([0.0; 3], [0.0, 0.0, -0.05], 0.5 * bones))
-        .child(
-            Element::new("joint")
-                .attr("name", "wrist_servo")
-                .attr("type", "hinge")
-                .attr("axis", "0 0 1")
-                .num("ref", n.joints.theta2)
-                .nums("range", &s.arm.servo_range)
-                .num("armature", SERVO_ARMATURE),
-        )
-        .child(capsule("wrist_link", [0.0, 0.0, -0.05], [0.0; 3], 0.6 * bones, "0.7 0.7 0.75 1"));
-    let mut forearm = body_at("forearm", &p.e, &p.f1)
-        .child(link_inertial([0.0; 3], arr(&one_to_2), bones))
-        .child(
-            Element::new("joint")
-                .attr("name", "elbow")
-                .attr("type", "hinge")
-                .attr("axis", "0 0 1")
-                .num("ref", n.joints.theta1)
-                .nums(
-                    "range",
-                    &[
-                        s.arm.theta1_of_elbow(s.arm.elbow.range[0]),
-                        s.arm.theta1_of_elbow(s.arm.elbow.range[1]),
-                    ],
-                ),
-        )
-        .child(capsule("forearm", [0.0; 3], arr(&one_to_2), bones, "0.85 0.7 0.6 1"))
-        .child(site("forearm_l1", local(&p.f1, &drives[0][1]), 0.005))
-        .child(site("forearm_l2", local(&p.f1, &drives[1][1]), 0.005));
-    let mut upper = body_at("upper_arm", &Isometry3::identity(), &p.e)
-        .child(link_inertial([0.0; 3], arr(&e_to_1), bones))
-        .child(Element::new("joint").attr("name", "upper_arm_ball").attr("type", "ball"))
-        .child(capsule("upper_arm", [0.0; 3], arr(&e_to_1), bones, "0.85 0.7 0.6 1"));
-    for (i, r) in d.shoulder.platform_mm.iter().enumerate() {
-        upper.push(site(&format!("upper_arm_r{}", i + 1), arr(&(r * M_PER_MM)), 0.005));
-    }
+        .child(link_inertial([0.0; 3], [0.0, 0.0, -WRIST_LINK_M], 0.5 * b))
+        .child(hinge("wrist_servo", n.joints.theta2, s.arm.servo_range).num("armature", SERVO_ARMATURE))
+        .child(capsule("wrist_link", [0.0, 0.0, -WRIST_LINK_M], [0.0; 3], 0.6 * b, "0.7 0.7 0.75 1"));
     for (leg, _) in &legs[5..] {
         wrist_link.push(leg.body()?);
     }
     wrist_link.push(hand);
-    forearm.push(wrist_link);
+    let elbow_range = s.arm.elbow.range.map(|e| s.arm.theta1_of_elbow(e));
+    Ok(body_at("forearm", &p.e, &p.f1)
+        .child(link_inertial([0.0; 3], arr(&one_to_2), b))
+        .child(hinge("elbow", n.joints.theta1, elbow_range))
+        .child(capsule("forearm", [0.0; 3], arr(&one_to_2), b, SKIN))
+        .child(site("forearm_l1", local(&p.f1, &drives[0][1]), 0.005))
+        .child(site("forearm_l2", local(&p.f1, &drives[1][1]), 0.005))
+        .child(wrist_link))
+}
+
+/// The upper arm on its ball, with the elbow drives and the forearm.
+fn upper_arm(s: &SuhArm, n: &Config, legs: &[(Leg, String)]) -> Result<Element, String> {
+    let p = s.placed(n);
+    let e_to_1 = (p.e.inverse() * p.f1).translation.vector;
+    let mut upper = body_at("upper_arm", &Isometry3::identity(), &p.e)
+        .child(link_inertial([0.0; 3], arr(&e_to_1), BONE_RADIUS))
+        .child(Element::new("joint").attr("name", "upper_arm_ball").attr("type", "ball"))
+        .child(capsule("upper_arm", [0.0; 3], arr(&e_to_1), BONE_RADIUS, SKIN));
+    for (i, r) in s.design().shoulder.platform_mm.iter().enumerate() {
+        upper.push(site(&format!("upper_arm_r{}", i + 1), arr(&(r * M_PER_MM)), 0.005));
+    }
     for (leg, _) in &legs[3..5] {
         upper.push(leg.body()?);
     }
-    upper.push(forearm);
-    let world = Isometry3::rotation(Vector3::x() * core::f64::consts::PI);
+    upper.push(forearm(s, n, legs)?);
+    Ok(upper)
+}
+
+/// `world_T_s`: the shoulder frame turned by π about x, so that the world's z is up.
+fn world_t_s() -> Isometry3<f64> {
+    Isometry3::rotation(Vector3::x() * core::f64::consts::PI)
+}
+
+/// The fixed base: plate, ball, the sites r_i^s, the shoulder legs and the arm.
+fn base(s: &SuhArm, n: &Config, legs: &[(Leg, String)]) -> Result<Element, String> {
+    let d = s.design();
+    let (base_pts, _, _) = s.points(n);
     let mut base = Element::new("body")
         .attr("name", "base")
-        .nums("quat", &quat(&world.rotation.to_rotation_matrix()))
+        .nums("quat", &quat(&world_t_s().rotation.to_rotation_matrix()))
         .child(
             Element::new("geom")
                 .attr("name", "base_plate")
@@ -435,46 +248,40 @@ fn build(s: &SuhArm) -> Result<Built, String> {
     for (leg, _) in &legs[..3] {
         base.push(leg.body()?);
     }
-    base.push(upper);
-    let g = world.rotation * Vector3::new(0.0, 0.0, GRAVITY);
-    let option = Element::new("option")
-        .num("timestep", TIMESTEP)
-        .nums("gravity", &arr(&g))
-        .attr("integrator", "implicitfast")
-        .attr("solver", "Newton")
-        .attr("iterations", "100")
-        .num("tolerance", 1e-12);
+    base.push(upper_arm(s, n, legs)?);
+    Ok(base)
+}
+
+fn build(s: &SuhArm) -> Result<Built, String> {
+    let n = s.neutral();
+    s.actuators(&n)?;
+    let legs = legs_at(s, &n);
+    let g = world_t_s().rotation * Vector3::new(0.0, 0.0, GRAVITY);
     let mut root = header(
         "suh_closed_loop_arm",
         "Suh, Deacon, Keller: the closed-loop anthropomorphic arm, generated by `cargo xtask mjcf suh`. \
          Metres (the paper's mm / 1000); linear actuators take lengths, the servo an angle.",
-        option,
+        closed_loop_option(TIMESTEP, &g),
         vec![Element::new("equality").nums("solref", &SOLREF).nums("solimp", &SOLIMP)],
     );
-    root.push(Element::new("worldbody").child(Element::new("light").attr("pos", "0 0 1.5")).child(base));
-    root.push(Element::new("equality").children(legs.iter().map(|(l, tip)| l.closure(tip))));
-    let mut act = Element::new("actuator");
-    for (leg, _) in &legs {
-        let (lo, hi) = leg.range;
-        // The control range is the stroke itself (the joint range is 5 % wider).
-        let ctrl = [lo / 0.95, hi / 1.05];
-        act.push(
-            Element::new("position")
-                .attr("name", &leg.name)
-                .attr("joint", leg.slide())
-                .num("kp", ACTUATOR_KP)
-                .num("kv", ACTUATOR_KV)
-                .nums("ctrlrange", &ctrl),
-        );
-    }
-    act.push(
-        Element::new("position")
-            .attr("name", "wrist_servo")
-            .attr("joint", "wrist_servo")
-            .num("kp", SERVO_KP)
-            .num("kv", SERVO_KV)
-            .nums("ctrlrange", &s.arm.servo_range),
+    root.push(
+        Element::new("worldbody")
+            .child(Element::new("light").attr("pos", "0 0 1.5"))
+            .child(base(s, &n, &legs)?),
     );
+    root.push(Element::new("equality").children(legs.iter().map(|(l, tip)| l.closure(tip))));
+    // The control range is the stroke itself (the joint range is 5 % wider).
+    let mut act = Element::new("actuator").children(legs.iter().map(|(leg, _)| {
+        let (lo, hi) = leg.range;
+        position(
+            &leg.name,
+            &leg.slide(),
+            ACTUATOR_KP,
+            ACTUATOR_KV,
+            [lo / STROKE_SLACK.0, hi / STROKE_SLACK.1],
+        )
+    }));
+    act.push(position("wrist_servo", "wrist_servo", SERVO_KP, SERVO_KV, s.arm.servo_range));
     root.push(act);
     Ok(Built { root, legs })
 }
@@ -497,7 +304,6 @@ fn pose_values(s: &SuhArm, legs: &[(Leg, String)], c: &Config) -> Result<(Value,
     q.insert("elbow".into(), json!([c.joints.theta1]));
     q.insert("wrist_servo".into(), json!([c.joints.theta2]));
     q.insert("wrist".into(), json!([c.joints.theta3]));
-    let in_frame = |f: &Isometry3<f64>, v: Vector3<f64>| f.rotation.inverse() * v;
     let vectors = [
         plat[0] - base[0],
         plat[1] - base[1],
