@@ -11,8 +11,9 @@ start=$(date +%s)
 python="$(bash sim/setup.sh)"
 out="$root/target/sim"
 mkdir -p "$out"
-cargo build --quiet -p xtask
-xtask="$root/target/debug/xtask"
+# The test profile: its dependencies are the ones `cargo test --workspace` builds next in CI.
+cargo build --quiet --profile test -p xtask
+xtask="${CARGO_TARGET_DIR:-$root/target}/debug/xtask"
 models=("$@")
 [ ${#models[@]} -gt 0 ] || models=(lenarcic suh korayem)
 passed=0 failed=0

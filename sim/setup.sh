@@ -9,7 +9,8 @@ venv="$root/target/sim-venv"
 req="$root/sim/requirements.txt"
 stamp="$venv/.requirements.sha256"
 want="$(sha256sum "$req" | cut -d' ' -f1)"
-python="${PYTHON:-python3.11}"
+# mujoco and pin ship wheels for this Python; PYTHON overrides the choice.
+python="${PYTHON:-$(command -v python3.11 || command -v python3)}"
 if [ -x "$venv/bin/python" ] && [ -f "$stamp" ] && [ "$(cat "$stamp")" = "$want" ]; then
   echo "sim venv up to date: $venv" >&2
 else
