@@ -17,14 +17,28 @@ xtask="${CARGO_TARGET_DIR:-$root/target}/debug/xtask"
 models=("$@")
 [ ${#models[@]} -gt 0 ] || models=(lenarcic suh korayem)
 passed=0 failed=0
+# Each case is MODEL or MODEL:DESIGN_FILE; the paper's Lenarčič design is also run as a user's
+# design file (docs/designs/), to check the --design path.
+cases=()
 for model in "${models[@]}"; do
-  "$xtask" mjcf "$model" --poses 100 --out "$out/$model.xml" --reference "$out/$model.json"
+  cases+=("$model")
+  [ "$model" = lenarcic ] && cases+=("lenarcic:docs/designs/parallel-shoulder-wide-platform.toml")
+done
+for case in "${cases[@]}"; do
+  model="${case%%:*}"
+  design=()
+  name="$model"
+  if [ "$case" != "$model" ]; then
+    design=(--design "${case#*:}")
+    name="$model-$(basename "${case#*:}" .toml)"
+  fi
+  "$xtask" mjcf "$model" "${design[@]}" --poses 100 --out "$out/$name.xml" --reference "$out/$name.json"
   case "$model" in
     korayem)
       "$xtask" urdf korayem > "$out/korayem.urdf.tmp" && mv "$out/korayem.urdf.tmp" "$out/korayem.urdf"
       cmd=("$python" sim/check_korayem.py "$out/korayem.xml" "$out/korayem.urdf" "$out/korayem.json") ;;
     *)
-      cmd=("$python" sim/check_closed_loop.py "$out/$model.xml" "$out/$model.json") ;;
+      cmd=("$python" sim/check_closed_loop.py "$out/$name.xml" "$out/$name.json") ;;
   esac
   if "${cmd[@]}"; then passed=$((passed + 1)); else failed=$((failed + 1)); fi
 done

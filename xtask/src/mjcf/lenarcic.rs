@@ -20,7 +20,7 @@
 //! Only this file calls `parallel_shoulder` (see [`Shoulder`]).
 
 use nalgebra::{Rotation3, Vector3};
-use parallel_shoulder::design::{Design, Mechanism};
+use parallel_shoulder::design::{Design, Mechanism, PHYSICAL_MODEL_H_M};
 use parallel_shoulder::inverse::PlatformAngles;
 use parallel_shoulder::workspace::{WorkspaceGrid, random_pose};
 use serde_json::{Value, json};
@@ -296,9 +296,14 @@ fn ctrl(lengths: &[f64; 4]) -> Value {
 }
 
 /// `cargo xtask mjcf lenarcic`: the model, and `poses` static poses plus `poses / 5` commanded
-/// ones (at least one).
+/// ones (at least one). The model is in metres: a design in units of h (`h = 1`, the default of
+/// design files) is built at the physical model's size h = 0.17 m; any other h is taken as
+/// metres. The masses, gains and armature are chosen for the physical model's size.
 pub fn export(design: Option<&DesignFile>, poses: usize) -> Result<Export, String> {
     let d: Design = design_or(design, Design::physical_model())?;
+    // A simulator needs a physical size: a design in units of h (h = 1, the design files'
+    // default) is exported at the physical model's size.
+    let d = if d.h == 1.0 { Design { h: PHYSICAL_MODEL_H_M, ..d } } else { d };
     let s = Shoulder::new(&d)?;
     let mjcf = model(&s)?.to_document();
     if poses == 0 {
