@@ -45,8 +45,11 @@ pub const DYNAMIC_SEED: u64 = 1014;
 /// * equality constraints stiff: `solref = "0.002 1"` (2 ms time constant, critically damped,
 ///   the smallest MuJoCo recommends at this timestep: 2 × 2 timesteps) and `solimp = "0.9999
 ///   0.9999 0.001"` (impedance 0.9999: the constraint takes 99.99 % of the correction);
-/// * actuators `kp` = [`ACTUATOR_KP`] per length unit, `kv` = [`ACTUATOR_KV`]: stiff enough that
-///   gravity on the platform moves it by ~1e-5 of its size, damped so that it settles in ~0.2 s.
+/// * actuators `kp` = [`ACTUATOR_KP`], `kv` = [`ACTUATOR_KV`] on slides with [`ARMATURE`]:
+///   stiff enough that gravity turns the platform by < 2e-4 rad (the legs' length errors are
+///   ~1e-6 m and the orientation moves ~100 rad per metre of leg error), overdamped so that it
+///   settles within ~10 ms of the end of the commanded ramp. With MuJoCo's default softness
+///   (solref 0.02, solimp 0.9 0.95) the closures open by ~2 mm and the platform ends 0.13 rad off.
 pub const TIMESTEP: f64 = 0.0005;
 /// Position gain of the leg actuators (force per unit of length error).
 pub const ACTUATOR_KP: f64 = 5.0e5;
