@@ -36,11 +36,12 @@ for case in "${cases[@]}"; do
   case "$model" in
     korayem)
       "$xtask" urdf korayem > "$out/korayem.urdf.tmp" && mv "$out/korayem.urdf.tmp" "$out/korayem.urdf"
-      cmd=("$python" sim/check_korayem.py "$out/korayem.xml" "$out/korayem.urdf" "$out/korayem.json") ;;
+      cmd=("$python" "$root/sim/check_korayem.py" "$out/korayem.xml" "$out/korayem.urdf" "$out/korayem.json") ;;
     *)
-      cmd=("$python" sim/check_closed_loop.py "$out/$name.xml" "$out/$name.json") ;;
+      cmd=("$python" "$root/sim/check_closed_loop.py" "$out/$name.xml" "$out/$name.json") ;;
   esac
-  if "${cmd[@]}"; then passed=$((passed + 1)); else failed=$((failed + 1)); fi
+  # In target/sim: MuJoCo writes MUJOCO_LOG.TXT into the working directory on a warning.
+  if (cd "$out" && "${cmd[@]}"); then passed=$((passed + 1)); else failed=$((failed + 1)); fi
 done
 echo "sim checks took $(( $(date +%s) - start )) s"
 echo "sim: $passed passed, $failed failed"
