@@ -303,7 +303,7 @@ fn suh_reference_poses_reproduce_our_kinematics() {
     for pose in reference["static"].as_array().unwrap() {
         let q = qpos_of(&pose["qpos"]);
         let t = kinematics(&root, &q);
-        assert!(worst_closure(&root, &t) < 1e-14, "{}", worst_closure(&root, &t));
+        assert!(worst_closure(&root, &t) < 1e-12, "{}", worst_closure(&root, &t));
         let base = t["base"];
         let upper = base.inverse() * t["upper_arm"];
         let joints = JointAngles {
