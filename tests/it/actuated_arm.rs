@@ -25,7 +25,7 @@ fn the_equivalent_chain_is_serial_arm_dhs_chain() {
             theta2: u(2),
             theta3: u(3),
         };
-        let ours = a.chain().tool(&q);
+        let ours = a.chain().tool(&q).unwrap();
         let g0 = Isometry3::from_parts(Translation3::new(0.0, 0.0, a.chain().d0()), Default::default());
         let product = kin_core::dh::isometry(&q.shoulder, &nalgebra::Vector3::zeros())
             * g0

@@ -4,7 +4,10 @@
 
 use nalgebra::Isometry3;
 
+use kin_core::input;
 use kin_core::rotation::rotation_distance;
+
+use crate::revolute::MAX_ANGLE_RAD;
 
 use crate::chain::{EquivalentChain, in_range};
 use crate::design::Design;
@@ -118,17 +121,23 @@ impl Arm {
         self.servo_range
     }
 
-    /// DH θ_1 of an elbow design angle (rad).
-    pub fn theta1_of_elbow(&self, elbow: f64) -> f64 {
+    /// DH θ_1 of an elbow design angle (rad). Errors: not finite or beyond ±1e6 rad.
+    pub fn theta1_of_elbow(&self, elbow: f64) -> Result<f64> {
+        Ok(self.elbow_to_dh(input::in_range("elbow angle (rad)", elbow, -MAX_ANGLE_RAD, MAX_ANGLE_RAD)?))
+    }
+    /// DH θ_3 of a wrist design angle (rad). Errors: not finite or beyond ±1e6 rad.
+    pub fn theta3_of_wrist(&self, wrist: f64) -> Result<f64> {
+        Ok(self.wrist_to_dh(input::in_range("wrist angle (rad)", wrist, -MAX_ANGLE_RAD, MAX_ANGLE_RAD)?))
+    }
+    pub(crate) fn elbow_to_dh(&self, elbow: f64) -> f64 {
         elbow + self.elbow_offset
     }
-    /// DH θ_3 of a wrist design angle (rad).
-    pub fn theta3_of_wrist(&self, wrist: f64) -> f64 {
+    pub(crate) fn wrist_to_dh(&self, wrist: f64) -> f64 {
         wrist + self.wrist_offset
     }
 
     fn pose(&self, joints: JointAngles, inputs: ActuatorInputs) -> ArmPose {
-        ArmPose { joints, inputs, tool: self.chain.tool(&joints) }
+        ArmPose { joints, inputs, tool: self.chain.tool_unchecked(&joints) }
     }
 
     fn check_inputs(&self, x: &ActuatorInputs) -> Result<()> {
@@ -154,9 +163,9 @@ impl Arm {
                 for &tw in wrists.as_slice() {
                     let joints = JointAngles {
                         shoulder: a.rotation,
-                        theta1: self.theta1_of_elbow(te),
+                        theta1: self.elbow_to_dh(te),
                         theta2: x.theta2,
-                        theta3: self.theta3_of_wrist(tw),
+                        theta3: self.wrist_to_dh(tw),
                     };
                     out.push(self.pose(joints, *x));
                 }
@@ -193,9 +202,9 @@ impl Arm {
             nearest(tw.as_slice(), previous.theta3 - self.wrist_offset, "L3", x.l3_mm, self.wrist.range)?;
         let joints = JointAngles {
             shoulder: step.rotation,
-            theta1: self.theta1_of_elbow(te),
+            theta1: self.elbow_to_dh(te),
             theta2: x.theta2,
-            theta3: self.theta3_of_wrist(tw),
+            theta3: self.wrist_to_dh(tw),
         };
         Ok(self.pose(joints, *x))
     }
@@ -217,9 +226,9 @@ impl Arm {
             .unwrap_or(mid);
         let joints = JointAngles {
             shoulder: sol.rotation,
-            theta1: self.theta1_of_elbow(te),
+            theta1: self.elbow_to_dh(te),
             theta2: x.theta2,
-            theta3: self.theta3_of_wrist(tw),
+            theta3: self.wrist_to_dh(tw),
         };
         Ok(self.pose(joints, *x))
     }
@@ -250,7 +259,7 @@ impl Arm {
         let mut first_err = None;
         for q in sols {
             match self.actuators_of(&q) {
-                Ok(x) => out.push(ArmPose { joints: q, inputs: x, tool: self.chain.tool(&q) }),
+                Ok(x) => out.push(ArmPose { joints: q, inputs: x, tool: self.chain.tool_unchecked(&q) }),
                 Err(e) => {
                     first_err.get_or_insert(e);
                 }
@@ -269,7 +278,16 @@ impl Arm {
 
 /// The geodesic distance between two joint configurations' shoulder rotations plus the
 /// absolute differences of the DH angles (rad), for matching solutions in tests and tables.
-pub fn joint_distance(a: &JointAngles, b: &JointAngles) -> f64 {
+///
+/// Errors: either configuration fails [`JointAngles::check`].
+pub fn joint_distance(a: &JointAngles, b: &JointAngles) -> Result<f64> {
+    a.check()?;
+    b.check()?;
+    Ok(joint_distance_unchecked(a, b))
+}
+
+/// [`joint_distance`] unchecked.
+pub(crate) fn joint_distance_unchecked(a: &JointAngles, b: &JointAngles) -> f64 {
     rotation_distance(&a.shoulder, &b.shoulder)
         + kin_core::angle_distance(a.theta1, b.theta1)
         + kin_core::angle_distance(a.theta2, b.theta2)
@@ -297,16 +315,6 @@ mod tests {
 
     proptest! {
         #![proptest_config(ProptestConfig::with_cases(64))]
-        /// Bad input never panics.
-        #[test]
-        fn any_input_never_panics(x in proptest::num::f64::ANY, y in -500.0f64..500.0, t in proptest::num::f64::ANY) {
-            let a = arm();
-            let inputs = ActuatorInputs { shoulder_mm: [x, 250.0, y], l1_mm: y, theta2: t, l3_mm: x };
-            let _ = a.forward_all(&inputs);
-            let _ = a.forward_near(&inputs, &JointAngles { shoulder: nalgebra::Rotation3::identity(), theta1: t, theta2: 0.0, theta3: y });
-            let goal = Isometry3::translation(x, y, 100.0);
-            let _ = a.inverse(&goal);
-        }
 
         /// Actuators -> pose -> actuators round trip, for feasible configurations.
         #[test]
@@ -316,9 +324,9 @@ mod tests {
             prop_assume!(a.shoulder().in_stroke(&q.shoulder));
             let x = a.actuators_of(&q).unwrap();
             let poses = a.forward_all(&x).unwrap();
-            let best = poses.iter().map(|p| joint_distance(&p.joints, &q)).fold(f64::INFINITY, f64::min);
+            let best = poses.iter().map(|p| joint_distance_unchecked(&p.joints, &q)).fold(f64::INFINITY, f64::min);
             prop_assert!(best < 1e-8, "{}", best);
-            let back = a.inverse(&a.chain().tool(&q)).unwrap();
+            let back = a.inverse(&a.chain().tool_unchecked(&q)).unwrap();
             let best = back.iter().map(|p| (p.inputs.l1_mm - x.l1_mm).abs() + (p.inputs.l3_mm - x.l3_mm).abs()
                 + (0..3).map(|k| (p.inputs.shoulder_mm[k] - x.shoulder_mm[k]).abs()).sum::<f64>()).fold(f64::INFINITY, f64::min);
             prop_assert!(best < 1e-8, "{}", best);

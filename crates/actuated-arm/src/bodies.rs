@@ -20,7 +20,6 @@ use nalgebra::{Rotation3, Vector3};
 
 use collision::disc::{Disc, segment_disc};
 use collision::{point_segment, segment_segment};
-use kin_core::input;
 
 use crate::design::{BodyDesign, ShoulderDesign};
 use crate::error::{ArmError, Result};
@@ -120,9 +119,7 @@ impl ShoulderBodies {
     /// finite rotation matrix (orthonormal to 1e-9). A NaN pose is an error, never "infinitely
     /// clear".
     pub fn clearance(&self, r: &Rotation3<f64>) -> Result<Clearance> {
-        input::finite_all("rotation matrix entries", r.matrix().as_slice())?;
-        let err = (r.matrix().transpose() * r.matrix() - nalgebra::Matrix3::identity()).norm();
-        input::in_range("rotation orthonormality error", err, 0.0, 1e-9)?;
+        crate::error::check_rotation("rotation matrix entries", r)?;
         let c = self.clearance_unchecked(r);
         crate::error::finite_output("clearance (mm)", &[c.clearance_mm])?;
         Ok(c)

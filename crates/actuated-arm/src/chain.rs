@@ -35,7 +35,7 @@ use serial_arm_dh::{JointLimits, SerialChain};
 
 use crate::design::{ChainDesign, MAX_SIZE_MM};
 use crate::error::{ArmError, Result};
-use crate::revolute::Interval;
+use crate::revolute::{Interval, MAX_ANGLE_RAD};
 
 /// The joint values of the equivalent serial chain.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -51,17 +51,13 @@ pub struct JointAngles {
 }
 
 impl JointAngles {
-    /// Checks that every number is finite and the shoulder matrix a rotation (orthonormal to
-    /// 1e-9, determinant +1): what a caller-built configuration must satisfy.
+    /// Checks that every angle is finite and within ±1e6 rad and the shoulder matrix a rotation
+    /// (orthonormal to 1e-9, determinant +1): what a caller-built configuration must satisfy.
     pub fn check(&self) -> Result<()> {
-        input::finite_all("shoulder rotation matrix entries", self.shoulder.matrix().as_slice())?;
-        input::finite("theta1 (rad)", self.theta1)?;
-        input::finite("theta2 (rad)", self.theta2)?;
-        input::finite("theta3 (rad)", self.theta3)?;
-        let m = self.shoulder.matrix();
-        let err = (m.transpose() * m - nalgebra::Matrix3::identity()).norm();
-        input::in_range("shoulder rotation orthonormality error", err, 0.0, 1e-9)?;
-        input::in_range("shoulder rotation determinant", m.determinant(), 0.5, 1.5)?;
+        crate::error::check_rotation("shoulder rotation matrix entries", &self.shoulder)?;
+        input::in_range("theta1 (rad)", self.theta1, -MAX_ANGLE_RAD, MAX_ANGLE_RAD)?;
+        input::in_range("theta2 (rad)", self.theta2, -MAX_ANGLE_RAD, MAX_ANGLE_RAD)?;
+        input::in_range("theta3 (rad)", self.theta3, -MAX_ANGLE_RAD, MAX_ANGLE_RAD)?;
         Ok(())
     }
 }
@@ -178,9 +174,19 @@ impl EquivalentChain {
         isometry(&q.shoulder, &Vector3::zeros()) * Isometry3::translation(0.0, 0.0, self.d0)
     }
 
-    /// Every frame, in s: `g_e^s, g_0^s, g_1^s, g_2^s, g_3^s, g_T^s`. Unchecked (NaN in, NaN
-    /// out): for callers with validated joints.
-    pub fn frames(&self, q: &JointAngles) -> [Isometry3<f64>; 6] {
+    /// Every frame, in s: `g_e^s, g_0^s, g_1^s, g_2^s, g_3^s, g_T^s`, checked as
+    /// [`Self::tool`].
+    pub fn frames(&self, q: &JointAngles) -> Result<[Isometry3<f64>; 6]> {
+        q.check()?;
+        let f = self.frames_unchecked(q);
+        for g in &f {
+            crate::error::finite_output("frame pose", g.translation.vector.as_slice())?;
+        }
+        Ok(f)
+    }
+
+    /// [`Self::frames`] unchecked (NaN in, NaN out).
+    pub(crate) fn frames_unchecked(&self, q: &JointAngles) -> [Isometry3<f64>; 6] {
         let ge = isometry(&q.shoulder, &Vector3::zeros());
         let g0 = self.base(q);
         let f = self.chain.forward_unchecked(&Self::q(q));
@@ -188,15 +194,16 @@ impl EquivalentChain {
         [ge, g0, at(1), at(2), at(3), at(4)]
     }
 
-    /// `g_T^s` (Sec. IV-C). Unchecked, as [`Self::frames`].
-    pub fn tool(&self, q: &JointAngles) -> Isometry3<f64> {
+    /// [`Self::tool`] unchecked.
+    pub(crate) fn tool_unchecked(&self, q: &JointAngles) -> Isometry3<f64> {
         self.base(q) * self.chain.end_pose_unchecked(&Self::q(q)).to_isometry()
     }
 
-    /// `g_T^s`, checked: the joints finite and the shoulder a rotation ([`JointAngles::check`]).
-    pub fn try_tool(&self, q: &JointAngles) -> Result<Isometry3<f64>> {
+    /// `g_T^s` (Sec. IV-C), checked: the joints finite and the shoulder a rotation
+    /// ([`JointAngles::check`]).
+    pub fn tool(&self, q: &JointAngles) -> Result<Isometry3<f64>> {
         q.check()?;
-        let g = self.tool(q);
+        let g = self.tool_unchecked(q);
         crate::error::finite_output("tool pose", g.translation.vector.as_slice())?;
         Ok(g)
     }
@@ -264,7 +271,7 @@ impl EquivalentChain {
                 let q = a1m * rot_x(FRAC_PI_2) * rot_z(t2) * rot_x(-FRAC_PI_2) * rot_z(t3);
                 let shoulder = Rotation3::from_matrix_unchecked(rt.matrix() * q.matrix().transpose());
                 let cand = JointAngles { shoulder, theta1: t1, theta2: t2, theta3: t3 };
-                let g = self.tool(&cand);
+                let g = self.tool_unchecked(&cand);
                 let pos_err = (g.translation.vector - goal.translation.vector).norm();
                 // 2 atan2(|v|, |w|) of the relative quaternion: accurate near zero, where
                 // `angle_to`'s acos loses half the digits (1e-8 rad of rounding noise).
@@ -295,7 +302,7 @@ pub(crate) mod tests {
     }
 
     fn joint_distance(a: &JointAngles, b: &JointAngles) -> f64 {
-        crate::arm::joint_distance(a, b)
+        crate::arm::joint_distance_unchecked(a, b)
     }
 
     /// The DH links reproduce the printed `g_{i+1}^i` matrix of Sec. IV-B.
@@ -330,7 +337,7 @@ pub(crate) mod tests {
     fn dh_zero_is_the_straight_arm_with_the_hand_bent() {
         let a = arm();
         let q = JointAngles { shoulder: Rotation3::identity(), theta1: 0.0, theta2: 0.0, theta3: -FRAC_PI_2 };
-        let f = a.chain().frames(&q);
+        let f = a.chain().frames_unchecked(&q);
         let wrist = f[4].translation.vector;
         assert!((wrist - Vector3::new(0.0, 0.0, 640.0)).norm() < 1e-9, "{wrist}");
         let tool = f[5].translation.vector;
@@ -343,9 +350,9 @@ pub(crate) mod tests {
         let [wlo, whi] = a.wrist().range;
         JointAngles {
             shoulder: random_rotation(31, i).to_rotation_matrix(),
-            theta1: a.theta1_of_elbow(elo + (ehi - elo) * u(1)),
+            theta1: a.elbow_to_dh(elo + (ehi - elo) * u(1)),
             theta2: -PI + 2.0 * PI * u(2),
-            theta3: a.theta3_of_wrist(wlo + (whi - wlo) * u(3)),
+            theta3: a.wrist_to_dh(wlo + (whi - wlo) * u(3)),
         }
     }
 
@@ -354,11 +361,10 @@ pub(crate) mod tests {
     #[test]
     fn chain_inverse_is_complete() {
         let a = arm();
-        let range =
-            [a.theta1_of_elbow(a.elbow().allowed_hull()[0]), a.theta1_of_elbow(a.elbow().allowed_hull()[1])];
+        let range = [a.elbow_to_dh(a.elbow().allowed_hull()[0]), a.elbow_to_dh(a.elbow().allowed_hull()[1])];
         for i in 0..500 {
             let q = random_joints(i, &a);
-            let goal = a.chain().tool(&q);
+            let goal = a.chain().tool_unchecked(&q);
             let sols = a.chain().inverse(&goal, range).unwrap();
             let best = sols.iter().map(|s| joint_distance(s, &q)).fold(f64::INFINITY, f64::min);
             assert!(best < 1e-8, "config {i}: nearest solution {best} rad away ({} solutions)", sols.len());
@@ -373,7 +379,7 @@ pub(crate) mod tests {
         let a = Arm::new(&d).unwrap();
         for i in 0..200 {
             let q = random_joints(i, &a);
-            let goal = a.chain().tool(&q);
+            let goal = a.chain().tool_unchecked(&q);
             let sols = a.chain().inverse(&goal, [-PI, PI]).unwrap();
             let best = sols.iter().map(|s| joint_distance(s, &q)).fold(f64::INFINITY, f64::min);
             assert!(best < 1e-8, "config {i}: {best}");
@@ -395,7 +401,7 @@ pub(crate) mod tests {
                     theta2: x[4],
                     theta3: x[5],
                 };
-                let g = self.0.tool(&q);
+                let g = self.0.tool_unchecked(&q);
                 let dp = g.translation.vector - self.1.translation.vector;
                 let dr = (self.1.rotation.inverse() * g.rotation).scaled_axis() * 100.0;
                 Vector6::new(dp.x, dp.y, dp.z, dr.x, dr.y, dr.z)
@@ -404,7 +410,7 @@ pub(crate) mod tests {
         let a = arm();
         let truth = kin_core::rotation::EulerZyx::new(0.3, -0.2, 0.4);
         let q = JointAngles { shoulder: truth.to_rotation(), theta1: 1.0, theta2: 0.5, theta3: -1.2 };
-        let goal = a.chain().tool(&q);
+        let goal = a.chain().tool_unchecked(&q);
         let x0 = Vector6::new(0.35, -0.25, 0.45, 1.05, 0.45, -1.15);
         let rep = solve(&Goal(a.chain(), goal), &x0, &Bounds::unbounded(), &LmParams::default()).unwrap();
         assert!(rep.converged(1e-9), "{rep:?}");

@@ -356,6 +356,37 @@ impl DriveDesign {
     }
 }
 
+impl DriveDesign {
+    /// Checks a drive on its own (attachments and stroke), naming it `name` (`"L1"`, ...).
+    pub(crate) fn validate_as(&self, name: &'static str) -> Result<()> {
+        let n = match name {
+            "L1" => drive(
+                "elbow.l1",
+                "elbow.l1.fixed_mm (mm)",
+                "elbow.l1.moving_mm (mm)",
+                "elbow.l1.stroke.min_mm",
+                "elbow.l1.stroke.max_mm",
+            ),
+            "L2" => drive(
+                "elbow.l2",
+                "elbow.l2.fixed_mm (mm)",
+                "elbow.l2.moving_mm (mm)",
+                "elbow.l2.stroke.min_mm",
+                "elbow.l2.stroke.max_mm",
+            ),
+            "L3" => drive(
+                "wrist.l3",
+                "wrist.l3.fixed_mm (mm)",
+                "wrist.l3.moving_mm (mm)",
+                "wrist.l3.stroke.min_mm",
+                "wrist.l3.stroke.max_mm",
+            ),
+            _ => drive(name, "fixed_mm (mm)", "moving_mm (mm)", "stroke.min_mm", "stroke.max_mm"),
+        };
+        self.validate(&n)
+    }
+}
+
 impl ShoulderDesign {
     /// Checks the shoulder's numbers (see [`Design::validate`]).
     pub fn validate(&self) -> Result<()> {
@@ -409,20 +440,8 @@ fn drive(
 impl ElbowDesign {
     /// Checks the elbow's numbers (see [`Design::validate`]).
     pub fn validate(&self) -> Result<()> {
-        self.l1.validate(&drive(
-            "elbow.l1",
-            "elbow.l1.fixed_mm (mm)",
-            "elbow.l1.moving_mm (mm)",
-            "elbow.l1.stroke.min_mm",
-            "elbow.l1.stroke.max_mm",
-        ))?;
-        self.l2.validate(&drive(
-            "elbow.l2",
-            "elbow.l2.fixed_mm (mm)",
-            "elbow.l2.moving_mm (mm)",
-            "elbow.l2.stroke.min_mm",
-            "elbow.l2.stroke.max_mm",
-        ))?;
+        self.l1.validate_as("L1")?;
+        self.l2.validate_as("L2")?;
         check_range_deg("elbow.range_deg", "elbow.range_deg", self.range_deg)
     }
 }
@@ -430,13 +449,7 @@ impl ElbowDesign {
 impl WristDesign {
     /// Checks the wrist's numbers (see [`Design::validate`]).
     pub fn validate(&self) -> Result<()> {
-        self.l3.validate(&drive(
-            "wrist.l3",
-            "wrist.l3.fixed_mm (mm)",
-            "wrist.l3.moving_mm (mm)",
-            "wrist.l3.stroke.min_mm",
-            "wrist.l3.stroke.max_mm",
-        ))?;
+        self.l3.validate_as("L3")?;
         check_range_deg("wrist.range_deg", "wrist.range_deg", self.range_deg)
     }
 }

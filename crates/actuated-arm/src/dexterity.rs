@@ -23,11 +23,20 @@ use kin_core::input;
 
 use crate::bodies::ShoulderBodies;
 use crate::error::Result;
+use crate::revolute::MAX_ANGLE_RAD;
 use crate::shoulder::Shoulder;
 
 /// The tilt (rad, in [0, π]) of the arm axis `R e_z` off the shoulder's z axis.
+///
+/// Errors: `r` not a rotation (finite, orthonormal to 1e-9).
+pub fn tilt(r: &Rotation3<f64>) -> Result<f64> {
+    crate::error::check_rotation("rotation matrix entries", r)?;
+    Ok(tilt_unchecked(r))
+}
+
+/// [`tilt`] unchecked, for sweeps over generated rotations.
 #[inline]
-pub fn tilt(r: &Rotation3<f64>) -> f64 {
+pub(crate) fn tilt_unchecked(r: &Rotation3<f64>) -> f64 {
     let m = r.matrix();
     m[(0, 2)].hypot(m[(1, 2)]).atan2(m[(2, 2)])
 }
@@ -35,8 +44,18 @@ pub fn tilt(r: &Rotation3<f64>) -> f64 {
 /// The swing-twist rotation: the arm axis turned by `tilt` (rad) towards azimuth `azimuth` (rad)
 /// in the shoulder's xy plane, after a twist `twist` (rad) about the arm's own axis:
 /// `Rot(n, tilt) Rz(twist)` with `n = (-sin az, cos az, 0)`.
+///
+/// Errors: an angle not finite or beyond ±1e6 rad.
+pub fn swing_twist(azimuth: f64, tilt: f64, twist: f64) -> Result<Rotation3<f64>> {
+    for (name, v) in [("azimuth (rad)", azimuth), ("tilt (rad)", tilt), ("twist (rad)", twist)] {
+        input::in_range(name, v, -MAX_ANGLE_RAD, MAX_ANGLE_RAD)?;
+    }
+    Ok(swing_twist_unchecked(azimuth, tilt, twist))
+}
+
+/// [`swing_twist`] unchecked.
 #[inline]
-pub fn swing_twist(azimuth: f64, tilt: f64, twist: f64) -> Rotation3<f64> {
+pub(crate) fn swing_twist_unchecked(azimuth: f64, tilt: f64, twist: f64) -> Rotation3<f64> {
     let (s, c) = azimuth.sin_cos();
     let n = Unit::new_unchecked(Vector3::new(-s, c, 0.0));
     Rotation3::from_axis_angle(&n, tilt) * rot_z(twist)
@@ -180,7 +199,7 @@ pub fn dexterity(shoulder: &Shoulder, params: &DexterityParams) -> Result<Dexter
             (true, Some(b)) => b.clearance_unchecked(&rotation).clearance_mm,
             _ => f64::NAN,
         };
-        Sample { inside, tilt: tilt(&rotation), clearance, rotation }
+        Sample { inside, tilt: tilt_unchecked(&rotation), clearance, rotation }
     });
     let collision_free = if bodies.is_some() {
         (0..k)
@@ -211,6 +230,23 @@ pub struct ScanResolution {
     pub tilt_steps: usize,
     /// Twist values tried per direction, over [-π, π).
     pub twist_steps: usize,
+}
+
+/// Largest tilt and twist step counts of a scan (a section costs up to `azimuths × tilt_steps ×
+/// twist_steps` reachability tests).
+pub const MAX_SCAN_STEPS: usize = 4096;
+
+/// Most azimuths of one [`section`] call.
+pub const MAX_AZIMUTHS: usize = 4096;
+
+impl ScanResolution {
+    /// Checks the counts: each in `[1, MAX_SCAN_STEPS]`, and their product at most 2^20.
+    pub fn check(&self) -> Result<()> {
+        input::count("tilt steps", self.tilt_steps, 1, MAX_SCAN_STEPS)?;
+        input::count("twist steps", self.twist_steps, 1, MAX_SCAN_STEPS)?;
+        input::count("tilt steps x twist steps", self.tilt_steps * self.twist_steps, 1, 1 << 20)?;
+        Ok(())
+    }
 }
 
 /// The arm directions covered in one plane through the shoulder's z axis.
@@ -248,7 +284,7 @@ impl Reachable<'_> {
     fn any_twist(&self, azimuth: f64, tilt: f64, twist_steps: usize) -> bool {
         (0..twist_steps).any(|k| {
             let tw = -PI + 2.0 * PI * k as f64 / twist_steps as f64;
-            self.contains(&swing_twist(azimuth, tilt, tw))
+            self.contains(&swing_twist_unchecked(azimuth, tilt, tw))
         })
     }
 }
@@ -271,7 +307,11 @@ fn runs(flags: &[bool], tilts: &[f64], step: f64, zero: usize) -> (f64, [f64; 2]
 }
 
 /// The range covered in the plane at `azimuth` (rad), on a grid of signed tilts.
-pub fn planar_range(reach: &Reachable, azimuth: f64, res: ScanResolution) -> PlanarRange {
+///
+/// Errors: a non-finite azimuth, or a resolution outside [`ScanResolution::check`]'s counts.
+pub fn planar_range(reach: &Reachable, azimuth: f64, res: ScanResolution) -> Result<PlanarRange> {
+    input::in_range("azimuth (rad)", azimuth, -MAX_ANGLE_RAD, MAX_ANGLE_RAD)?;
+    res.check()?;
     let n = res.tilt_steps.max(2);
     let step = 2.0 * PI / n as f64;
     let tilts: Vec<f64> = (0..n).map(|i| -PI + step * (i as f64 + 0.5)).collect();
@@ -280,20 +320,20 @@ pub fn planar_range(reach: &Reachable, azimuth: f64, res: ScanResolution) -> Pla
         .map(|&t| {
             (
                 reach.any_twist(azimuth, t, res.twist_steps.max(1)),
-                reach.contains(&swing_twist(azimuth, t, 0.0)),
+                reach.contains(&swing_twist_unchecked(azimuth, t, 0.0)),
             )
         })
         .collect();
     let zero = n / 2;
     let (any, any_iv) = runs(&flags.iter().map(|f| f.0).collect::<Vec<_>>(), &tilts, step, zero);
     let (none, none_iv) = runs(&flags.iter().map(|f| f.1).collect::<Vec<_>>(), &tilts, step, zero);
-    PlanarRange {
+    Ok(PlanarRange {
         azimuth,
         any_twist: any,
         any_twist_interval: any_iv,
         no_twist: none,
         no_twist_interval: none_iv,
-    }
+    })
 }
 
 /// One ray of a section: the largest tilt reached continuously from the axis at a fixed azimuth
@@ -316,14 +356,20 @@ pub fn section(
     twist: Option<f64>,
     azimuths: &[f64],
     res: ScanResolution,
-) -> Vec<SectionRay> {
+) -> Result<Vec<SectionRay>> {
+    res.check()?;
+    input::count("azimuths", azimuths.len(), 0, MAX_AZIMUTHS)?;
+    input::bounded_all("azimuths (rad)", azimuths, MAX_ANGLE_RAD)?;
+    if let Some(tw) = twist {
+        input::in_range("twist (rad)", tw, -MAX_ANGLE_RAD, MAX_ANGLE_RAD)?;
+    }
     let n = res.tilt_steps.max(2);
     let step = PI / n as f64;
-    azimuths
+    Ok(azimuths
         .par_iter()
         .map(|&az| {
             let inside = |t: f64| match twist {
-                Some(tw) => reach.contains(&swing_twist(az, t, tw)),
+                Some(tw) => reach.contains(&swing_twist_unchecked(az, t, tw)),
                 None => reach.any_twist(az, t, res.twist_steps.max(1)),
             };
             if !inside(0.0) {
@@ -346,7 +392,7 @@ pub fn section(
             }
             SectionRay { azimuth: az, boundary_tilt: PI }
         })
-        .collect()
+        .collect())
 }
 
 #[cfg(test)]
@@ -362,8 +408,8 @@ mod tests {
     #[test]
     fn tilt_and_swing_twist_agree() {
         for &(az, t, tw) in &[(0.3, 0.7, -1.0), (2.0, 2.5, 0.4), (-1.0, 0.0, 3.0)] {
-            let r = swing_twist(az, t, tw);
-            assert!((tilt(&r) - t).abs() < 1e-12);
+            let r = swing_twist_unchecked(az, t, tw);
+            assert!((tilt_unchecked(&r) - t).abs() < 1e-12);
             let a = r * Vector3::z();
             if t > 0.0 {
                 assert!((a.y.atan2(a.x) - az).abs() < 1e-12);

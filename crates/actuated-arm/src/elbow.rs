@@ -9,15 +9,12 @@ use crate::design::ElbowDesign;
 use crate::error::{ArmError, Result};
 use crate::revolute::{AngleRoots, Interval, LinearDrive, feasible_intervals};
 
-/// The elbow's two drives and its joint range.
+/// The elbow's two drives and its joint range (built from a validated design).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Elbow {
-    /// L1.
-    pub l1: LinearDrive,
-    /// L2.
-    pub l2: LinearDrive,
-    /// The mechanical range θ (rad), before the strokes cut it.
-    pub range: Interval,
+    pub(crate) l1: LinearDrive,
+    pub(crate) l2: LinearDrive,
+    pub(crate) range: Interval,
 }
 
 impl Elbow {
@@ -25,17 +22,30 @@ impl Elbow {
     pub fn new(d: &ElbowDesign) -> Result<Self> {
         d.validate()?;
         Ok(Self {
-            l1: LinearDrive::new("L1", d.l1),
-            l2: LinearDrive::new("L2", d.l2),
+            l1: LinearDrive::new("L1", d.l1)?,
+            l2: LinearDrive::new("L2", d.l2)?,
             range: [d.range_deg[0].to_radians(), d.range_deg[1].to_radians()],
         })
+    }
+
+    /// L1, the actuator the forward kinematics reads.
+    pub fn l1(&self) -> &LinearDrive {
+        &self.l1
+    }
+    /// L2.
+    pub fn l2(&self) -> &LinearDrive {
+        &self.l2
+    }
+    /// The mechanical range θ (rad), before the strokes cut it.
+    pub fn range(&self) -> Interval {
+        self.range
     }
 
     /// `(|L_1|, |L_2|)` (mm) at θ (rad), Sec. III-C; errors if θ is outside the mechanical range
     /// or either length outside its stroke.
     pub fn lengths(&self, theta: f64) -> Result<[f64; 2]> {
         check_angle("elbow", theta, self.range)?;
-        let l = [self.l1.length(theta), self.l2.length(theta)];
+        let l = [self.l1.length_at(theta), self.l2.length_at(theta)];
         self.l1.stroke().check("L1", l[0])?;
         self.l2.stroke().check("L2", l[1])?;
         Ok(l)
@@ -59,14 +69,16 @@ impl Elbow {
     /// The L2 length (mm) the overconstrained elbow must have when L1 = `d1` (mm).
     pub fn l2_from_l1(&self, d1: f64) -> Result<f64> {
         let theta = self.angle_from_l1(d1)?;
-        Ok(self.l2.length(theta))
+        Ok(self.l2.length_at(theta))
     }
 
     /// Checks that measured lengths agree: `|L2 - L2(L1)| <= tol_mm`. Returns the elbow angle
     /// (rad); a disagreement is [`ArmError::ElbowMismatch`] naming both lengths.
     pub fn check_consistency(&self, d1: f64, d2: f64, tol_mm: f64) -> Result<f64> {
+        kin_core::input::in_range("L2 length (mm)", d2, 0.0, crate::design::MAX_SIZE_MM)?;
+        kin_core::input::in_range("tolerance (mm)", tol_mm, 0.0, crate::design::MAX_SIZE_MM)?;
         let theta = self.angle_from_l1(d1)?;
-        let expected = self.l2.length(theta);
+        let expected = self.l2.length_at(theta);
         if (expected - d2).abs() <= tol_mm {
             Ok(theta)
         } else {
@@ -81,7 +93,7 @@ impl Elbow {
 
     /// The parts of the mechanical range where both L1 and L2 are inside their strokes (rad).
     pub fn allowed_intervals(&self) -> Vec<Interval> {
-        feasible_intervals(&[&self.l1, &self.l2], self.range)
+        feasible_intervals(&[&self.l1, &self.l2], self.range).unwrap_or_default()
     }
 
     /// The smallest interval holding every allowed angle (rad); the range itself if none is.
@@ -134,7 +146,7 @@ mod tests {
         let [lo, hi] = parts[0];
         assert!((lo.to_degrees() + 180.0).abs() < 1e-9, "{}", lo.to_degrees());
         assert!((hi.to_degrees() + 50.34).abs() < 0.1, "{}", hi.to_degrees());
-        assert!((e.l1.length(hi) - 197.0).abs() < 1e-9);
+        assert!((e.l1.length_at(hi) - 197.0).abs() < 1e-9);
     }
 
     /// Sec. IV-B: "they were designed to be bijective". True for L1 on the allowed interval;
@@ -145,7 +157,7 @@ mod tests {
         let allowed = e.allowed_hull();
         assert!(e.l1.is_injective_on(allowed));
         assert!(!e.l2.is_injective_on(allowed));
-        let folds = e.l2.fold_angles(allowed);
+        let folds = e.l2.fold_angles(allowed).unwrap();
         assert_eq!(folds.len(), 1);
         assert!((folds.as_slice()[0].to_degrees() + 172.31).abs() < 0.01, "{:?}", folds);
     }
@@ -176,7 +188,7 @@ mod tests {
         fn angle_round_trip(t in -180.0f64..-50.3) {
             let e = elbow();
             let theta = t.to_radians();
-            let d1 = e.l1.length(theta);
+            let d1 = e.l1.length_at(theta);
             let back = e.angle_from_l1(d1).unwrap();
             prop_assert!((back - theta).abs() < 1e-10, "{} vs {}", back, theta);
         }

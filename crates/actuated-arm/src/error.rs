@@ -172,3 +172,13 @@ pub type Result<T, E = ArmError> = core::result::Result<T, E>;
 pub(crate) fn finite_output(what: &'static str, values: &[f64]) -> Result<()> {
     if values.iter().all(|v| v.is_finite()) { Ok(()) } else { Err(ArmError::NonFiniteResult { what }) }
 }
+
+/// Checks that a matrix is a rotation: every entry finite, orthonormal to 1e-9, determinant +1.
+pub(crate) fn check_rotation(name: &'static str, r: &nalgebra::Rotation3<f64>) -> Result<()> {
+    let m = r.matrix();
+    kin_core::input::finite_all(name, m.as_slice())?;
+    let err = (m.transpose() * m - nalgebra::Matrix3::identity()).norm();
+    kin_core::input::in_range("rotation orthonormality error", err, 0.0, 1e-9)?;
+    kin_core::input::in_range("rotation determinant", m.determinant(), 0.5, 1.5)?;
+    Ok(())
+}

@@ -120,7 +120,7 @@ fn fig3_sections(ctx: &FigureContext) -> Result<Figure, FigureError> {
     ];
     let mut cones = Vec::new();
     for (label, reach, twist) in cases {
-        let rays = section(reach, twist, &az, res);
+        let rays = section(reach, twist, &az, res).map_err(compute)?;
         cones.push(rays.iter().map(|r| r.boundary_tilt).fold(f64::INFINITY, f64::min));
         for r in rays {
             let t = r.boundary_tilt.to_degrees();
@@ -145,19 +145,18 @@ fn fig3_sections(ctx: &FigureContext) -> Result<Figure, FigureError> {
     };
     // The range in a single plane: the narrowest plane through z, any twist.
     let plane_res = ScanResolution { tilt_steps: 2 * res.tilt_steps, twist_steps: res.twist_steps };
-    let narrowest = |reach: &Reachable| {
-        az.iter()
-            .filter(|a| **a < PI)
-            .map(|&a| {
-                let p = planar_range(reach, a, plane_res);
-                p.any_twist_interval[1] - p.any_twist_interval[0]
-            })
-            .fold(f64::INFINITY, f64::min)
+    let narrowest = |reach: &Reachable| -> Result<f64, FigureError> {
+        let mut narrowest = f64::INFINITY;
+        for &a in az.iter().filter(|a| **a < PI) {
+            let p = planar_range(reach, a, plane_res).map_err(compute)?;
+            narrowest = narrowest.min(p.any_twist_interval[1] - p.any_twist_interval[0]);
+        }
+        Ok(narrowest)
     };
     let headlines = vec![
         Headline::new(
             "range covered in a single plane (narrowest plane through z, any twist)",
-            narrowest(&free).to_degrees(),
+            narrowest(&free)?.to_degrees(),
             "deg",
             "contiguous signed tilt range of the arm axis in the plane; strokes only",
         )
@@ -177,7 +176,7 @@ fn fig3_sections(ctx: &FigureContext) -> Result<Figure, FigureError> {
         .with_paper(45.0, "Sec. V-A, Fig. 11: the built arm reaches only 45 deg off z"),
         Headline::new(
             "range in a single plane, collision-free",
-            narrowest(&coll).to_degrees(),
+            narrowest(&coll)?.to_degrees(),
             "deg",
             "narrowest plane through z, any twist",
         ),
@@ -272,7 +271,7 @@ fn fig5(ctx: &FigureContext) -> Result<Figure, FigureError> {
     let n = ((hi - lo + 20.0) / step).round() as usize;
     for i in 0..=n {
         let t = lo - 10.0 + step * i as f64;
-        let (l1, l2) = (e.l1.length(t.to_radians()), e.l2.length(t.to_radians()));
+        let (l1, l2) = (e.l1.length_at(t.to_radians()), e.l2.length_at(t.to_radians()));
         let ok = e.l1.stroke().contains(l1) && e.l2.stroke().contains(l2);
         table.push(vec![t.into(), l1.into(), l2.into(), usize::from(ok).into()])?;
     }
@@ -319,7 +318,7 @@ fn fig7(ctx: &FigureContext) -> Result<Figure, FigureError> {
     let n = ((hi - lo + 40.0) / step).round() as usize;
     for i in 0..=n {
         let t = lo - 20.0 + step * i as f64;
-        let l3 = w.l3.length(t.to_radians());
+        let l3 = w.l3.length_at(t.to_radians());
         table.push(vec![t.into(), l3.into(), usize::from(w.l3.stroke().contains(l3)).into()])?;
     }
     let plot = Plot {
@@ -330,7 +329,7 @@ fn fig7(ctx: &FigureContext) -> Result<Figure, FigureError> {
         equal_axes: false,
     };
     let [alo, ahi] = w.allowed_hull();
-    let folds = w.l3.fold_angles([alo, ahi]);
+    let folds = w.l3.fold_angles([alo, ahi]).map_err(compute)?;
     let mut headlines = vec![
         Headline::new(
             "wrist allowed range, lower end",
@@ -380,7 +379,7 @@ fn pose_figure(ctx: &FigureContext, x: ActuatorInputs, title: &str) -> Result<Fi
         Column::new("phi_zyx", "deg", 3),
     ]);
     for (k, p) in poses.iter().enumerate() {
-        let frames = arm.chain().frames(&p.joints);
+        let frames = arm.chain().frames_unchecked(&p.joints);
         for (name, g) in FRAME_NAMES.iter().zip(frames.iter()) {
             let e = kin_core::rotation::EulerZyx::from_rotation(&g.rotation.to_rotation_matrix());
             let v = g.translation.vector;
@@ -407,8 +406,10 @@ fn pose_figure(ctx: &FigureContext, x: ActuatorInputs, title: &str) -> Result<Fi
         equal_axes: true,
     };
     let n_shoulder = arm.shoulder_fk().solve_all(x.shoulder_mm).map_err(compute)?.len();
-    let tilt_min =
-        poses.iter().map(|p| crate::dexterity::tilt(&p.joints.shoulder)).fold(f64::INFINITY, f64::min);
+    let tilt_min = poses
+        .iter()
+        .map(|p| crate::dexterity::tilt_unchecked(&p.joints.shoulder))
+        .fold(f64::INFINITY, f64::min);
     let headlines = vec![
         Headline::new(
             "shoulder assemblies",

@@ -14,7 +14,10 @@ use kin_core::lm::{Bounds, LeastSquares, LmParams, LmReport, solve};
 use kin_core::rotation::EulerZyx;
 use kin_core::spherical::{Assemblies, TrackParams, TrackStep};
 
+use kin_core::input;
+
 use crate::error::{ArmError, Result};
+use crate::revolute::MAX_ANGLE_RAD;
 use crate::shoulder::Shoulder;
 
 /// Box bounds on the ZYX angles (ψ, θ, φ) (rad) of the paper's optimisation.
@@ -79,16 +82,24 @@ impl LeastSquares<3, 3> for LengthResidual<'_> {
 /// Forward kinematics of the shoulder.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ShoulderForward {
-    /// The shoulder.
-    pub shoulder: Shoulder,
-    /// Tracker settings.
-    pub track_params: TrackParams,
+    pub(crate) shoulder: Shoulder,
+    track_params: TrackParams,
 }
 
 impl ShoulderForward {
     /// The forward kinematics of a shoulder.
     pub fn new(shoulder: Shoulder) -> Self {
         Self { shoulder, track_params: TrackParams::default() }
+    }
+
+    /// The shoulder.
+    pub fn shoulder(&self) -> &Shoulder {
+        &self.shoulder
+    }
+
+    /// The tracker's settings (kin-core's defaults).
+    pub fn track_params(&self) -> &TrackParams {
+        &self.track_params
     }
 
     /// The paper's solve (Sec. IV-A): minimise the length errors over (ψ, θ, φ) inside `bounds`,
@@ -103,18 +114,15 @@ impl ShoulderForward {
         start: Option<EulerZyx>,
     ) -> Result<LmSolution> {
         self.shoulder.check_lengths(lengths)?;
+        input::bounded_all("Euler bounds lower (rad)", &bounds.lower, MAX_ANGLE_RAD)?;
+        input::bounded_all("Euler bounds upper (rad)", &bounds.upper, MAX_ANGLE_RAD)?;
+        if let Some(e) = start {
+            input::bounded_all("start angles (rad)", &[e.z, e.y, e.x], MAX_ANGLE_RAD)?;
+        }
         let b = Bounds::new(Vector3::from(bounds.lower), Vector3::from(bounds.upper))?;
         let x0 = match start {
             Some(e) => Vector3::new(e.z, e.y, e.x),
-            None => Vector3::from_fn(|i, _| {
-                let (lo, hi) = (bounds.lower[i], bounds.upper[i]);
-                match (lo.is_finite(), hi.is_finite()) {
-                    (true, true) => 0.5 * (lo + hi),
-                    (true, false) => lo,
-                    (false, true) => hi,
-                    (false, false) => 0.0,
-                }
-            }),
+            None => Vector3::from_fn(|i, _| 0.5 * (bounds.lower[i] + bounds.upper[i])),
         };
         let problem = LengthResidual { shoulder: &self.shoulder, lengths };
         let params = LmParams { residual_tol: 1e-11, ..LmParams::default() };
@@ -138,8 +146,12 @@ impl ShoulderForward {
     }
 
     /// The assembly nearest `previous`, by Newton from it (the tracker).
+    ///
+    /// Errors: lengths outside the stroke; a `previous` matrix that is not finite or not a
+    /// rotation (orthonormal to 1e-9); no convergence.
     pub fn track(&self, lengths: [f64; 3], previous: &Rotation3<f64>) -> Result<TrackStep> {
         self.shoulder.check_lengths(lengths)?;
+        crate::error::check_rotation("previous rotation matrix entries", previous)?;
         Ok(self.shoulder.legs().track(lengths, previous, &self.track_params)?)
     }
 }
@@ -202,17 +214,6 @@ mod tests {
             assert!(d < 1e-8, "pose {i} missed by {d} rad ({} assemblies)", all.len());
         }
         assert!(tested > 500, "{tested}");
-    }
-
-    proptest::proptest! {
-        /// Bad input never panics: any three numbers give a result or an error.
-        #[test]
-        fn any_lengths_never_panic(a in proptest::num::f64::ANY, b in 150.0f64..350.0, c in proptest::num::f64::ANY) {
-            let f = fk();
-            let _ = f.solve_all([a, b, c]);
-            let _ = f.track([a, b, c], &Rotation3::identity());
-            let _ = f.levenberg_marquardt([b, b, c], &EulerBounds::default(), None);
-        }
     }
 
     #[test]

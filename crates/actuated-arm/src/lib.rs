@@ -34,11 +34,11 @@
 //! // put it with the shoulder turned by ZYX angles (0.3, 0.2, 0.1) rad.
 //! let q = JointAngles {
 //!     shoulder: kin_core::rotation::zyx(0.3, 0.2, 0.1),
-//!     theta1: arm.theta1_of_elbow(-core::f64::consts::FRAC_PI_2),
+//!     theta1: arm.theta1_of_elbow(-core::f64::consts::FRAC_PI_2)?,
 //!     theta2: 0.4,
-//!     theta3: arm.theta3_of_wrist(10f64.to_radians()),
+//!     theta3: arm.theta3_of_wrist(10f64.to_radians())?,
 //! };
-//! let goal = arm.chain().try_tool(&q)?;
+//! let goal = arm.chain().tool(&q)?;
 //! let solutions = arm.inverse(&goal)?; // every actuator solution inside the strokes
 //! assert!(solutions.iter().any(|s| (s.inputs.theta2 - 0.4).abs() < 1e-9));
 //! let stroke = arm.shoulder().stroke();

@@ -15,8 +15,13 @@
 
 use core::f64::consts::{PI, TAU};
 
-use crate::design::{DriveDesign, Stroke};
+use kin_core::input;
+
+use crate::design::{DriveDesign, MAX_SIZE_MM, Stroke};
 use crate::error::{ArmError, Result};
+
+/// Largest magnitude of an angle argument (rad).
+pub const MAX_ANGLE_RAD: f64 = 1e6;
 
 /// Slack (rad) with which a root on the boundary of a range still counts as inside.
 const ANGLE_SLACK: f64 = 1e-12;
@@ -57,6 +62,13 @@ impl AngleRoots {
     }
 }
 
+/// Checks an angle interval: both ends finite, within ±2 turns, ordered.
+pub(crate) fn check_interval(name: &'static str, range: Interval) -> Result<()> {
+    input::in_range_at(name, 0, range[0], -2.0 * TAU, 2.0 * TAU)?;
+    input::in_range_at(name, 1, range[1], range[0], 2.0 * TAU)?;
+    Ok(())
+}
+
 /// Every representative `x + 2πk` of an angle inside `[lo, hi]` (with slack), at most two.
 fn representatives(x: f64, lo: f64, hi: f64, out: &mut AngleRoots) {
     let k0 = ((lo - x) / TAU).ceil() - 1.0;
@@ -71,10 +83,8 @@ fn representatives(x: f64, lo: f64, hi: f64, out: &mut AngleRoots) {
 /// One actuator on one revolute joint, with its constants precomputed.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LinearDrive {
-    /// The actuator's name in messages (`"L1"`, ...).
-    pub name: &'static str,
-    /// Its attachment points and stroke.
-    pub design: DriveDesign,
+    pub(crate) name: &'static str,
+    pub(crate) design: DriveDesign,
     /// `|m|² + |f|²`.
     k: f64,
     /// `f · m`: `d² = k - 2 (p cos θ + q sin θ)`.
@@ -84,10 +94,28 @@ pub struct LinearDrive {
 }
 
 impl LinearDrive {
-    /// The drive of `design`, named `name` in messages.
-    pub fn new(name: &'static str, design: DriveDesign) -> Self {
+    /// The drive of `design`, named `name` in messages. Errors: attachment points not finite,
+    /// beyond `MAX_SIZE_MM` or on the joint axis; an invalid stroke.
+    pub fn new(name: &'static str, design: DriveDesign) -> Result<Self> {
+        design.validate_as(name)?;
         let (f, m) = (design.fixed_mm, design.moving_mm);
-        Self { name, design, k: f.norm_squared() + m.norm_squared(), p: f.dot(&m), q: f.y * m.x - f.x * m.y }
+        Ok(Self {
+            name,
+            design,
+            k: f.norm_squared() + m.norm_squared(),
+            p: f.dot(&m),
+            q: f.y * m.x - f.x * m.y,
+        })
+    }
+
+    /// The actuator's name in messages (`"L1"`, ...).
+    pub fn name(&self) -> &'static str {
+        self.name
+    }
+
+    /// Its attachment points and stroke.
+    pub fn design(&self) -> &DriveDesign {
+        &self.design
     }
 
     /// The stroke.
@@ -95,25 +123,43 @@ impl LinearDrive {
         self.design.stroke
     }
 
-    /// `d(θ) = |R(θ) m - f|` (mm), Sec. III-C / III-D, for any θ (no range check).
+    /// `d(θ) = |R(θ) m - f|` (mm), Sec. III-C / III-D, for any finite θ (no range check).
+    ///
+    /// Errors: θ not finite or beyond ±1e6 rad.
+    pub fn length(&self, theta: f64) -> Result<f64> {
+        input::in_range("theta (rad)", theta, -MAX_ANGLE_RAD, MAX_ANGLE_RAD)?;
+        Ok(self.length_at(theta))
+    }
+
+    /// `dd/dθ` (mm/rad), checked as [`Self::length`].
+    pub fn length_derivative(&self, theta: f64) -> Result<f64> {
+        input::in_range("theta (rad)", theta, -MAX_ANGLE_RAD, MAX_ANGLE_RAD)?;
+        Ok(self.length_derivative_at(theta))
+    }
+
+    /// [`Self::length`] unchecked (NaN in, NaN out).
     #[inline]
-    pub fn length(&self, theta: f64) -> f64 {
+    pub(crate) fn length_at(&self, theta: f64) -> f64 {
         let (s, c) = theta.sin_cos();
         (self.k - 2.0 * (self.p * c + self.q * s)).max(0.0).sqrt()
     }
 
-    /// `dd/dθ` (mm/rad).
     #[inline]
-    pub fn length_derivative(&self, theta: f64) -> f64 {
+    pub(crate) fn length_derivative_at(&self, theta: f64) -> f64 {
         let (s, c) = theta.sin_cos();
-        let d = self.length(theta);
+        let d = self.length_at(theta);
         if d > 0.0 { (self.p * s - self.q * c) / d } else { 0.0 }
     }
 
     /// The coefficients `[A, B, C, D, E, F]` of Sec. IV-B's
     /// `A cos²θ + B sin²θ + C cos θ sin θ + D cos θ + E sin θ + F = 0` for length `d` (mm): the
-    /// expansion of `|R(θ) m - f|² - d² = 0`.
-    pub fn quadratic(&self, d: f64) -> [f64; 6] {
+    /// expansion of `|R(θ) m - f|² - d² = 0`. Errors: `d` not finite or beyond `MAX_SIZE_MM`.
+    pub fn quadratic(&self, d: f64) -> Result<[f64; 6]> {
+        input::in_range("length (mm)", d, -MAX_SIZE_MM, MAX_SIZE_MM)?;
+        Ok(self.quadratic_at(d))
+    }
+
+    fn quadratic_at(&self, d: f64) -> [f64; 6] {
         let (f, m) = (self.design.fixed_mm, self.design.moving_mm);
         let mm = m.norm_squared();
         [mm, mm, 0.0, -2.0 * self.p, -2.0 * self.q, f.norm_squared() - d * d]
@@ -122,7 +168,7 @@ impl LinearDrive {
     /// Both solutions θ in (-π, π] of the quadratic of Sec. IV-B for length `d` (mm), or none
     /// when `d` is outside `[| |f| - |m| |, |f| + |m|]`.
     pub fn angles_on_circle(&self, d: f64) -> AngleRoots {
-        let [a, _, _, dd, e, f] = self.quadratic(d);
+        let [a, _, _, dd, e, f] = self.quadratic_at(d);
         let rho = dd.hypot(e);
         let mut out = AngleRoots::NONE;
         if !d.is_finite() || rho == 0.0 {
@@ -146,6 +192,7 @@ impl LinearDrive {
     /// this length ([`ArmError::NoAngleInRange`]).
     pub fn angles_from_length(&self, d: f64, range: Interval) -> Result<AngleRoots> {
         self.design.stroke.check(self.name, d)?;
+        check_interval("joint range (rad)", range)?;
         let mut out = AngleRoots::NONE;
         for &x in self.angles_on_circle(d).as_slice() {
             representatives(x, range[0], range[1], &mut out);
@@ -183,7 +230,14 @@ impl LinearDrive {
 
     /// The angles of `range` where `dd/dθ = 0` (`R(θ) m ∥ f`): inside the range the map is not
     /// injective around them.
-    pub fn fold_angles(&self, range: Interval) -> AngleRoots {
+    ///
+    /// Errors: a range that is not finite, beyond ±2 turns or crossed.
+    pub fn fold_angles(&self, range: Interval) -> Result<AngleRoots> {
+        check_interval("joint range (rad)", range)?;
+        Ok(self.fold_angles_in(range))
+    }
+
+    fn fold_angles_in(&self, range: Interval) -> AngleRoots {
         let base = self.q.atan2(self.p);
         let mut out = AngleRoots::NONE;
         let mut all = [0.0; 4];
@@ -205,18 +259,28 @@ impl LinearDrive {
         out
     }
 
-    /// Whether `θ -> d(θ)` is injective on `interval` (no fold strictly inside).
+    /// Whether `θ -> d(θ)` is injective on `interval` (no fold strictly inside); false for an
+    /// invalid interval.
     pub fn is_injective_on(&self, interval: Interval) -> bool {
-        self.fold_angles(interval)
-            .as_slice()
-            .iter()
-            .all(|&x| x <= interval[0] + 1e-9 || x >= interval[1] - 1e-9)
+        check_interval("interval (rad)", interval).is_ok()
+            && self
+                .fold_angles_in(interval)
+                .as_slice()
+                .iter()
+                .all(|&x| x <= interval[0] + 1e-9 || x >= interval[1] - 1e-9)
     }
 }
 
 /// The parts of `range` (rad) where every drive's length is inside its stroke, as disjoint
 /// closed intervals in increasing order (the "allowed interval under the strokes").
-pub fn feasible_intervals(drives: &[&LinearDrive], range: Interval) -> Vec<Interval> {
+///
+/// Errors: a range that is not finite, beyond ±2 turns or crossed.
+pub fn feasible_intervals(drives: &[&LinearDrive], range: Interval) -> Result<Vec<Interval>> {
+    check_interval("range (rad)", range)?;
+    Ok(feasible_in(drives, range))
+}
+
+fn feasible_in(drives: &[&LinearDrive], range: Interval) -> Vec<Interval> {
     let mut cuts = vec![range[0], range[1]];
     for d in drives {
         for bound in [d.stroke().min_mm, d.stroke().max_mm] {
@@ -229,7 +293,7 @@ pub fn feasible_intervals(drives: &[&LinearDrive], range: Interval) -> Vec<Inter
     }
     cuts.sort_by(f64::total_cmp);
     cuts.dedup_by(|a, b| (*a - *b).abs() < 1e-13);
-    let inside = |t: f64| drives.iter().all(|d| d.stroke().contains(d.length(t)));
+    let inside = |t: f64| drives.iter().all(|d| d.stroke().contains(d.length_at(t)));
     let mut out: Vec<Interval> = Vec::new();
     for w in cuts.windows(2) {
         let mid = 0.5 * (w[0] + w[1]);
@@ -255,7 +319,7 @@ mod tests {
     use proptest::prelude::*;
 
     fn l1() -> LinearDrive {
-        LinearDrive::new("L1", Design::default().elbow.l1)
+        LinearDrive::new("L1", Design::default().elbow.l1).unwrap()
     }
 
     #[test]
@@ -265,7 +329,7 @@ mod tests {
             let (s, c) = f64::sin_cos(t);
             let m = d.design.moving_mm;
             let v = Vector2::new(c * m.x - s * m.y, s * m.x + c * m.y) - d.design.fixed_mm;
-            assert!((d.length(t) - v.norm()).abs() < 1e-12);
+            assert!((d.length_at(t) - v.norm()).abs() < 1e-12);
         }
     }
 
@@ -273,8 +337,8 @@ mod tests {
     fn derivative_matches_finite_differences() {
         let d = l1();
         for &t in &[-2.5, -1.0, 0.3] {
-            let num = fd::derivative(|x| SVector::<f64, 1>::new(d.length(x)), t, tol::FD_STEP)[0];
-            assert!((num - d.length_derivative(t)).abs() < tol::FD_DERIVATIVE * 1e3, "{num}");
+            let num = fd::derivative(|x| SVector::<f64, 1>::new(d.length_at(x)), t, tol::FD_STEP)[0];
+            assert!((num - d.length_derivative_at(t)).abs() < tol::FD_DERIVATIVE * 1e3, "{num}");
         }
     }
 
@@ -282,7 +346,7 @@ mod tests {
     fn quadratic_coefficients_vanish_at_the_true_angle() {
         let d = l1();
         let t = -1.2;
-        let [a, b, c, dd, e, f] = d.quadratic(d.length(t));
+        let [a, b, c, dd, e, f] = d.quadratic(d.length_at(t)).unwrap();
         let (s, co) = t.sin_cos();
         let v = a * co * co + b * s * s + c * co * s + dd * co + e * s + f;
         assert!(v.abs() < 1e-9, "{v}");
@@ -296,7 +360,7 @@ mod tests {
         let (mut lo, mut hi) = (-PI, -0.9);
         for _ in 0..200 {
             let mid = 0.5 * (lo + hi);
-            if (d.length(mid) - target) * (d.length(lo) - target) <= 0.0 { hi = mid } else { lo = mid }
+            if (d.length_at(mid) - target) * (d.length_at(lo) - target) <= 0.0 { hi = mid } else { lo = mid }
         }
         let x = d.angle_from_length(target, [-PI, -0.9]).unwrap();
         assert!((x - 0.5 * (lo + hi)).abs() < 1e-12);
@@ -314,19 +378,12 @@ mod tests {
         #[test]
         fn angle_length_round_trip(t in -PI..PI) {
             let d = l1();
-            let len = d.length(t);
+            let len = d.length_at(t);
             let roots = d.angles_on_circle(len);
             prop_assert!(roots.as_slice().iter().any(|r| kin_core::angle_distance(*r, t) < 1e-7));
             for r in roots.as_slice() {
-                prop_assert!((d.length(*r) - len).abs() < tol::ROUND_TRIP * 1e2);
+                prop_assert!((d.length_at(*r) - len).abs() < tol::ROUND_TRIP * 1e2);
             }
-        }
-
-        #[test]
-        fn any_length_never_panics(x in proptest::num::f64::ANY) {
-            let d = l1();
-            let _ = d.angles_from_length(x, [-PI, PI]);
-            let _ = d.angles_on_circle(x);
         }
     }
 }

@@ -20,8 +20,11 @@ use serde::{Deserialize, Serialize};
 use kin_core::rotation::{EulerZyx, suh_zyx_printed, zyx};
 use kin_core::spherical::ThreeLegSpherical;
 
+use kin_core::input;
+
 use crate::design::{ShoulderDesign, Stroke};
-use crate::error::{ArmError, Result};
+use crate::error::{ArmError, Result, check_rotation};
+use crate::revolute::MAX_ANGLE_RAD;
 
 /// How Euler angles (ψ, θ, φ) are turned into `R_e^s`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
@@ -35,21 +38,25 @@ pub enum EulerConvention {
 }
 
 impl EulerConvention {
-    /// The rotation `R_e^s` of the angles (rad).
-    #[inline]
-    pub fn rotation(self, psi: f64, theta: f64, phi: f64) -> Rotation3<f64> {
-        match self {
+    /// The rotation `R_e^s` of the angles (rad). Errors: an angle not finite or beyond ±1e6 rad.
+    pub fn rotation(self, psi: f64, theta: f64, phi: f64) -> Result<Rotation3<f64>> {
+        for (name, v) in [("psi (rad)", psi), ("theta (rad)", theta), ("phi (rad)", phi)] {
+            input::in_range(name, v, -MAX_ANGLE_RAD, MAX_ANGLE_RAD)?;
+        }
+        Ok(match self {
             EulerConvention::Zyx => zyx(psi, theta, phi),
             EulerConvention::Printed => suh_zyx_printed(psi, theta, phi),
-        }
+        })
     }
 
-    /// The angles (ψ, θ, φ) (rad) of a rotation, θ in [-π/2, π/2].
-    pub fn angles(self, r: &Rotation3<f64>) -> EulerZyx {
-        match self {
+    /// The angles (ψ, θ, φ) (rad) of a rotation, θ in [-π/2, π/2]. Errors: a matrix entry
+    /// that is not finite.
+    pub fn angles(self, r: &Rotation3<f64>) -> Result<EulerZyx> {
+        check_rotation("rotation matrix entries", r)?;
+        Ok(match self {
             EulerConvention::Zyx => EulerZyx::from_rotation(r),
             EulerConvention::Printed => EulerZyx::from_suh_printed(r),
-        }
+        })
     }
 }
 
@@ -90,20 +97,38 @@ impl Shoulder {
     /// let l = s.lengths(&nalgebra::Rotation3::identity());
     /// assert!((l[0] - 226.11).abs() < 0.01); // sqrt(165² + 154.6²)
     /// ```
+    ///
+    /// Unchecked (NaN in, NaN out; the kernel of Algorithm 1's sweep): [`Self::try_lengths`]
+    /// checks the rotation first.
     #[inline]
     pub fn lengths(&self, r: &Rotation3<f64>) -> [f64; 3] {
         self.legs.lengths(r)
     }
 
-    /// The lengths for Euler angles (rad) in a named convention.
-    #[inline]
-    pub fn lengths_euler(&self, convention: EulerConvention, psi: f64, theta: f64, phi: f64) -> [f64; 3] {
-        self.lengths(&convention.rotation(psi, theta, phi))
+    /// [`Self::lengths`], checked: `r` a rotation (finite, orthonormal to 1e-9).
+    pub fn try_lengths(&self, r: &Rotation3<f64>) -> Result<[f64; 3]> {
+        check_rotation("rotation matrix entries", r)?;
+        let l = self.lengths(r);
+        crate::error::finite_output("shoulder lengths (mm)", &l)?;
+        Ok(l)
     }
 
-    /// The actuator vectors `S_i` (mm, shoulder frame).
-    pub fn vectors(&self, r: &Rotation3<f64>) -> [Vector3<f64>; 3] {
-        core::array::from_fn(|i| r * self.legs.platform[i] - self.legs.base[i])
+    /// The lengths for Euler angles (rad) in a named convention (checked as
+    /// [`EulerConvention::rotation`]).
+    pub fn lengths_euler(
+        &self,
+        convention: EulerConvention,
+        psi: f64,
+        theta: f64,
+        phi: f64,
+    ) -> Result<[f64; 3]> {
+        Ok(self.lengths(&convention.rotation(psi, theta, phi)?))
+    }
+
+    /// The actuator vectors `S_i` (mm, shoulder frame), checked as [`Self::try_lengths`].
+    pub fn vectors(&self, r: &Rotation3<f64>) -> Result<[Vector3<f64>; 3]> {
+        check_rotation("rotation matrix entries", r)?;
+        Ok(core::array::from_fn(|i| r * self.legs.platform[i] - self.legs.base[i]))
     }
 
     /// Whether all three lengths are inside the stroke (step 4 of Algorithm 1).
@@ -114,7 +139,7 @@ impl Shoulder {
 
     /// The lengths, checked against the stroke.
     pub fn lengths_checked(&self, r: &Rotation3<f64>) -> Result<[f64; 3]> {
-        let l = self.lengths(r);
+        let l = self.try_lengths(r)?;
         for (i, &li) in l.iter().enumerate() {
             self.stroke.check(SHOULDER_ACTUATORS[i], li)?;
         }
@@ -152,7 +177,7 @@ mod tests {
     fn lengths_are_the_papers_vector_norms() {
         let s = shoulder();
         let r = zyx(0.3, -0.4, 0.2);
-        let v = s.vectors(&r);
+        let v = s.vectors(&r).unwrap();
         let l = s.lengths(&r);
         for i in 0..3 {
             assert!((v[i].norm() - l[i]).abs() < 1e-12);
@@ -165,8 +190,8 @@ mod tests {
     fn fig8_sign_ambiguity() {
         let s = shoulder();
         for conv in [EulerConvention::Zyx, EulerConvention::Printed] {
-            let a = s.lengths_euler(conv, 0.7, 0.0, 0.0);
-            let b = s.lengths_euler(conv, -0.7, 0.0, 0.0);
+            let a = s.lengths_euler(conv, 0.7, 0.0, 0.0).unwrap();
+            let b = s.lengths_euler(conv, -0.7, 0.0, 0.0).unwrap();
             for i in 0..3 {
                 assert!((a[i] - b[i]).abs() < 1e-4 && (a[i] - a[0]).abs() < 1e-4, "{a:?} {b:?}");
             }
@@ -182,10 +207,10 @@ mod tests {
         let s = shoulder();
         for i in 0..20 {
             let r = random_rotation(11, i).to_rotation_matrix();
-            let e = EulerConvention::Zyx.angles(&r);
-            let p = EulerConvention::Printed.angles(&r.inverse());
+            let e = EulerConvention::Zyx.angles(&r).unwrap();
+            let p = EulerConvention::Printed.angles(&r.inverse()).unwrap();
             assert!((e.z - p.z).abs() < 1e-9 && (e.y - p.y).abs() < 1e-9 && (e.x - p.x).abs() < 1e-9);
-            let a = s.lengths_euler(EulerConvention::Zyx, e.z, e.y, e.x);
+            let a = s.lengths_euler(EulerConvention::Zyx, e.z, e.y, e.x).unwrap();
             let b = s.lengths(&r);
             for k in 0..3 {
                 assert!((a[k] - b[k]).abs() < 1e-9);

@@ -12,10 +12,8 @@ use crate::revolute::{AngleRoots, Interval, LinearDrive, feasible_intervals};
 /// The wrist's drive and joint range.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Wrist {
-    /// L3.
-    pub l3: LinearDrive,
-    /// The mechanical range θ (rad).
-    pub range: Interval,
+    pub(crate) l3: LinearDrive,
+    pub(crate) range: Interval,
 }
 
 impl Wrist {
@@ -23,15 +21,24 @@ impl Wrist {
     pub fn new(d: &WristDesign) -> Result<Self> {
         d.validate()?;
         Ok(Self {
-            l3: LinearDrive::new("L3", d.l3),
+            l3: LinearDrive::new("L3", d.l3)?,
             range: [d.range_deg[0].to_radians(), d.range_deg[1].to_radians()],
         })
+    }
+
+    /// L3.
+    pub fn l3(&self) -> &LinearDrive {
+        &self.l3
+    }
+    /// The mechanical range θ (rad).
+    pub fn range(&self) -> Interval {
+        self.range
     }
 
     /// `|L_3|` (mm) at θ (rad); errors outside the range or the stroke.
     pub fn length(&self, theta: f64) -> Result<f64> {
         check_angle("wrist", theta, self.range)?;
-        self.l3.stroke().check("L3", self.l3.length(theta))
+        self.l3.stroke().check("L3", self.l3.length_at(theta))
     }
 
     /// Every angle θ (rad) of the allowed interval whose L3 length is `d` (mm): one, or two where
@@ -43,7 +50,7 @@ impl Wrist {
 
     /// The parts of the mechanical range where L3 is inside its stroke (rad).
     pub fn allowed_intervals(&self) -> Vec<Interval> {
-        feasible_intervals(&[&self.l3], self.range)
+        feasible_intervals(&[&self.l3], self.range).unwrap_or_default()
     }
 
     /// The smallest interval holding every allowed angle (rad).
@@ -53,7 +60,7 @@ impl Wrist {
 
     /// The parts of the whole circle (-π..π) where L3 is in stroke: what the stroke alone allows.
     pub fn stroke_only_intervals(&self) -> Vec<Interval> {
-        feasible_intervals(&[&self.l3], [-core::f64::consts::PI, core::f64::consts::PI])
+        feasible_intervals(&[&self.l3], [-core::f64::consts::PI, core::f64::consts::PI]).unwrap_or_default()
     }
 }
 
@@ -87,14 +94,14 @@ mod tests {
     fn the_wrist_map_is_not_bijective() {
         let w = wrist();
         assert!(!w.l3.is_injective_on(w.allowed_hull()));
-        let folds = w.l3.fold_angles(w.allowed_hull());
+        let folds = w.l3.fold_angles(w.allowed_hull()).unwrap();
         assert_eq!(folds.len(), 1);
         assert!((folds.as_slice()[0].to_degrees() + 35.98).abs() < 0.01);
         // 165 mm is reached twice inside -90..45.
         let roots = w.angles_from_length(165.0).unwrap();
         assert_eq!(roots.len(), 2);
         for r in roots.as_slice() {
-            assert!((w.l3.length(*r) - 165.0).abs() < 1e-9);
+            assert!((w.l3.length_at(*r) - 165.0).abs() < 1e-9);
         }
         // Sec. V's lengths 180 and 200 mm each have a single root in the range.
         assert_eq!(w.angles_from_length(180.0).unwrap().len(), 1);

@@ -50,7 +50,8 @@ fn fig10_all_assemblies() {
     let all = a.shoulder_fk().solve_all([286.0, 197.0, 197.0]).unwrap();
     assert_eq!(all.len(), 4);
     assert_eq!(all.complex_roots, 4);
-    let mut tilts: Vec<f64> = all.as_slice().iter().map(|x| tilt(&x.rotation).to_degrees()).collect();
+    let mut tilts: Vec<f64> =
+        all.as_slice().iter().map(|x| tilt(&x.rotation).unwrap().to_degrees()).collect();
     tilts.sort_by(f64::total_cmp);
     for (t, e) in tilts.iter().zip([50.498, 50.498, 92.679, 92.679]) {
         assert!((t - e).abs() < 1e-3, "{tilts:?}");
@@ -68,7 +69,7 @@ fn fig10_all_assemblies() {
     let b = EulerBounds { lower: [0.0, -PI / 2.0, -PI / 2.0], upper: [PI / 2.0, 0.0, 0.0] };
     let lm = a.shoulder_fk().levenberg_marquardt([286.0, 197.0, 197.0], &b, None).unwrap();
     let (_, d) = all.nearest(&lm.rotation).unwrap();
-    assert!(d < 1e-8 && (tilt(&lm.rotation).to_degrees() - 50.498).abs() < 1e-3, "{:?}", lm.angles);
+    assert!(d < 1e-8 && (tilt(&lm.rotation).unwrap().to_degrees() - 50.498).abs() < 1e-3, "{:?}", lm.angles);
 }
 
 /// Both simulation cases, the whole arm: every solution's actuator lengths are the inputs, and
@@ -86,7 +87,7 @@ fn simulation_cases_round_trip() {
             }
             assert!((back.l1_mm - x.l1_mm).abs() < 1e-9 && (back.l3_mm - x.l3_mm).abs() < 1e-9);
             let ik = a.inverse(&p.tool).unwrap();
-            assert!(ik.iter().any(|s| joint_distance(&s.joints, &p.joints) < 1e-8));
+            assert!(ik.iter().any(|s| joint_distance(&s.joints, &p.joints).unwrap() < 1e-8));
             // The tracker from a nearby pose finds the same solution.
             let mut near = p.joints;
             near.shoulder = kin_core::rotation::rot_x(0.01) * near.shoulder;
@@ -115,11 +116,11 @@ fn dexterity_numbers() {
     assert!((rep.fraction - 0.2625).abs() < 4.0 * rep.standard_error + 0.002, "{}", rep.fraction);
     let reach = Reachable { shoulder: a.shoulder(), bodies: None };
     let res = ScanResolution { tilt_steps: 720, twist_steps: 72 };
-    let narrow = planar_range(&reach, PI / 2.0, res);
+    let narrow = planar_range(&reach, PI / 2.0, res).unwrap();
     let width = (narrow.any_twist_interval[1] - narrow.any_twist_interval[0]).to_degrees();
     assert!((width - 160.5).abs() <= 1.0, "{width}");
     assert!((width - 150.0).abs() < 0.1 * 150.0);
-    let wide = planar_range(&reach, 0.0, res);
+    let wide = planar_range(&reach, 0.0, res).unwrap();
     let width = (wide.any_twist_interval[1] - wide.any_twist_interval[0]).to_degrees();
     assert!((width - 228.0).abs() <= 1.0, "{width}");
 }
@@ -135,6 +136,7 @@ fn collisions_limit_the_cone_to_about_45_degrees() {
     let az: Vec<f64> = (0..12).map(|i| PI * i as f64 / 6.0).collect();
     let cone = |reach: &Reachable| {
         section(reach, None, &az, res)
+            .unwrap()
             .iter()
             .map(|r| r.boundary_tilt.to_degrees())
             .fold(f64::INFINITY, f64::min)
