@@ -128,8 +128,11 @@ struct Sample {
     rotation: Rotation3<f64>,
 }
 
-/// The accumulator: stroke coverage and tilt, plus per-clearance coverage and tilt.
+/// The accumulator: stroke coverage and tilt, plus per-clearance coverage and tilt for the
+/// first `active` thresholds (none without bodies: the sweep then pays for nothing it does not
+/// report).
 struct Acc<const K: usize> {
+    active: usize,
     coverage: Coverage,
     tilt: Extremum<Rotation3<f64>>,
     thresholds: [f64; K],
@@ -143,7 +146,7 @@ impl<const K: usize> Reduce<Sample> for Acc<K> {
         if s.inside {
             self.tilt.offer_with(s.tilt, index, || s.rotation);
         }
-        for k in 0..K {
+        for k in 0..self.active {
             let ok = s.inside && s.clearance >= self.thresholds[k];
             self.free[k].add_sample(ok, 1.0);
             if ok {
@@ -154,7 +157,7 @@ impl<const K: usize> Reduce<Sample> for Acc<K> {
     fn merge(&mut self, later: Self) {
         Reduce::<(bool, f64)>::merge(&mut self.coverage, later.coverage);
         self.tilt.merge_from(later.tilt);
-        for k in 0..K {
+        for k in 0..self.active {
             Reduce::<(bool, f64)>::merge(&mut self.free[k], later.free[k]);
             self.free_tilt[k] = self.free_tilt[k].max(later.free_tilt[k]);
         }
@@ -184,7 +187,9 @@ pub fn dexterity(shoulder: &Shoulder, params: &DexterityParams) -> Result<Dexter
     let mut thresholds = [f64::INFINITY; MAX_CLEARANCES];
     thresholds[..k].copy_from_slice(&params.clearances_mm[..k]);
     let bodies = params.bodies;
+    let active = if bodies.is_some() { k } else { 0 };
     let make = || Acc::<MAX_CLEARANCES> {
+        active,
         coverage: Coverage::default(),
         tilt: Extremum::max(),
         thresholds,
@@ -199,7 +204,10 @@ pub fn dexterity(shoulder: &Shoulder, params: &DexterityParams) -> Result<Dexter
             (true, Some(b)) => b.clearance_unchecked(&rotation).clearance_mm,
             _ => f64::NAN,
         };
-        Sample { inside, tilt: tilt_unchecked(&rotation), clearance, rotation }
+        // The tilt is read only for samples inside 𝒟 (about a quarter): its atan2 and hypot
+        // were a quarter of the sweep's instructions.
+        let tilt = if inside { tilt_unchecked(&rotation) } else { 0.0 };
+        Sample { inside, tilt, clearance, rotation }
     });
     let collision_free = if bodies.is_some() {
         (0..k)
