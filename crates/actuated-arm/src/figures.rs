@@ -4,6 +4,7 @@
 //! |---|---|---|
 //! | `suh_fig3_sections` | Fig. 3 | boundary of the dexterity space along rays of arm direction, at twist 0 and any twist, with and without collisions |
 //! | `suh_fig3_clearance` | Fig. 3, Sec. V-A | Algorithm 1's Haar fraction, and the collision-free share at required clearances |
+//! | `suh_cone_sensitivity` | Sec. V-A | the collision cone with each assumed body size at -20% and +20% |
 //! | `suh_fig5` | Fig. 5 | L1, L2 against the elbow angle |
 //! | `suh_fig7` | Fig. 7 | L3 against the wrist angle |
 //! | `suh_fig10` | Fig. 10 | the arm at (286, 197, 197, 260, 0, 180): every solution, every frame |
@@ -40,6 +41,13 @@ pub fn figures() -> Vec<FigureSpec> {
             paper: "Suh et al., Fig. 3 and Sec. V-A (45 deg off z)",
             description: "Algorithm 1 Haar fraction of SO(3), and the collision-free share and largest tilt at required clearances",
             run: fig3_clearance,
+        },
+        FigureSpec {
+            id: "suh_cone_sensitivity",
+            mechanism: "actuated-arm",
+            paper: "Suh et al., Sec. V-A (45 deg off z): our body sizes, each -20% and +20%",
+            description: "collision cone (any twist, clearance 0) against each assumed body size, -20% / default / +20%",
+            run: cone_sensitivity,
         },
         FigureSpec {
             id: "suh_fig5",
@@ -171,9 +179,9 @@ fn fig3_sections(ctx: &FigureContext) -> Result<Figure, FigureError> {
             "cone reached in every direction (any twist), collision-free",
             cones[3].to_degrees(),
             "deg",
-            "our capsule/disc body model (design.bodies), clearance >= 0",
+            "our capsule/disc body model (design.bodies, sizes the paper does not give; see suh_cone_sensitivity), clearance >= 0",
         )
-        .with_paper(45.0, "Sec. V-A, Fig. 11: the built arm reaches only 45 deg off z"),
+        .with_paper(45.0, "Sec. V-A, Fig. 11: the built arm reaches only 45 deg off z (a comparison, not a fit)"),
         Headline::new(
             "range in a single plane, collision-free",
             narrowest(&coll)?.to_degrees(),
@@ -225,6 +233,10 @@ fn fig3_clearance(ctx: &FigureContext) -> Result<Figure, FigureError> {
         }],
         equal_axes: false,
     };
+    let best = rep
+        .max_tilt_rotation
+        .ok_or_else(|| FigureError::Compute("no rotation inside the dexterity space".into()))?;
+    let refined = crate::max_tilt::refine(&shoulder, &best).map_err(compute)?;
     let at0 = rep.collision_free.first().copied();
     let headlines = vec![
         Headline::new(
@@ -241,6 +253,24 @@ fn fig3_clearance(ctx: &FigureContext) -> Result<Figure, FigureError> {
             "Monte Carlo maximum (a lower bound)",
         ),
         Headline::new(
+            "largest arm tilt off z in the dexterity space, refined",
+            refined.tilt.to_degrees(),
+            "deg",
+            "local search from the best sample (max_tilt::refine), on the stroke boundary",
+        ),
+        Headline::new(
+            "refined largest tilt: azimuth of the arm axis",
+            refined.azimuth.to_degrees(),
+            "deg",
+            "",
+        ),
+        Headline::new(
+            "refined largest tilt: twist about the arm axis",
+            refined.twist.to_degrees(),
+            "deg",
+            "",
+        ),
+        Headline::new(
             "collision-free share of the dexterity space (clearance >= 0)",
             at0.map_or(0.0, |c| if rep.fraction > 0.0 { c.fraction / rep.fraction } else { 0.0 }),
             "1",
@@ -254,6 +284,10 @@ fn fig3_clearance(ctx: &FigureContext) -> Result<Figure, FigureError> {
         ),
     ];
     Ok(Figure { table, plot: Some(plot), headlines })
+}
+
+fn cone_sensitivity(ctx: &FigureContext) -> Result<Figure, FigureError> {
+    crate::sensitivity::figure(ctx, &design(ctx)?)
 }
 
 fn fig5(ctx: &FigureContext) -> Result<Figure, FigureError> {

@@ -61,7 +61,9 @@ pub mod elbow;
 pub mod error;
 pub mod figures;
 pub mod forward;
+pub mod max_tilt;
 pub mod revolute;
+pub mod sensitivity;
 pub mod shoulder;
 pub mod wrist;
 

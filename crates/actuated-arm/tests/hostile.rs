@@ -355,5 +355,19 @@ fn dexterity_and_bodies() {
         },
     );
     check("Reachable::contains", rotation(), |r| Outcome::ok(reach.contains(&r)));
+    check("max_tilt::refine", rotation(), |r| {
+        Outcome::of(actuated_arm::max_tilt::refine(a.shoulder(), &r).map(|m| [m.tilt, m.azimuth, m.twist]))
+    });
+    let tiny = prop_oneof![Just(0usize), 1usize..6, Just(usize::MAX)];
+    check("sensitivity::collision_cone", (tiny.clone(), tiny.clone(), tiny.clone()), |(n, t, k)| {
+        let r = ScanResolution { tilt_steps: t, twist_steps: k };
+        Outcome::of(actuated_arm::sensitivity::collision_cone(a.shoulder(), &bodies, n, r))
+    });
+    check("sensitivity::cone_sensitivity", (design(), tiny.clone(), tiny), |(d, n, t)| {
+        let r = ScanResolution { tilt_steps: t, twist_steps: 2 };
+        Outcome::of(actuated_arm::sensitivity::cone_sensitivity(&d, n, r).map(|rows| {
+            rows.iter().flat_map(|x| [x.default_mm, x.cone[0], x.cone[1], x.cone[2]]).collect::<Vec<_>>()
+        }))
+    });
     let _ = Vector3::<f64>::zeros();
 }

@@ -97,9 +97,10 @@ fn simulation_cases_round_trip() {
     }
 }
 
-/// Algorithm 1 with the paper's design: 26.2% ± 0.1% of SO(3) (the paper states no fraction,
-/// only the goal "ideally half"), and the range in a single plane: the narrowest plane through z
-/// covers 160.5° (paper "≈ 150°", 7% more), the widest 228°.
+/// Algorithm 1 with the paper's design. The paper states no fraction, only the goal "ideally
+/// half", so the fraction is checked against an independent estimate (the equal-measure Euler
+/// grid) and the goal: below half. The range in a single plane: the paper's "≈ 150°" within 10%
+/// for the narrowest plane through z; the plane through a base point is wider.
 #[test]
 fn dexterity_numbers() {
     let a = arm();
@@ -113,37 +114,44 @@ fn dexterity_numbers() {
         },
     )
     .unwrap();
-    assert!((rep.fraction - 0.2625).abs() < 4.0 * rep.standard_error + 0.002, "{}", rep.fraction);
+    let g = kin_core::so3::So3Grid::with_about(200_000).unwrap();
+    let grid: f64 = (0..g.len())
+        .map(|i| g.sample(i))
+        .filter(|w| a.shoulder().in_stroke(&w.rotation))
+        .map(|w| w.weight)
+        .sum();
+    assert!((rep.fraction - grid).abs() < 4.0 * rep.standard_error + 0.01, "{} vs {grid}", rep.fraction);
+    assert!(rep.fraction < 0.5);
     let reach = Reachable { shoulder: a.shoulder(), bodies: None };
     let res = ScanResolution { tilt_steps: 720, twist_steps: 72 };
     let narrow = planar_range(&reach, PI / 2.0, res).unwrap();
-    let width = (narrow.any_twist_interval[1] - narrow.any_twist_interval[0]).to_degrees();
-    assert!((width - 160.5).abs() <= 1.0, "{width}");
-    assert!((width - 150.0).abs() < 0.1 * 150.0);
+    let narrow = (narrow.any_twist_interval[1] - narrow.any_twist_interval[0]).to_degrees();
+    assert!((narrow - 150.0).abs() < 0.1 * 150.0, "{narrow}");
     let wide = planar_range(&reach, 0.0, res).unwrap();
-    let width = (wide.any_twist_interval[1] - wide.any_twist_interval[0]).to_degrees();
-    assert!((width - 228.0).abs() <= 1.0, "{width}");
+    let wide = (wide.any_twist_interval[1] - wide.any_twist_interval[0]).to_degrees();
+    assert!(wide > narrow, "{wide} <= {narrow}");
 }
 
-/// Sec. V-A: "only able to achieve a 45° offset from the z-axis". With the default body model
-/// the cone reached in every direction (any twist) is 44.5° ± 0.5° (towards +x, over S1's base),
-/// against 68.5° without collisions.
+/// Sec. V-A: "only able to achieve a 45° offset from the z-axis". The collision-free cone is a
+/// consequence of our body sizes (the paper gives none; `suh_cone_sensitivity` shows how it
+/// moves with each), so no value is asserted: collisions shrink the cone, bigger actuators do
+/// not widen it, and the cone of the default bodies lies strictly between 0 and the strokes-only
+/// cone.
 #[test]
-fn collisions_limit_the_cone_to_about_45_degrees() {
+fn collisions_shrink_the_cone() {
     let a = arm();
-    let bodies = ShoulderBodies::new(&a.design().shoulder, &a.design().bodies).unwrap();
-    let res = ScanResolution { tilt_steps: 360, twist_steps: 72 };
+    let d = a.design();
+    let bodies = ShoulderBodies::new(&d.shoulder, &d.bodies).unwrap();
+    let res = ScanResolution { tilt_steps: 180, twist_steps: 36 };
     let az: Vec<f64> = (0..12).map(|i| PI * i as f64 / 6.0).collect();
     let cone = |reach: &Reachable| {
-        section(reach, None, &az, res)
-            .unwrap()
-            .iter()
-            .map(|r| r.boundary_tilt.to_degrees())
-            .fold(f64::INFINITY, f64::min)
+        section(reach, None, &az, res).unwrap().iter().map(|r| r.boundary_tilt).fold(f64::INFINITY, f64::min)
     };
     let free = cone(&Reachable { shoulder: a.shoulder(), bodies: None });
     let coll = cone(&Reachable { shoulder: a.shoulder(), bodies: Some((&bodies, 0.0)) });
-    assert!((free - 68.5).abs() <= 0.5, "{free}");
-    assert!((coll - 44.5).abs() <= 0.5, "{coll}");
-    assert!((coll - 45.0).abs() <= 1.0);
+    assert!(coll > 0.0 && coll < free, "{coll} vs {free}");
+    let mut fat = d.bodies;
+    fat.actuator_diameter_mm *= 1.5;
+    let fat = ShoulderBodies::new(&d.shoulder, &fat).unwrap();
+    assert!(cone(&Reachable { shoulder: a.shoulder(), bodies: Some((&fat, 0.0)) }) <= coll);
 }
