@@ -3,7 +3,7 @@
 //!
 //! The tilt depends only on the arm axis `R e_z`, so a rotation is written as the swing-twist
 //! `R = Rot(n(az), t) Rz(τ)` ([`crate::dexterity::swing_twist`]). For an azimuth `az` and a
-//! twist `τ`, [`boundary`] is the largest `t` reached *continuously* from the current tilt (march
+//! twist `τ`, its boundary tilt is the largest `t` reached *continuously* from the current tilt (march
 //! out in steps of 0.005 rad, then 60 bisections: the exit to 1e-15 rad); a compass search on
 //! `(az, τ)` maximises it, halving its step from 0.05 rad to 1e-10 rad. The result is a local
 //! maximum of the tilt over 𝒟 next to the best sample (to 1e-4 rad, checked by perturbation in
