@@ -4,6 +4,7 @@
 //! |---|---|---|
 //! | `suh_fig3_sections` | Fig. 3 | boundary of the dexterity space along rays of arm direction, at twist 0 and any twist, with and without collisions |
 //! | `suh_fig3_clearance` | Fig. 3, Sec. V-A | Algorithm 1's Haar fraction, and the collision-free share at required clearances |
+//! | `suh_cone_sensitivity` | Sec. V-A | the collision cone with each assumed body size at -20% and +20% |
 //! | `suh_fig5` | Fig. 5 | L1, L2 against the elbow angle |
 //! | `suh_fig7` | Fig. 7 | L3 against the wrist angle |
 //! | `suh_fig10` | Fig. 10 | the arm at (286, 197, 197, 260, 0, 180): every solution, every frame |
@@ -40,6 +41,13 @@ pub fn figures() -> Vec<FigureSpec> {
             paper: "Suh et al., Fig. 3 and Sec. V-A (45 deg off z)",
             description: "Algorithm 1 Haar fraction of SO(3), and the collision-free share and largest tilt at required clearances",
             run: fig3_clearance,
+        },
+        FigureSpec {
+            id: "suh_cone_sensitivity",
+            mechanism: "actuated-arm",
+            paper: "Suh et al., Sec. V-A (45 deg off z): our body sizes, each -20% and +20%",
+            description: "collision cone (any twist, clearance 0) against each assumed body size, -20% / default / +20%",
+            run: cone_sensitivity,
         },
         FigureSpec {
             id: "suh_fig5",
@@ -120,7 +128,7 @@ fn fig3_sections(ctx: &FigureContext) -> Result<Figure, FigureError> {
     ];
     let mut cones = Vec::new();
     for (label, reach, twist) in cases {
-        let rays = section(reach, twist, &az, res);
+        let rays = section(reach, twist, &az, res).map_err(compute)?;
         cones.push(rays.iter().map(|r| r.boundary_tilt).fold(f64::INFINITY, f64::min));
         for r in rays {
             let t = r.boundary_tilt.to_degrees();
@@ -145,19 +153,18 @@ fn fig3_sections(ctx: &FigureContext) -> Result<Figure, FigureError> {
     };
     // The range in a single plane: the narrowest plane through z, any twist.
     let plane_res = ScanResolution { tilt_steps: 2 * res.tilt_steps, twist_steps: res.twist_steps };
-    let narrowest = |reach: &Reachable| {
-        az.iter()
-            .filter(|a| **a < PI)
-            .map(|&a| {
-                let p = planar_range(reach, a, plane_res);
-                p.any_twist_interval[1] - p.any_twist_interval[0]
-            })
-            .fold(f64::INFINITY, f64::min)
+    let narrowest = |reach: &Reachable| -> Result<f64, FigureError> {
+        let mut narrowest = f64::INFINITY;
+        for &a in az.iter().filter(|a| **a < PI) {
+            let p = planar_range(reach, a, plane_res).map_err(compute)?;
+            narrowest = narrowest.min(p.any_twist_interval[1] - p.any_twist_interval[0]);
+        }
+        Ok(narrowest)
     };
     let headlines = vec![
         Headline::new(
             "range covered in a single plane (narrowest plane through z, any twist)",
-            narrowest(&free).to_degrees(),
+            narrowest(&free)?.to_degrees(),
             "deg",
             "contiguous signed tilt range of the arm axis in the plane; strokes only",
         )
@@ -172,12 +179,12 @@ fn fig3_sections(ctx: &FigureContext) -> Result<Figure, FigureError> {
             "cone reached in every direction (any twist), collision-free",
             cones[3].to_degrees(),
             "deg",
-            "our capsule/disc body model (design.bodies), clearance >= 0",
+            "our capsule/disc body model (design.bodies, sizes the paper does not give; see suh_cone_sensitivity), clearance >= 0",
         )
-        .with_paper(45.0, "Sec. V-A, Fig. 11: the built arm reaches only 45 deg off z"),
+        .with_paper(45.0, "Sec. V-A, Fig. 11: the built arm reaches only 45 deg off z (a comparison, not a fit)"),
         Headline::new(
             "range in a single plane, collision-free",
-            narrowest(&coll).to_degrees(),
+            narrowest(&coll)?.to_degrees(),
             "deg",
             "narrowest plane through z, any twist",
         ),
@@ -226,6 +233,10 @@ fn fig3_clearance(ctx: &FigureContext) -> Result<Figure, FigureError> {
         }],
         equal_axes: false,
     };
+    let best = rep
+        .max_tilt_rotation
+        .ok_or_else(|| FigureError::Compute("no rotation inside the dexterity space".into()))?;
+    let refined = crate::max_tilt::refine(&shoulder, &best).map_err(compute)?;
     let at0 = rep.collision_free.first().copied();
     let headlines = vec![
         Headline::new(
@@ -240,6 +251,24 @@ fn fig3_clearance(ctx: &FigureContext) -> Result<Figure, FigureError> {
             rep.max_tilt.to_degrees(),
             "deg",
             "Monte Carlo maximum (a lower bound)",
+        ),
+        Headline::new(
+            "largest arm tilt off z in the dexterity space, refined",
+            refined.tilt.to_degrees(),
+            "deg",
+            "local search from the best sample (max_tilt::refine), on the stroke boundary",
+        ),
+        Headline::new(
+            "refined largest tilt: azimuth of the arm axis",
+            refined.azimuth.to_degrees(),
+            "deg",
+            "",
+        ),
+        Headline::new(
+            "refined largest tilt: twist about the arm axis",
+            refined.twist.to_degrees(),
+            "deg",
+            "",
         ),
         Headline::new(
             "collision-free share of the dexterity space (clearance >= 0)",
@@ -257,6 +286,10 @@ fn fig3_clearance(ctx: &FigureContext) -> Result<Figure, FigureError> {
     Ok(Figure { table, plot: Some(plot), headlines })
 }
 
+fn cone_sensitivity(ctx: &FigureContext) -> Result<Figure, FigureError> {
+    crate::sensitivity::figure(ctx, &design(ctx)?)
+}
+
 fn fig5(ctx: &FigureContext) -> Result<Figure, FigureError> {
     let d = design(ctx)?;
     let arm = Arm::new(&d).map_err(compute)?;
@@ -272,7 +305,7 @@ fn fig5(ctx: &FigureContext) -> Result<Figure, FigureError> {
     let n = ((hi - lo + 20.0) / step).round() as usize;
     for i in 0..=n {
         let t = lo - 10.0 + step * i as f64;
-        let (l1, l2) = (e.l1.length(t.to_radians()), e.l2.length(t.to_radians()));
+        let (l1, l2) = (e.l1.length_at(t.to_radians()), e.l2.length_at(t.to_radians()));
         let ok = e.l1.stroke().contains(l1) && e.l2.stroke().contains(l2);
         table.push(vec![t.into(), l1.into(), l2.into(), usize::from(ok).into()])?;
     }
@@ -319,7 +352,7 @@ fn fig7(ctx: &FigureContext) -> Result<Figure, FigureError> {
     let n = ((hi - lo + 40.0) / step).round() as usize;
     for i in 0..=n {
         let t = lo - 20.0 + step * i as f64;
-        let l3 = w.l3.length(t.to_radians());
+        let l3 = w.l3.length_at(t.to_radians());
         table.push(vec![t.into(), l3.into(), usize::from(w.l3.stroke().contains(l3)).into()])?;
     }
     let plot = Plot {
@@ -330,7 +363,7 @@ fn fig7(ctx: &FigureContext) -> Result<Figure, FigureError> {
         equal_axes: false,
     };
     let [alo, ahi] = w.allowed_hull();
-    let folds = w.l3.fold_angles([alo, ahi]);
+    let folds = w.l3.fold_angles([alo, ahi]).map_err(compute)?;
     let mut headlines = vec![
         Headline::new(
             "wrist allowed range, lower end",
@@ -380,7 +413,7 @@ fn pose_figure(ctx: &FigureContext, x: ActuatorInputs, title: &str) -> Result<Fi
         Column::new("phi_zyx", "deg", 3),
     ]);
     for (k, p) in poses.iter().enumerate() {
-        let frames = arm.chain().frames(&p.joints);
+        let frames = arm.chain().frames_unchecked(&p.joints);
         for (name, g) in FRAME_NAMES.iter().zip(frames.iter()) {
             let e = kin_core::rotation::EulerZyx::from_rotation(&g.rotation.to_rotation_matrix());
             let v = g.translation.vector;
@@ -407,8 +440,10 @@ fn pose_figure(ctx: &FigureContext, x: ActuatorInputs, title: &str) -> Result<Fi
         equal_axes: true,
     };
     let n_shoulder = arm.shoulder_fk().solve_all(x.shoulder_mm).map_err(compute)?.len();
-    let tilt_min =
-        poses.iter().map(|p| crate::dexterity::tilt(&p.joints.shoulder)).fold(f64::INFINITY, f64::min);
+    let tilt_min = poses
+        .iter()
+        .map(|p| crate::dexterity::tilt_unchecked(&p.joints.shoulder))
+        .fold(f64::INFINITY, f64::min);
     let headlines = vec![
         Headline::new(
             "shoulder assemblies",
