@@ -313,7 +313,7 @@ fn suh_reference_poses_reproduce_our_kinematics() {
             theta3: q["wrist"][0],
         };
         // The tool site is g_T^s of the serial chain (Sec. IV-C), in metres.
-        let tool = arm.chain().tool(&joints);
+        let tool = arm.chain().tool(&joints).unwrap();
         let site = base.inverse() * t["tool"];
         assert!((site.translation.vector - tool.translation.vector * 1e-3).norm() < 1e-14);
         assert!(site.rotation.angle_to(&tool.rotation) < 1e-12);

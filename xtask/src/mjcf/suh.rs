@@ -91,10 +91,10 @@ struct Built {
     legs: Vec<(Leg, String)>,
 }
 
-fn legs_at(s: &SuhArm, n: &Config) -> Vec<(Leg, String)> {
+fn legs_at(s: &SuhArm, n: &Config) -> Result<Vec<(Leg, String)>, String> {
     let d = s.design();
-    let (base, plat, drives) = s.points(n);
-    let p = s.placed(n);
+    let (base, plat, drives) = s.points(n)?;
+    let p = s.placed(n)?;
     let r = 0.5 * d.bodies.actuator_diameter_mm * M_PER_MM;
     let stroke_range =
         |st: actuated_arm::design::Stroke| (st.min_mm * M_PER_MM * 0.95, st.max_mm * M_PER_MM * 1.05);
@@ -139,7 +139,7 @@ fn legs_at(s: &SuhArm, n: &Config) -> Vec<(Leg, String)> {
             tip.into(),
         ));
     }
-    out
+    Ok(out)
 }
 
 fn local(frame: &Isometry3<f64>, p: &Vector3<f64>) -> [f64; 3] {
@@ -165,11 +165,15 @@ const SKIN: &str = "0.85 0.7 0.6 1";
 
 /// The forearm with the servo's wrist link, the wrist drive and the hand (DH frames 1-3).
 fn forearm(s: &SuhArm, n: &Config, legs: &[(Leg, String)]) -> Result<Element, String> {
-    let (p, (_, _, drives)) = (s.placed(n), s.points(n));
+    let (p, (_, _, drives)) = (s.placed(n)?, s.points(n)?);
     let (one_to_2, hand_end) =
         ((p.f1.inverse() * p.f2).translation.vector, (p.f3.inverse() * p.tool).translation.vector);
     let b = BONE_RADIUS;
-    let wrist_range = s.arm.wrist().range.map(|w| s.arm.theta3_of_wrist(w));
+    let [w0, w1] = s.arm.wrist().range();
+    let wrist_range = [
+        s.arm.theta3_of_wrist(w0).map_err(|e| e.to_string())?,
+        s.arm.theta3_of_wrist(w1).map_err(|e| e.to_string())?,
+    ];
     let hand = body_at("hand", &p.f2, &p.f3)
         .child(link_inertial([0.0; 3], arr(&hand_end), 0.5 * b))
         .child(hinge("wrist", n.joints.theta3, wrist_range))
@@ -184,7 +188,11 @@ fn forearm(s: &SuhArm, n: &Config, legs: &[(Leg, String)]) -> Result<Element, St
         wrist_link.push(leg.body()?);
     }
     wrist_link.push(hand);
-    let elbow_range = s.arm.elbow().range.map(|e| s.arm.theta1_of_elbow(e));
+    let [e0, e1] = s.arm.elbow().range();
+    let elbow_range = [
+        s.arm.theta1_of_elbow(e0).map_err(|e| e.to_string())?,
+        s.arm.theta1_of_elbow(e1).map_err(|e| e.to_string())?,
+    ];
     Ok(body_at("forearm", &p.e, &p.f1)
         .child(link_inertial([0.0; 3], arr(&one_to_2), b))
         .child(hinge("elbow", n.joints.theta1, elbow_range))
@@ -196,7 +204,7 @@ fn forearm(s: &SuhArm, n: &Config, legs: &[(Leg, String)]) -> Result<Element, St
 
 /// The upper arm on its ball, with the elbow drives and the forearm.
 fn upper_arm(s: &SuhArm, n: &Config, legs: &[(Leg, String)]) -> Result<Element, String> {
-    let p = s.placed(n);
+    let p = s.placed(n)?;
     let e_to_1 = (p.e.inverse() * p.f1).translation.vector;
     let mut upper = body_at("upper_arm", &Isometry3::identity(), &p.e)
         .child(link_inertial([0.0; 3], arr(&e_to_1), BONE_RADIUS))
@@ -220,7 +228,7 @@ fn world_t_s() -> Isometry3<f64> {
 /// The fixed base: plate, ball, the sites r_i^s, the shoulder legs and the arm.
 fn base(s: &SuhArm, n: &Config, legs: &[(Leg, String)]) -> Result<Element, String> {
     let d = s.design();
-    let (base_pts, _, _) = s.points(n);
+    let (base_pts, _, _) = s.points(n)?;
     let mut base = Element::new("body")
         .attr("name", "base")
         .nums("quat", &quat(&world_t_s().rotation.to_rotation_matrix()))
@@ -253,9 +261,9 @@ fn base(s: &SuhArm, n: &Config, legs: &[(Leg, String)]) -> Result<Element, Strin
 }
 
 fn build(s: &SuhArm) -> Result<Built, String> {
-    let n = s.neutral();
+    let n = s.neutral()?;
     s.actuators(&n)?;
-    let legs = legs_at(s, &n);
+    let legs = legs_at(s, &n)?;
     let g = world_t_s().rotation * Vector3::new(0.0, 0.0, GRAVITY);
     let mut root = header(
         "suh_closed_loop_arm",
@@ -293,9 +301,9 @@ pub fn model(s: &SuhArm) -> Result<Element, String> {
 
 /// Every joint value of a configuration, by name, and the bodies' orientations in s.
 fn pose_values(s: &SuhArm, legs: &[(Leg, String)], c: &Config) -> Result<(Value, Value), String> {
-    let p = s.placed(c);
-    let n = s.placed(&s.neutral());
-    let (base, plat, drives) = s.points(c);
+    let p = s.placed(c)?;
+    let n = s.placed(&s.neutral()?)?;
+    let (base, plat, drives) = s.points(c)?;
     let mut q = serde_json::Map::new();
     q.insert(
         "upper_arm_ball".into(),

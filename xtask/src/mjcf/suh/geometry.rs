@@ -66,18 +66,24 @@ impl SuhArm {
     }
 
     /// The configuration of given design angles and shoulder rotation.
-    pub fn config(&self, shoulder: Rotation3<f64>, elbow: f64, servo: f64, wrist: f64) -> Config {
+    pub fn config(
+        &self,
+        shoulder: Rotation3<f64>,
+        elbow: f64,
+        servo: f64,
+        wrist: f64,
+    ) -> Result<Config, String> {
         let joints = JointAngles {
             shoulder,
-            theta1: self.arm.theta1_of_elbow(elbow),
+            theta1: self.arm.theta1_of_elbow(elbow).map_err(|e| e.to_string())?,
             theta2: servo,
-            theta3: self.arm.theta3_of_wrist(wrist),
+            theta3: self.arm.theta3_of_wrist(wrist).map_err(|e| e.to_string())?,
         };
-        Config { joints, elbow, wrist }
+        Ok(Config { joints, elbow, wrist })
     }
 
     /// The default configuration (see the module doc).
-    pub fn neutral(&self) -> Config {
+    pub fn neutral(&self) -> Result<Config, String> {
         let mid = |r: [f64; 2]| 0.5 * (r[0] + r[1]);
         self.config(
             kin_core::rotation::rot_z(SHOULDER_TWIST),
@@ -104,7 +110,7 @@ impl SuhArm {
     /// assemblies close together (two within the sampled box at some poses), so the assembly is
     /// the one connected to the start, as in a simulation.
     pub fn forward(&self, lengths_m: &[f64; 6], servo: f64) -> Result<Config, String> {
-        let n = self.neutral();
+        let n = self.neutral()?;
         let (start, servo0) = self.actuators(&n)?;
         let mut prev = n.joints;
         for k in 1..=TRACK_STEPS {
@@ -117,43 +123,47 @@ impl SuhArm {
                 l3_mm: l(5),
             };
             let all = self.arm.forward_all(&x).map_err(|e| format!("tracking step {k}: {e}"))?;
-            prev = all
-                .iter()
-                .map(|p| p.joints)
-                .min_by(|a, b| joint_distance(a, &prev).total_cmp(&joint_distance(b, &prev)))
-                .ok_or_else(|| format!("tracking step {k}: no assembly"))?;
+            let mut best: Option<(f64, JointAngles)> = None;
+            for p in &all {
+                let d = joint_distance(&p.joints, &prev).map_err(|e| format!("tracking step {k}: {e}"))?;
+                if best.is_none_or(|(bd, _)| d < bd) {
+                    best = Some((d, p.joints));
+                }
+            }
+            prev = best.ok_or_else(|| format!("tracking step {k}: no assembly"))?.1;
         }
-        let elbow = prev.theta1 - self.arm.theta1_of_elbow(0.0);
-        let wrist = prev.theta3 - self.arm.theta3_of_wrist(0.0);
+        let elbow = prev.theta1 - self.arm.theta1_of_elbow(0.0).map_err(|e| e.to_string())?;
+        let wrist = prev.theta3 - self.arm.theta3_of_wrist(0.0).map_err(|e| e.to_string())?;
         Ok(Config { joints: prev, elbow, wrist })
     }
 
-    pub(super) fn placed(&self, c: &Config) -> Placed {
-        let f = self.arm.chain().frames(&c.joints);
+    pub(super) fn placed(&self, c: &Config) -> Result<Placed, String> {
+        let f = self.arm.chain().frames(&c.joints).map_err(|e| e.to_string())?;
         let links = self.arm.chain().links();
         // The pre-joint frame of a modified-DH link: its frame at θ = 0 without the Tz(d).
-        let plane = |q: JointAngles, k: usize, frame: usize| {
-            metres(&(self.arm.chain().frames(&q)[frame] * Translation3::new(0.0, 0.0, -links[k].params.d)))
+        let plane = |q: JointAngles, k: usize, frame: usize| -> Result<Isometry3<f64>, String> {
+            let f = self.arm.chain().frames(&q).map_err(|e| e.to_string())?;
+            Ok(metres(&(f[frame] * Translation3::new(0.0, 0.0, -links[k].params.d))))
         };
         let q1 = JointAngles { theta1: 0.0, ..c.joints };
         let q3 = JointAngles { theta3: 0.0, ..c.joints };
         let half_turn = Isometry3::rotation(Vector3::z() * core::f64::consts::PI);
-        Placed {
+        Ok(Placed {
             e: metres(&f[0]),
             f1: metres(&f[2]),
             f2: metres(&f[3]),
             f3: metres(&f[4]),
             tool: metres(&f[5]),
-            elbow_plane: plane(q1, 0, 2),
-            wrist_plane: plane(q3, 2, 4) * half_turn,
-        }
+            elbow_plane: plane(q1, 0, 2)?,
+            wrist_plane: plane(q3, 2, 4)? * half_turn,
+        })
     }
 
     /// Every attachment point in s (m): shoulder base and platform points, L1, L2 (fixed,
     /// moving), L3 (fixed, moving).
-    pub(super) fn points(&self, c: &Config) -> Points {
+    pub(super) fn points(&self, c: &Config) -> Result<Points, String> {
         let d = self.design();
-        let p = self.placed(c);
+        let p = self.placed(c)?;
         let base = d.shoulder.base_mm.map(|b| b * M_PER_MM);
         let plat =
             d.shoulder.platform_mm.map(|r| p.e * nalgebra::Point3::from(r * M_PER_MM)).map(|q| q.coords);
@@ -165,7 +175,7 @@ impl SuhArm {
             drive(&p.elbow_plane, c.elbow, &d.elbow.l2),
             drive(&p.wrist_plane, c.wrist, &d.wrist.l3),
         ];
-        (base, plat, drives)
+        Ok((base, plat, drives))
     }
 
     /// Pose `index` of stream `seed`: a random shoulder rotation (ZYX angles in the box of
@@ -183,7 +193,7 @@ impl SuhArm {
                 u(self.arm.elbow().allowed_hull()),
                 u(self.arm.servo_range()),
                 u(self.arm.wrist().allowed_hull()),
-            );
+            )?;
             if self.actuators(&c).is_ok() {
                 return Ok(c);
             }
