@@ -58,6 +58,12 @@ pub enum ArmError {
         /// Orientation error of the best configuration found (rad).
         ang_err_rad: f64,
     },
+    /// A computation from valid, finite input overflowed or lost all precision.
+    #[error("{what} is not finite for this input (overflow or a degenerate configuration)")]
+    Overflow {
+        /// Which result.
+        what: &'static str,
+    },
     /// A kin-core solver failed for a reason other than bad input (no convergence, degenerate
     /// geometry, crossed bounds).
     #[error("numerical solver failed: {0}")]

@@ -8,9 +8,10 @@
 use kin_core::lm::{self, Bounds, LeastSquares, LmParams};
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 
+use crate::chain::check_joints;
 use crate::chain::{Pose, SerialChain};
-use crate::error::{ArmError, Result, check_finite_all};
-use crate::sampling::halton_joints;
+use crate::error::{ArmError, MAX_LENGTH_M, Result};
+use crate::sampling::halton_joints_unchecked;
 
 /// Settings of the numerical solvers.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -34,6 +35,39 @@ impl Default for IkParams {
     fn default() -> Self {
         Self { max_iters: 100, tol_m: 1e-12, tol_rad: 1e-12, step_tol: 1e-11, max_step: 0.5, restarts: 24 }
     }
+}
+
+impl IkParams {
+    /// Checks the settings: 1 to 100 000 iterations, at most 10 000 restarts, tolerances and
+    /// step sizes finite and positive (at most 1 m or rad for tolerances, 10 for the step).
+    pub fn validate(&self) -> Result<()> {
+        use kin_core::input::{count, positive};
+        count("IK iterations", self.max_iters, 1, 100_000)?;
+        count("IK restarts", self.restarts, 0, 10_000)?;
+        positive("IK position tolerance (m)", self.tol_m, 1.0)?;
+        positive("IK orientation tolerance (rad)", self.tol_rad, 1.0)?;
+        positive("IK step tolerance", self.step_tol, 1.0)?;
+        positive("IK largest step", self.max_step, 10.0)?;
+        Ok(())
+    }
+}
+
+/// Checks a target point and a seed: the point within ±[`MAX_LENGTH_M`], the seed a valid
+/// configuration ([`crate::chain::MAX_JOINT_VALUE`]).
+fn check_point_and_seed(target: &Vector3<f64>, seed: &[f64], params: &IkParams) -> Result<()> {
+    kin_core::input::bounded_all("target (m)", target.as_slice(), MAX_LENGTH_M)?;
+    check_joints("seed", seed)?;
+    params.validate()
+}
+
+/// Checks a target pose: translation within ±[`MAX_LENGTH_M`], rotation a rotation matrix
+/// (`RᵀR = I` to 1e-6).
+pub fn check_pose(target: &Pose) -> Result<()> {
+    kin_core::input::bounded_all("target translation (m)", target.translation.as_slice(), MAX_LENGTH_M)?;
+    kin_core::input::bounded_all("target rotation", target.rotation.as_slice(), 1.0 + 1e-6)?;
+    let defect = (target.rotation.transpose() * target.rotation - Matrix3::identity()).amax();
+    kin_core::input::in_range("target rotation |RᵀR - I|", defect, 0.0, 1e-6)?;
+    Ok(())
 }
 
 /// A position solution.
@@ -144,7 +178,7 @@ fn starts<const N: usize>(
     let limits = *chain.limits();
     [chain.clamp(seed), mid]
         .into_iter()
-        .chain((0..restarts as u64).map(move |k| halton_joints(&limits, 7 * k)))
+        .chain((0..restarts as u64).map(move |k| halton_joints_unchecked(&limits, 7 * k)))
 }
 
 /// The reachable end point nearest `target` that a multi-start bounded Levenberg-Marquardt
@@ -155,8 +189,7 @@ pub fn nearest_reachable<const N: usize>(
     seed: &SVector<f64, N>,
     params: &IkParams,
 ) -> Result<(SVector<f64, N>, Vector3<f64>, f64)> {
-    check_finite_all("target (m)", target.as_slice())?;
-    check_finite_all("seed", seed.as_slice())?;
+    check_point_and_seed(target, seed.as_slice(), params)?;
     let bounds = Bounds::new(chain.lower(), chain.upper())?;
     let problem = PointResidual { chain, target: *target };
     let lm_params = LmParams { max_iters: 200, residual_tol: params.tol_m, ..LmParams::default() };
@@ -198,8 +231,7 @@ pub fn solve_position<const N: usize>(
     seed: &SVector<f64, N>,
     params: &IkParams,
 ) -> Result<PositionSolution<N>> {
-    check_finite_all("target (m)", target.as_slice())?;
-    check_finite_all("seed", seed.as_slice())?;
+    check_point_and_seed(target, seed.as_slice(), params)?;
     let (q, err, iterations, ok) = nearest_iterate(chain, target, seed, seed, params);
     if ok {
         return Ok(PositionSolution { joints: q, residual_m: err, iterations });
@@ -278,9 +310,9 @@ pub fn solve_pose<const N: usize>(
     seed: &SVector<f64, N>,
     params: &IkParams,
 ) -> Result<PoseSolution<N>> {
-    check_finite_all("target translation (m)", target.translation.as_slice())?;
-    check_finite_all("target rotation", target.rotation.as_slice())?;
-    check_finite_all("seed", seed.as_slice())?;
+    check_pose(target)?;
+    check_joints("seed", seed.as_slice())?;
+    params.validate()?;
     let bounds = Bounds::new(chain.lower(), chain.upper())?;
     let problem = PoseResidual { chain, target: *target };
     let lm_params =
@@ -306,16 +338,18 @@ pub fn solve_pose<const N: usize>(
 
 /// `angle + 2πk` inside `limits` if some k allows it (`(value, true)`), else the angle wrapped to
 /// (-π, π] (`(value, false)`).
-pub fn wrap_into_range(angle: f64, limits: crate::chain::JointLimits) -> (f64, bool) {
+/// The angle must be finite and within ±[`crate::chain::MAX_JOINT_VALUE`].
+pub fn wrap_into_range(angle: f64, limits: crate::chain::JointLimits) -> Result<(f64, bool)> {
     use core::f64::consts::TAU;
+    check_joints("angle (rad)", &[angle])?;
     let w = kin_core::wrap_to_pi(angle);
     for k in [0.0, 1.0, -1.0, 2.0, -2.0] {
         let v = w + k * TAU;
         if limits.contains(v) {
-            return (v, true);
+            return Ok((v, true));
         }
     }
-    (w, false)
+    Ok((w, false))
 }
 
 #[cfg(test)]

@@ -16,7 +16,7 @@
 //! | Table 1, Eq. (3-1) | DH parameters and link matrices (reconciled: the matrices) | [`korayem::model::KorayemGeometry::links`], [`korayem::model::arm`] |
 //! | Eq. (3-2) | `T_6^0`, forward kinematics | [`chain::SerialChain::end_pose`], [`chain::SerialChain::forward`] (every frame) |
 //! | — | geometric Jacobian and its time derivative | [`chain::SerialChain::jacobian`], [`chain::SerialChain::jacobian_dot`] |
-//! | Eqs. (3-3)-(3-11) | geometric inverse kinematics, all branches | [`korayem::closed_form::closed_form`] ([`korayem::closed_form::theta6_eq_3_4`], [`korayem::closed_form::theta1_eq_3_5`], [`korayem::closed_form::theta2_eq_3_6`]) |
+//! | Eqs. (3-3)-(3-11) | geometric inverse kinematics, all branches | [`korayem::closed_form::closed_form`] (steps `theta6_eq_3_4`, `theta1_eq_3_5`, `theta2_eq_3_6` inside) |
 //! | Sec. "Simulation" | wrist-position IK of the redundant arm | [`inverse::solve_position`] (nearest a seed), [`inverse::solve_pose`] |
 //! | Eq. (4-1), Table 2 | joint ranges, base position | [`korayem::model::RANGES_DEG`], [`korayem::model::limits`], [`korayem::model::base_position`] |
 //! | Figs. 3-4 | reachable workspace, torso, volume | [`workspace::sweep`], [`workspace::Torso`], [`korayem::model::torso`], [`workspace::convergence`] |

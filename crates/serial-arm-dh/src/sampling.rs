@@ -3,14 +3,35 @@
 
 use nalgebra::SVector;
 
+use kin_core::input::{self, InputError};
+
 use crate::chain::JointLimits;
+
+/// The largest Halton index accepted (index 0 is skipped, so `index + 1` must fit).
+pub const MAX_INDEX: u64 = u64::MAX - 1;
+
+/// The largest radical-inverse base accepted.
+pub const MAX_BASE: u64 = 1 << 32;
 
 /// The first primes, the Halton bases of the first coordinates.
 const PRIMES: [u64; 12] = [2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37];
 
 /// The radical inverse of `index` in `base`: the `index`-th Halton coordinate in [0, 1).
+/// `base` must lie in `2..=MAX_BASE` (base 0 divides by zero, base 1 never ends).
+///
+/// ```
+/// use serial_arm_dh::sampling::radical_inverse;
+/// assert_eq!(radical_inverse(3, 2), Ok(0.75)); // 3 = 11 in binary -> 0.11
+/// assert!(radical_inverse(3, 1).is_err());
+/// ```
+pub fn radical_inverse(index: u64, base: u64) -> Result<f64, InputError> {
+    let base = input::count("radical-inverse base", base as usize, 2, MAX_BASE as usize)? as u64;
+    Ok(radical_inverse_unchecked(index, base))
+}
+
+/// [`radical_inverse`] for a base known to be at least 2.
 #[inline]
-pub fn radical_inverse(index: u64, base: u64) -> f64 {
+pub(crate) fn radical_inverse_unchecked(index: u64, base: u64) -> f64 {
     // One arm per base, so that the divisions are by constants (multiplications).
     match base {
         2 => radical_inverse_in::<2>(index),
@@ -55,14 +76,43 @@ fn radical_inverse_any(mut index: u64, base: u64) -> f64 {
     r
 }
 
-/// Sample `index` of the Halton sequence in the joint box `limits` (an unlimited revolute
-/// range is sampled over [-π, π], an unlimited prismatic one over [-1, 1] m). Index 0 is skipped
-/// (it would sit on the lower corner). Supports up to 12 joints; further joints sit mid-range.
+/// Checks a joint box and a sample index: limits as [`JointLimits::new`] accepts them, the
+/// index at most [`MAX_INDEX`].
+fn check_box<const N: usize>(limits: &[JointLimits; N], index: u64) -> crate::Result<()> {
+    for l in limits {
+        JointLimits::new(l.lower, l.upper)?;
+    }
+    input::count("Halton index", index as usize, 0, MAX_INDEX as usize)?;
+    Ok(())
+}
+
+/// Sample `index` of the Halton sequence in the joint box `limits` (an unlimited range is
+/// sampled over [-π, π]). Index 0 is skipped (it would sit on the lower corner). Supports up to
+/// 12 joints; further joints sit mid-range.
+///
+/// ```
+/// use serial_arm_dh::{sampling::halton_joints, JointLimits};
+/// let q = halton_joints(&[JointLimits::new(0.0, 1.0).unwrap(); 2], 0).unwrap();
+/// assert_eq!((q[0], q[1]), (0.5, 1.0 / 3.0));
+/// assert!(halton_joints(&[JointLimits::new(0.0, 1.0).unwrap(); 2], u64::MAX).is_err());
+/// ```
+pub fn halton_joints<const N: usize>(
+    limits: &[JointLimits; N],
+    index: u64,
+) -> crate::Result<SVector<f64, N>> {
+    check_box(limits, index)?;
+    Ok(halton_joints_unchecked(limits, index))
+}
+
+/// [`halton_joints`] on a checked box and index.
 #[inline]
-pub fn halton_joints<const N: usize>(limits: &[JointLimits; N], index: u64) -> SVector<f64, N> {
+pub(crate) fn halton_joints_unchecked<const N: usize>(
+    limits: &[JointLimits; N],
+    index: u64,
+) -> SVector<f64, N> {
     SVector::from_fn(|i, _| {
         let (lo, hi) = finite_range(&limits[i]);
-        let u = if i < PRIMES.len() { radical_inverse(index + 1, PRIMES[i]) } else { 0.5 };
+        let u = if i < PRIMES.len() { radical_inverse_unchecked(index + 1, PRIMES[i]) } else { 0.5 };
         lo + (hi - lo) * u
     })
 }
@@ -74,24 +124,38 @@ pub fn halton_joints<const N: usize>(limits: &[JointLimits; N], index: u64) -> S
 /// the support matters, not the density; the cells that take longest to be hit are on the
 /// workspace's boundary, the image of the joint box's faces, edges and corners, which uniform
 /// samples almost never reach together.
-#[inline]
 pub fn halton_joints_towards_limits<const N: usize>(
+    limits: &[JointLimits; N],
+    index: u64,
+) -> crate::Result<SVector<f64, N>> {
+    check_box(limits, index)?;
+    Ok(halton_joints_towards_limits_unchecked(limits, index))
+}
+
+/// [`halton_joints_towards_limits`] on a checked box and index.
+#[inline]
+pub(crate) fn halton_joints_towards_limits_unchecked<const N: usize>(
     limits: &[JointLimits; N],
     index: u64,
 ) -> SVector<f64, N> {
     SVector::from_fn(|i, _| {
         let (lo, hi) = finite_range(&limits[i]);
-        let u = if i < PRIMES.len() { radical_inverse(index + 1, PRIMES[i]) } else { 0.5 };
+        let u = if i < PRIMES.len() { radical_inverse_unchecked(index + 1, PRIMES[i]) } else { 0.5 };
         let v = ((u - 0.1) / 0.8).clamp(0.0, 1.0);
         lo + (hi - lo) * 0.5 * (1.0 - crate::trig::sin_cos(core::f64::consts::PI * v).1)
     })
 }
 
-/// The sampled range of a joint: its limits, or [-π, π] where it has none.
+/// The sampled range of a joint: its limits, or [-π, π] (from the finite limit, if one side
+/// has one) where it has none.
 pub fn finite_range(l: &JointLimits) -> (f64, f64) {
-    let lo = if l.lower.is_finite() { l.lower } else { -core::f64::consts::PI };
-    let hi = if l.upper.is_finite() { l.upper } else { core::f64::consts::PI };
-    (lo, hi.max(lo))
+    use core::f64::consts::{PI, TAU};
+    match (l.lower.is_finite(), l.upper.is_finite()) {
+        (true, true) => (l.lower, l.upper.max(l.lower)),
+        (true, false) => (l.lower, if l.lower < PI { PI } else { l.lower + TAU }),
+        (false, true) => (if l.upper > -PI { -PI } else { l.upper - TAU }, l.upper),
+        (false, false) => (-PI, PI),
+    }
 }
 
 #[cfg(test)]
@@ -100,17 +164,18 @@ mod tests {
 
     #[test]
     fn radical_inverse_is_the_van_der_corput_sequence() {
-        let v: Vec<f64> = (1..8).map(|i| radical_inverse(i, 2)).collect();
+        let v: Vec<f64> = (1..8).map(|i| radical_inverse(i, 2).unwrap()).collect();
         assert_eq!(v, vec![0.5, 0.25, 0.75, 0.125, 0.625, 0.375, 0.875]);
-        assert_eq!(radical_inverse(4, 3), 1.0 / 3.0 + 1.0 / 9.0);
+        assert_eq!(radical_inverse(4, 3), Ok(1.0 / 3.0 + 1.0 / 9.0));
+        assert!(radical_inverse(4, 0).is_err() && radical_inverse(4, 1).is_err());
     }
 
     #[test]
     fn samples_fill_the_box_evenly() {
         let lim = [JointLimits { lower: -1.0, upper: 3.0 }, JointLimits::unlimited()];
         let n = 10_000;
-        let mean: f64 = (0..n).map(|i| halton_joints(&lim, i)[0]).sum::<f64>() / n as f64;
+        let mean: f64 = (0..n).map(|i| halton_joints(&lim, i).unwrap()[0]).sum::<f64>() / n as f64;
         assert!((mean - 1.0).abs() < 1e-3, "{mean}");
-        assert!((0..n).all(|i| halton_joints(&lim, i)[1].abs() <= core::f64::consts::PI));
+        assert!((0..n).all(|i| halton_joints(&lim, i).unwrap()[1].abs() <= core::f64::consts::PI));
     }
 }

@@ -29,6 +29,7 @@ use serde::{Deserialize, Serialize};
 /// assert!(rod.validate(0).is_ok());
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct LinkInertia {
     /// Mass (kg).
     pub mass: f64,
@@ -146,6 +147,7 @@ impl LinkInertia {
 /// Korayem's arm). It enters Korayem Eq. (5-1) as `F_ext` in `Q = τ + Jᵀ F_ext`, with `J` the
 /// 6×N geometric Jacobian of that point (linear rows first).
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Wrench {
     /// Force on the end effector (N), base frame.
     pub force: Vector3<f64>,

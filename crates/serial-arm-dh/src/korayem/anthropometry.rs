@@ -199,6 +199,7 @@ impl SegmentParams {
 /// frame `to` (0 = base), carried by link `to` (1-based, as in Korayem's Table 1), its
 /// transverse axis the axis of joint `transverse_joint` (1-based).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct SegmentPlacement {
     /// Frame at the proximal joint centre.
     pub from: usize,

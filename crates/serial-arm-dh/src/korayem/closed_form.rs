@@ -6,8 +6,8 @@ use nalgebra::Vector3;
 
 use super::model::{Joints, KorayemGeometry, limits};
 use crate::chain::Pose;
-use crate::error::{Result, check_finite_all};
-use crate::inverse::wrap_into_range;
+use crate::error::Result;
+use crate::inverse::{check_pose, wrap_into_range};
 
 /// One branch of Korayem's closed form.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -26,7 +26,7 @@ pub struct ClosedFormBranch {
 /// angle that puts the shoulder centre at its distance √(a2² + d2²) from the origin. Evaluated
 /// as `2 atan2(num, den)` (the same angle modulo 2π, and defined when `L3 = L1`). `None` when
 /// the discriminant is negative (the wrist is out of reach for this orientation).
-pub fn theta6_eq_3_4(g: &KorayemGeometry, target: &Pose) -> Option<[f64; 2]> {
+pub(crate) fn theta6_eq_3_4(g: &KorayemGeometry, target: &Pose) -> Option<[f64; 2]> {
     let (a2, d2, a5, a6) = (g.shoulder_m, g.shoulder_offset_m, g.upper_arm_m, g.forearm_m);
     let (p, n, t) = frame_vectors(target);
     let l1 = 2.0 * a5 * (p.dot(&n) + a6);
@@ -48,7 +48,7 @@ fn frame_vectors(target: &Pose) -> (Vector3<f64>, Vector3<f64>, Vector3<f64>) {
 
 /// The outer-shoulder centre `o2 = p + a6 n + a5 (C6 n - S6 t)` (the quantities F = o2x and
 /// E = -o2y of Eq. (3-5) and the numerators of C2, S2), for a given θ6.
-pub fn shoulder_centre(g: &KorayemGeometry, target: &Pose, theta6: f64) -> Vector3<f64> {
+pub(crate) fn shoulder_centre(g: &KorayemGeometry, target: &Pose, theta6: f64) -> Vector3<f64> {
     let (p, n, t) = frame_vectors(target);
     let (s6, c6) = theta6.sin_cos();
     p + n * g.forearm_m + (n * c6 - t * s6) * g.upper_arm_m
@@ -57,7 +57,7 @@ pub fn shoulder_centre(g: &KorayemGeometry, target: &Pose, theta6: f64) -> Vecto
 /// θ1 from Eq. (3-5) corrected: `θ1 = 2 atan((-F ± √(F² + E² - d2²)) / (d2 - E))`, the roots of
 /// `F S1 + E C1 + d2 = 0` (the print has `d2` for `d2²` under the root). `None` if the shoulder
 /// centre is closer to joint 1's axis than d2.
-pub fn theta1_eq_3_5(g: &KorayemGeometry, o2: &Vector3<f64>) -> Option<[f64; 2]> {
+pub(crate) fn theta1_eq_3_5(g: &KorayemGeometry, o2: &Vector3<f64>) -> Option<[f64; 2]> {
     let d2 = g.shoulder_offset_m;
     let (f, e) = (o2.x, -o2.y);
     let disc = f * f + e * e - d2 * d2;
@@ -71,7 +71,7 @@ pub fn theta1_eq_3_5(g: &KorayemGeometry, o2: &Vector3<f64>) -> Option<[f64; 2]>
 /// θ2 from Eq. (3-6), `θ2 = atan2(S2, C2)` with `S2 = o2z / a2` as printed and
 /// `C2 = (C1 o2x + S1 o2y) / a2` (the print's `C2 = (o2y - d2 C1) / (a6 S1)` has a6 for a2 and is
 /// singular at θ1 = 0, the middle of its range; this is the same quantity without the division).
-pub fn theta2_eq_3_6(g: &KorayemGeometry, o2: &Vector3<f64>, theta1: f64) -> f64 {
+pub(crate) fn theta2_eq_3_6(g: &KorayemGeometry, o2: &Vector3<f64>, theta1: f64) -> f64 {
     let (s1, c1) = theta1.sin_cos();
     (o2.z / g.shoulder_m).atan2((c1 * o2.x + s1 * o2.y) / g.shoulder_m)
 }
@@ -91,8 +91,7 @@ pub fn theta2_eq_3_6(g: &KorayemGeometry, o2: &Vector3<f64>, theta1: f64) -> f64
 /// ```
 pub fn closed_form(g: &KorayemGeometry, target: &Pose) -> Result<Vec<ClosedFormBranch>> {
     g.validate()?;
-    check_finite_all("target translation (m)", target.translation.as_slice())?;
-    check_finite_all("target rotation", target.rotation.as_slice())?;
+    check_pose(target)?;
     let b: Vector3<f64> = target.rotation.column(2).into();
     let (_, n, t) = frame_vectors(target);
     let mut out = Vec::with_capacity(8);
@@ -127,7 +126,7 @@ pub fn closed_form(g: &KorayemGeometry, target: &Pose) -> Result<Vec<ClosedFormB
                 let mut joints = Joints::zeros();
                 let mut within = true;
                 for k in 0..6 {
-                    let (v, ok) = wrap_into_range(raw[k], limits()[k]);
+                    let (v, ok) = wrap_into_range(raw[k], limits()[k])?;
                     joints[k] = v;
                     within &= ok;
                 }

@@ -26,12 +26,12 @@ use serde::{Deserialize, Serialize};
 use super::model as korayem;
 use crate::chain::SerialChain;
 use crate::dynamics::JointState;
-use crate::error::{Result, check_positive};
+use crate::error::Result;
 use crate::inverse::{IkParams, solve_position};
 
 /// The hand-rim arc.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(deny_unknown_fields, default)]
 pub struct PropulsionPath {
     /// Centre of the rim (m).
     pub centre_m: [f64; 3],
@@ -69,22 +69,25 @@ impl Default for PropulsionPath {
 }
 
 impl PropulsionPath {
-    /// Checks: finite, positive diameter and duration, at least 2 points, `up` and `forward`
-    /// orthonormal.
+    /// Checks: centre within ±100 m, diameter in [1e-3, 100] m, angles within ±720° with a span
+    /// of at least 1e-3°, duration in [1e-3, 1e3] s, 2 to [`MAX_PATH_POINTS`] points, `up` and
+    /// `forward` orthonormal.
     pub fn validate(&self) -> Result<()> {
-        let mut all = vec![self.diameter_m, self.start_deg, self.end_deg, self.duration_s];
-        all.extend(self.centre_m);
-        all.extend(self.up);
-        all.extend(self.forward);
-        crate::error::check_finite_all("path parameter", &all)?;
-        check_positive("rim diameter (m)", self.diameter_m)?;
-        check_positive("push duration (s)", self.duration_s)?;
+        use kin_core::input::{bounded_all, in_range};
+        bounded_all("rim centre (m)", &self.centre_m, 100.0)?;
+        in_range("rim diameter (m)", self.diameter_m, 1e-3, 100.0)?;
+        in_range("first rim angle (deg)", self.start_deg, -720.0, 720.0)?;
+        in_range("last rim angle (deg)", self.end_deg, -720.0, 720.0)?;
+        in_range("rim arc span |end - start| (deg)", (self.end_deg - self.start_deg).abs(), 1e-3, 1440.0)?;
+        in_range("push duration (s)", self.duration_s, 1e-3, 1e3)?;
         kin_core::input::count("path points", self.points, 2, MAX_PATH_POINTS)?;
+        bounded_all("rim up direction", &self.up, 2.0)?;
+        bounded_all("rim forward direction", &self.forward, 2.0)?;
         let (u, f) = (Vector3::from(self.up), Vector3::from(self.forward));
         for (name, v) in
             [("|up| - 1", u.norm() - 1.0), ("|forward| - 1", f.norm() - 1.0), ("up · forward", u.dot(&f))]
         {
-            kin_core::input::in_range(name, v, -1e-9, 1e-9)?;
+            in_range(name, v, -1e-9, 1e-9)?;
         }
         Ok(())
     }
@@ -232,6 +235,10 @@ impl<const N: usize> JointTrajectory<N> {
         crate::error::check_finite_all("time (s)", &[t])?;
         let (s, sd, sdd) = time_law(t, self.path.duration_s);
         let (q, q1, q2) = self.at_parameter(s)?;
+        let all = [q.as_slice(), q1.as_slice(), q2.as_slice(), &[sd, sdd]].concat();
+        if !all.iter().all(|v| v.is_finite()) {
+            return Err(crate::ArmError::Overflow { what: "path joint rates" });
+        }
         Ok(PathSample { t, s, joints: JointState { q, qd: q1 * sd }, qdd: q2 * sd * sd + q1 * sdd })
     }
 

@@ -12,7 +12,9 @@ fn exact_segment_test_agrees_with_the_collision_crate() {
     let (pose, shape) = torso.collision_shape().unwrap();
     let mut checked = 0;
     for i in 0..400u64 {
-        let r = |k: u64| crate::sampling::radical_inverse(i * 7 + k + 1, [2, 3, 5, 7, 11, 13][k as usize]);
+        let r = |k: u64| {
+            crate::sampling::radical_inverse(i * 7 + k + 1, [2, 3, 5, 7, 11, 13][k as usize]).unwrap()
+        };
         let a = Vector3::new(0.8 * r(0) - 0.4, 0.6 * r(1) - 0.45, 0.9 * r(2) - 0.2);
         let b = Vector3::new(0.8 * r(3) - 0.4, 0.6 * r(4) - 0.45, 0.9 * r(5) - 0.2);
         let seg = Shape::capsule(a, b, 0.0).unwrap();

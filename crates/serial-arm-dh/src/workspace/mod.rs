@@ -18,7 +18,7 @@ use workspace_sweep::voxel::OccupancyGrid;
 
 use crate::chain::{Frames, SerialChain};
 use crate::error::{ArmError, MAX_LENGTH_M, Result, check_positive};
-use crate::sampling::halton_joints_towards_limits;
+use crate::sampling::halton_joints_towards_limits_unchecked;
 
 mod monte_carlo;
 pub use monte_carlo::monte_carlo_volume;
@@ -281,7 +281,7 @@ pub fn sweep<const N: usize>(chain: &SerialChain<N>, spec: &WorkspaceSpec) -> Re
     let limits = *chain.limits();
     let body = spec.torso.cylinder();
     let mut w = reduce(spec.samples, make, |i| {
-        let q = halton_joints_towards_limits(&limits, i as u64);
+        let q = halton_joints_towards_limits_unchecked(&limits, i as u64);
         let f = chain.forward_unchecked(&q);
         (f.end().translation, frames_clear(&f, &body))
     });

@@ -8,7 +8,7 @@ use super::BoundingBox;
 use crate::chain::SerialChain;
 use crate::error::Result;
 use crate::inverse::{IkParams, nearest_reachable};
-use crate::sampling::{halton_joints, radical_inverse};
+use crate::sampling::{halton_joints_unchecked, radical_inverse_unchecked};
 
 /// Most Monte-Carlo points of one estimate.
 pub const MAX_POINTS: usize = 1 << 24;
@@ -31,14 +31,14 @@ pub fn monte_carlo_volume<const N: usize>(
     let limits = *chain.limits();
     let table: Vec<(SVector<f64, N>, Vector3<f64>)> = (0..4096u64)
         .map(|k| {
-            let q = halton_joints(&limits, k);
+            let q = halton_joints_unchecked(&limits, k);
             (q, chain.end_position_unchecked(&q))
         })
         .collect();
     let params = IkParams { restarts: 0, tol_m, ..IkParams::default() };
     let e = bbox.extent();
     let inside = reduce(points, Coverage::default, |i| {
-        let r = |b| radical_inverse(i as u64 + 1, b);
+        let r = |b| radical_inverse_unchecked(i as u64 + 1, b);
         let x = bbox.min + Vector3::new(e.x * r(2), e.y * r(3), e.z * r(5));
         let mut near: [(f64, usize); 3] = [(f64::INFINITY, 0); 3];
         for (k, (_, p)) in table.iter().enumerate() {

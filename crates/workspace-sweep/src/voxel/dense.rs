@@ -40,14 +40,24 @@ pub struct OccupancyGrid {
 
 impl OccupancyGrid {
     /// A grid of cubes of side `size` covering `[-half, half]^3`: both finite and positive,
-    /// `half` at most [`MAX_HALF_WIDTH`], and at most [`MAX_CELLS_PER_AXIS`] cells per axis
+    /// `half` at most [`MAX_HALF_WIDTH`], `size` at most `2 half`, and at most [`MAX_CELLS_PER_AXIS`] cells per axis
     /// (`ceil(2 half / size) + 1`); the bit array is allocated on the first settled insert.
     pub fn new(size: f64, half: f64) -> Result<Self, InputError> {
         input::positive("grid half-width", half, MAX_HALF_WIDTH)?;
-        let smallest = 2.0 * half / (MAX_CELLS_PER_AXIS - 1) as f64;
-        input::in_range("voxel size", size, smallest, f64::MAX)?;
-        let per_axis = (2.0 * half / size).ceil() as usize + 1;
-        let n = input::count("voxels per axis", per_axis, 1, MAX_CELLS_PER_AXIS)?;
+        input::positive("voxel size", size, 2.0 * half)?;
+        // In floating point first, so that a tiny voxel cannot overflow the cast or the sum.
+        let cells = (2.0 * half / size).ceil();
+        if cells.is_nan() || cells > (MAX_CELLS_PER_AXIS - 1) as f64 {
+            let smallest = 2.0 * half / (MAX_CELLS_PER_AXIS - 1) as f64;
+            return Err(InputError::OutOfRange {
+                name: "voxel size",
+                index: input::At(None),
+                value: size,
+                min: smallest,
+                max: 2.0 * half,
+            });
+        }
+        let n = cells as usize + 1;
         Ok(Self { size, half, n, bits: Vec::new(), pending: Vec::new() })
     }
 

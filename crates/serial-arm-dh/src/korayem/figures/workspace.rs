@@ -139,8 +139,20 @@ fn volume_figure<const N: usize>(
         series,
         equal_axes: false,
     };
+    let headlines = volume_headlines(&rows, counts, (mc, mc_se, mc_points));
+    Ok(Figure { table, plot: Some(plot), headlines })
+}
+
+/// The headlines of the volume figure: the converged voxel volume, the Monte-Carlo estimate
+/// `(volume, standard error, points)` and the Richardson extrapolation.
+fn volume_headlines(
+    rows: &[workspace::ConvergenceRow],
+    counts: &[usize],
+    (mc, mc_se, mc_points): (f64, f64, usize),
+) -> Vec<Headline> {
+    let n_max = counts.last().copied().unwrap_or(1);
     let mut headlines = Vec::new();
-    match workspace::converged_volume(&rows, 0.01) {
+    match workspace::converged_volume(rows, 0.01) {
         Some((h, vf, vt, cf, ct)) => {
             let note = format!(
                 "voxel {h} m at {} samples; doubling the samples changed it by {:.2}% (free) and {:.2}% (torso); \
@@ -177,5 +189,5 @@ fn volume_figure<const N: usize>(
             ),
         ));
     }
-    Ok(Figure { table, plot: Some(plot), headlines })
+    headlines
 }
