@@ -22,8 +22,8 @@ use nalgebra::Point3;
 
 use crate::sweep::Reduce;
 
-/// Most cells per axis: `MAX_CELLS_PER_AXIS^3` cells fit a 32-bit index (and 512 MB of bits).
-pub const MAX_CELLS_PER_AXIS: usize = 1600;
+/// Most cells per axis: at most 512³ = 1.3e8 cells, 16 MB of bits per grid (and a 32-bit index).
+pub const MAX_CELLS_PER_AXIS: usize = 512;
 
 /// The largest half-width of a grid (m or any length unit).
 pub const MAX_HALF_WIDTH: f64 = 1e9;
@@ -85,7 +85,7 @@ impl OccupancyGrid {
             if !(c >= 0.0 && c < self.n as f64) {
                 return None;
             }
-            // n <= 1600, so idx < 1600^3 < 2^32: no overflow.
+            // n <= 512, so idx < 512^3 < 2^32: no overflow.
             idx = idx * self.n + c as usize;
         }
         Some(idx as u32)
