@@ -34,6 +34,7 @@ pub fn radical_inverse(index: u64, base: u64) -> Result<f64, InputError> {
 pub(crate) fn radical_inverse_unchecked(index: u64, base: u64) -> f64 {
     // One arm per base, so that the divisions are by constants (multiplications).
     match base {
+        2 if index < 1 << 51 => radical_inverse_2(index),
         2 => radical_inverse_in::<2>(index),
         3 => radical_inverse_in::<3>(index),
         5 => radical_inverse_in::<5>(index),
@@ -48,6 +49,14 @@ pub(crate) fn radical_inverse_unchecked(index: u64, base: u64) -> f64 {
         37 => radical_inverse_in::<37>(index),
         _ => radical_inverse_any(index, base),
     }
+}
+
+/// Base 2 by bit reversal: `index`'s bits mirrored about the binary point. For `index < 2^51`
+/// every digit fits the mantissa, so this equals [`radical_inverse_in::<2>`] bit for bit (tested)
+/// in one instruction instead of a loop over the digits.
+#[inline(always)]
+fn radical_inverse_2(index: u64) -> f64 {
+    (index.reverse_bits() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
 }
 
 #[inline(always)]
@@ -168,6 +177,18 @@ mod tests {
         assert_eq!(v, vec![0.5, 0.25, 0.75, 0.125, 0.625, 0.375, 0.875]);
         assert_eq!(radical_inverse(4, 3), Ok(1.0 / 3.0 + 1.0 / 9.0));
         assert!(radical_inverse(4, 0).is_err() && radical_inverse(4, 1).is_err());
+    }
+
+    #[test]
+    fn base_two_by_bit_reversal_equals_the_digit_loop() {
+        let mut i = 0u64;
+        for k in 0..200_000u64 {
+            assert_eq!(radical_inverse_2(i).to_bits(), radical_inverse_in::<2>(i).to_bits(), "{i}");
+            i = k.wrapping_mul(k).wrapping_mul(2_654_435_761) % (1 << 51);
+        }
+        for i in [0, 1, (1 << 51) - 1, (1 << 50) + 12345] {
+            assert_eq!(radical_inverse_2(i).to_bits(), radical_inverse_in::<2>(i).to_bits(), "{i}");
+        }
     }
 
     #[test]
