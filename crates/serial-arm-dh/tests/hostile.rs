@@ -300,7 +300,7 @@ fn korayem_entry_points() {
     });
     let knots = || proptest::collection::vec(joints(), 0..6);
     check("JointSpline::new + eval", (knots(), hostile_in(0.0, 1.0)), |(k, s)| {
-        Outcome::of(JointSpline::new(&k).map(|sp| sp.eval(s)))
+        Outcome::of(JointSpline::new(&k).and_then(|sp| sp.eval(s)))
     });
     let chain = korayem_dynamic_chain_with(&KorayemGeometry::default(), &BodyParams::default()).unwrap();
     check(

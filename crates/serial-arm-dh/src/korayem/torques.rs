@@ -62,7 +62,13 @@ impl<const N: usize> JointSpline<N> {
     }
 
     /// `(q, dq/ds, d²q/ds²)` at `s ∈ [0, 1]` (clamped).
-    pub fn eval(&self, s: f64) -> (SVector<f64, N>, SVector<f64, N>, SVector<f64, N>) {
+    pub fn eval(&self, s: f64) -> Result<(SVector<f64, N>, SVector<f64, N>, SVector<f64, N>)> {
+        input::finite("arc parameter s", s)?;
+        Ok(self.at(s))
+    }
+
+    /// [`Self::eval`] at a finite `s`.
+    fn at(&self, s: f64) -> (SVector<f64, N>, SVector<f64, N>, SVector<f64, N>) {
         let k = self.knots.len();
         let h = 1.0 / (k - 1) as f64;
         let s = s.clamp(0.0, 1.0);
@@ -158,7 +164,7 @@ pub fn spline_states<const N: usize>(
         .map(|k| {
             let t = duration_s * k as f64 / (samples - 1) as f64;
             let (s, sd, sdd) = time_law(t, duration_s);
-            let (q, q1, q2) = spline.eval(s);
+            let (q, q1, q2) = spline.at(s);
             PathSample { t, s, joints: JointState { q, qd: q1 * sd }, qdd: q2 * (sd * sd) + q1 * sdd }
         })
         .collect())
@@ -195,19 +201,19 @@ mod tests {
         let sp = JointSpline::new(&knots).unwrap();
         let h = 1.0 / 13.0;
         for (i, k) in knots.iter().enumerate() {
-            assert!((sp.eval(i as f64 * h).0 - k).amax() < 1e-14);
+            assert!((sp.at(i as f64 * h).0 - k).amax() < 1e-14);
         }
         // Derivatives against finite differences, and continuity across a knot.
         let s = 0.37;
         let e = 1e-6;
-        let fd = (sp.eval(s + e).0 - sp.eval(s - e).0) / (2.0 * e);
-        assert!((fd - sp.eval(s).1).amax() < 1e-7);
-        let fd2 = (sp.eval(s + e).1 - sp.eval(s - e).1) / (2.0 * e);
-        assert!((fd2 - sp.eval(s).2).amax() < 1e-5);
+        let fd = (sp.at(s + e).0 - sp.at(s - e).0) / (2.0 * e);
+        assert!((fd - sp.at(s).1).amax() < 1e-7);
+        let fd2 = (sp.at(s + e).1 - sp.at(s - e).1) / (2.0 * e);
+        assert!((fd2 - sp.at(s).2).amax() < 1e-5);
         let knot = 5.0 * h;
-        assert!((sp.eval(knot - 1e-12).2 - sp.eval(knot + 1e-12).2).amax() < 1e-6);
+        assert!((sp.at(knot - 1e-12).2 - sp.at(knot + 1e-12).2).amax() < 1e-6);
         // Natural ends.
-        assert!(sp.eval(0.0).2.amax() < 1e-12 && sp.eval(1.0).2.amax() < 1e-12);
+        assert!(sp.at(0.0).2.amax() < 1e-12 && sp.at(1.0).2.amax() < 1e-12);
         assert!(JointSpline::<2>::new(&knots[..1]).is_err());
     }
 
