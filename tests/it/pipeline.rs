@@ -3,9 +3,7 @@
 
 use std::collections::BTreeSet;
 
-use workspace_sweep::figure::{DesignFile, FigureContext, FigureError, Resolution};
-
-const MECHANISMS: [&str; 4] = ["kin-core", "parallel-shoulder", "serial-arm-dh", "actuated-arm"];
+use workspace_sweep::figure::{DesignFile, FigureContext, FigureError, Mechanism, Resolution};
 
 #[test]
 fn figure_ids_are_unique_and_described() {
@@ -14,7 +12,7 @@ fn figure_ids_are_unique_and_described() {
     for f in &all {
         assert!(ids.insert(f.id), "figure id {} registered twice", f.id);
         assert!(!f.description.is_empty() && !f.paper.is_empty(), "{} lacks a description", f.id);
-        assert!(MECHANISMS.contains(&f.mechanism), "{}: unknown mechanism {}", f.id, f.mechanism);
+        assert_eq!(f.mechanism.name().parse::<Mechanism>(), Ok(f.mechanism), "{}", f.id);
         assert!(f.id.chars().all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_'), "{}", f.id);
     }
 }
@@ -37,7 +35,7 @@ fn a_figure_renders_to_csv_and_svg() {
 fn malformed_design_files_name_the_line() {
     let bad = DesignFile { path: "user.toml".into(), text: "# my design\nthis is = not toml\n".into() };
     let ctx = FigureContext { resolution: Resolution::Snapshot, design: Some(bad) };
-    for spec in xtask::registry::all().into_iter().filter(|f| f.mechanism != "kin-core") {
+    for spec in xtask::registry::all().into_iter().filter(|f| f.mechanism != Mechanism::KinCore) {
         match (spec.run)(&ctx) {
             Err(FigureError::Design { message, .. }) => {
                 assert!(message.contains("line 2"), "{}: message does not name the line: {message}", spec.id)

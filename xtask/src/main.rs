@@ -1,19 +1,23 @@
 //! `cargo xtask`: the figure pipeline and project automation (matklad's cargo-xtask pattern).
 //!
 //! * `cargo xtask figures [--out DIR] [--only ID]... [--design FILE [--mechanism NAME]] [--snapshot]`
-//!   regenerates every registered figure: `DIR/ID.csv`, `DIR/ID.svg` and `DIR/summary.json`.
+//!   computes the registered figures and writes `DIR/ID.csv`, `DIR/ID.svg` and
+//!   `DIR/summary.json` as one atomic set. `DIR` defaults to `target/figures/paper` (or
+//!   `target/figures/<design stem>`); `--out docs/figures` refreshes the committed figures.
+//! * `cargo xtask figures --check [--only ID]...` recomputes the paper's figures at full
+//!   resolution and fails on any difference from `docs/figures/`.
 //! * `cargo xtask figures --list` lists the figure ids with their paper and description.
-//! * `cargo xtask urdf MODEL [--design FILE]` prints the URDF of a serial chain (`korayem`).
+//! * `cargo xtask urdf MODEL [--design FILE] [--out FILE]` prints (or writes) the URDF of a
+//!   serial chain (`korayem`, or `chain` with a design).
+//! * `cargo xtask check-architecture`, `check-deps`, `check-snapshots FILE`: repository checks.
 
-use xtask::{plot, registry};
-
-use std::collections::BTreeMap;
-use std::path::{Path, PathBuf};
+use std::io::Write;
+use std::path::PathBuf;
 use std::process::ExitCode;
-use std::time::Instant;
 
 use clap::{Parser, Subcommand};
-use workspace_sweep::figure::{DesignFile, Figure, FigureContext, FigureSpec, Resolution};
+use xtask::figures::FiguresArgs;
+use xtask::{Result, XtaskError, checks, figures, project_root, registry, urdf};
 
 #[derive(Parser)]
 #[command(name = "cargo xtask", about = "Figure pipeline of the humanoid shoulder kinematics workspace")]
@@ -24,9 +28,10 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Regenerate the papers' figures as CSV tables, SVG plots and summary.json.
+    /// Compute the papers' figures as CSV tables, SVG plots and summary.json.
     Figures {
-        /// Output folder (default: docs/figures, or target/figures/<design stem> with --design).
+        /// Output folder (default: target/figures/paper, or target/figures/<design stem> with
+        /// --design); `--out docs/figures` refreshes the committed figures.
         #[arg(long)]
         out: Option<PathBuf>,
         /// Only these figure ids (repeatable).
@@ -35,6 +40,9 @@ enum Command {
         /// List the registered figures and exit.
         #[arg(long)]
         list: bool,
+        /// Recompute the paper's figures at full resolution and compare with docs/figures.
+        #[arg(long, conflicts_with_all = ["out", "design", "snapshot", "list"])]
+        check: bool,
         /// A user's design (TOML or JSON) instead of the paper's.
         #[arg(long)]
         design: Option<PathBuf>,
@@ -45,44 +53,49 @@ enum Command {
         #[arg(long)]
         snapshot: bool,
     },
-    /// Print the URDF of a serial chain (with its inertias) on standard output.
+    /// Print the URDF of a serial chain (with its inertias), or write it to --out.
     Urdf {
         /// The model: `korayem` (the paper's arm), or `chain` with --design.
         model: String,
         /// A user's chain (TOML or JSON).
         #[arg(long)]
         design: Option<PathBuf>,
+        /// Write to this file (atomically) instead of standard output.
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
+    /// Check that docs/ARCHITECTURE.md lists exactly the crate edges of cargo metadata.
+    CheckArchitecture,
+    /// Check that every declared dependency is used.
+    CheckDeps,
+    /// Check that every .snap file was read by the test run that filled REFERENCES.
+    CheckSnapshots {
+        /// The file insta wrote (INSTA_SNAPSHOT_REFERENCES_FILE).
+        references: PathBuf,
     },
 }
 
-fn project_root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .parent()
-        .map(Path::to_path_buf)
-        .unwrap_or_else(|| PathBuf::from("."))
-}
-
-fn read_design(path: &Path) -> Result<DesignFile, String> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| format!("cannot read design file {}: {e}", path.display()))?;
-    Ok(DesignFile { path: path.display().to_string(), text })
-}
-
 fn main() -> ExitCode {
+    xtask::output::interrupt::install();
     let cli = Cli::parse();
+    let root = project_root();
     let result = match cli.command {
-        Command::Figures { out, only, list, design, mechanism, snapshot } => {
-            if list {
-                list_figures();
-                Ok(())
-            } else {
-                figures(out, &only, design.as_deref(), mechanism.as_deref(), snapshot)
-            }
+        Command::Figures { list: true, .. } => list_figures(),
+        Command::Figures { check: true, only, .. } => figures::check(&root.join("docs/figures"), &only),
+        Command::Figures { out, only, design, mechanism, snapshot, .. } => {
+            figures::figures(&root, &FiguresArgs { out, only, design, mechanism, snapshot })
         }
-        Command::Urdf { model, design } => urdf(&model, design.as_deref()),
+        Command::Urdf { model, design, out } => urdf::urdf(&model, design.as_deref(), out.as_deref()),
+        Command::CheckArchitecture => checks::architecture(&root),
+        Command::CheckDeps => checks::dependencies(&root),
+        Command::CheckSnapshots { references } => checks::snapshots(&root, &references),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
+        Err(XtaskError::Interrupted) => {
+            eprintln!("error: {}", XtaskError::Interrupted);
+            ExitCode::from(130)
+        }
         Err(e) => {
             eprintln!("error: {e}");
             ExitCode::FAILURE
@@ -90,117 +103,11 @@ fn main() -> ExitCode {
     }
 }
 
-fn list_figures() {
+fn list_figures() -> Result<()> {
+    let mut out = std::io::stdout().lock();
     for f in registry::all() {
-        println!("{:<28} {:<18} {}\n{:<28} {}", f.id, f.mechanism, f.paper, "", f.description);
+        writeln!(out, "{:<28} {:<18} {}\n{:<28} {}", f.id, f.mechanism.name(), f.paper, "", f.description)
+            .map_err(XtaskError::Stdout)?;
     }
-}
-
-fn select(
-    only: &[String],
-    design: Option<&Path>,
-    mechanism: Option<&str>,
-) -> Result<Vec<FigureSpec>, String> {
-    let all = registry::all();
-    for id in only {
-        if !all.iter().any(|f| f.id == id) {
-            return Err(format!("unknown figure id `{id}`; `cargo xtask figures --list` shows them"));
-        }
-    }
-    let mut chosen: Vec<FigureSpec> =
-        all.into_iter().filter(|f| only.is_empty() || only.iter().any(|o| o == f.id)).collect();
-    if design.is_some() {
-        let mech = match mechanism {
-            Some(m) => m.to_string(),
-            None => {
-                let mut ms: Vec<&str> = chosen.iter().map(|f| f.mechanism).collect();
-                ms.sort_unstable();
-                ms.dedup();
-                match ms.as_slice() {
-                    [m] => m.to_string(),
-                    _ => {
-                        return Err(
-                            "--design needs --mechanism NAME (or --only ids of one mechanism) to know which \
-                                    figures the design is for"
-                                .into(),
-                        );
-                    }
-                }
-            }
-        };
-        chosen.retain(|f| f.mechanism == mech);
-        if chosen.is_empty() {
-            return Err(format!("no figure of mechanism `{mech}` is selected"));
-        }
-    }
-    Ok(chosen)
-}
-
-fn figures(
-    out: Option<PathBuf>,
-    only: &[String],
-    design: Option<&Path>,
-    mechanism: Option<&str>,
-    snapshot: bool,
-) -> Result<(), String> {
-    let chosen = select(only, design, mechanism)?;
-    let design_file = design.map(read_design).transpose()?;
-    let out = out.unwrap_or_else(|| match design {
-        Some(d) => project_root()
-            .join("target/figures")
-            .join(d.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| "design".into())),
-        None => project_root().join("docs/figures"),
-    });
-    std::fs::create_dir_all(&out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
-    let ctx = FigureContext {
-        resolution: if snapshot { Resolution::Snapshot } else { Resolution::Full },
-        design: design_file,
-    };
-    let summary_path = out.join("summary.json");
-    let mut summary: BTreeMap<String, serde_json::Value> = std::fs::read_to_string(&summary_path)
-        .ok()
-        .and_then(|s| serde_json::from_str::<serde_json::Value>(&s).ok())
-        .and_then(|v| v.get("figures").cloned())
-        .and_then(|v| serde_json::from_value(v).ok())
-        .unwrap_or_default();
-    for spec in &chosen {
-        let start = Instant::now();
-        let fig = (spec.run)(&ctx).map_err(|e| format!("figure {}: {e}", spec.id))?;
-        let secs = start.elapsed().as_secs_f64();
-        write_figure(&out, spec, &fig)?;
-        eprintln!("{:<28} {:>8.2} s  {} rows -> {}", spec.id, secs, fig.table.rows.len(), out.display());
-        summary.insert(
-            spec.id.to_string(),
-            serde_json::json!({
-                "paper": spec.paper,
-                "description": spec.description,
-                "mechanism": spec.mechanism,
-                "design": ctx.design.as_ref().map(|d| d.path.clone()).unwrap_or_else(|| "paper".into()),
-                "resolution": if snapshot { "snapshot" } else { "full" },
-                "headlines": fig.headlines,
-            }),
-        );
-    }
-    let json = serde_json::to_string_pretty(&serde_json::json!({ "figures": summary }))
-        .map_err(|e| format!("summary.json: {e}"))?;
-    std::fs::write(&summary_path, json + "\n")
-        .map_err(|e| format!("cannot write {}: {e}", summary_path.display()))?;
-    Ok(())
-}
-
-fn write_figure(out: &Path, spec: &FigureSpec, fig: &Figure) -> Result<(), String> {
-    let csv = out.join(format!("{}.csv", spec.id));
-    std::fs::write(&csv, fig.table.to_csv()).map_err(|e| format!("cannot write {}: {e}", csv.display()))?;
-    if let Some(p) = &fig.plot {
-        let svg = out.join(format!("{}.svg", spec.id));
-        plot::render_svg(&svg, spec, &fig.table, p)?;
-    }
-    Ok(())
-}
-
-fn urdf(model: &str, design: Option<&Path>) -> Result<(), String> {
-    let design = design.map(read_design).transpose()?;
-    let text = serial_arm_dh::urdf::cli_urdf(model, design.as_ref())?;
-    print!("{text}");
-    Ok(())
+    out.flush().map_err(XtaskError::Stdout)
 }

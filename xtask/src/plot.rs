@@ -3,6 +3,8 @@
 use std::path::Path;
 
 use plotters::prelude::*;
+
+use crate::error::{Result, XtaskError};
 use workspace_sweep::figure::{FigureSpec, Plot, SeriesStyle, Table, Value};
 
 const PALETTE: [RGBColor; 10] = [
@@ -41,20 +43,62 @@ fn series_points(table: &Table, plot: &Plot) -> Vec<Vec<(f64, f64)>> {
         .collect()
 }
 
-fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
+/// The padded axis range of `values`; `None` when the padded range is not finite (a value so
+/// large that the range overflows), which the renderer would otherwise loop on.
+fn range(values: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
     let (lo, hi) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v), b.max(v)));
-    if !lo.is_finite() {
-        return (0.0, 1.0);
+    if lo == f64::INFINITY && hi == f64::NEG_INFINITY {
+        return Some((0.0, 1.0));
     }
     let pad = if hi > lo { 0.05 * (hi - lo) } else { 0.5 * lo.abs().max(1.0) };
-    (lo - pad, hi + pad)
+    let (a, b) = (lo - pad, hi + pad);
+    (a.is_finite() && b.is_finite() && b - a > 0.0 && (b - a).is_finite()).then_some((a, b))
 }
 
-/// Draws `plot` of `table` into an SVG file.
-pub fn render_svg(path: &Path, spec: &FigureSpec, table: &Table, plot: &Plot) -> Result<(), String> {
+/// Refuses a plotted column holding a non-finite number (named by figure and column), and a
+/// range the renderer cannot draw.
+fn check_plotted(spec: &FigureSpec, table: &Table, plot: &Plot) -> Result<()> {
+    for s in &plot.series {
+        for col in [s.x, s.y] {
+            let name = table.columns.get(col).map(|c| c.header()).unwrap_or_else(|| format!("#{col}"));
+            let bad = table.rows.iter().filter_map(|r| r.get(col)).find_map(|v| match v {
+                Value::Num(x) if !x.is_finite() => Some(*x),
+                _ => None,
+            });
+            if let Some(x) = bad {
+                return Err(XtaskError::NonFinite {
+                    id: spec.id,
+                    place: format!("plotted column \"{name}\""),
+                    value: x,
+                });
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Draws `plot` of `table` as SVG text.
+pub fn svg_string(spec: &FigureSpec, table: &Table, plot: &Plot) -> Result<String> {
+    check_plotted(spec, table, plot)?;
+    let mut text = String::new();
+    draw(SVGBackend::with_string(&mut text, (900, 620)), spec, table, plot)?;
+    Ok(text)
+}
+
+/// Draws `plot` of `table` into an SVG file (written whole, through a temporary name).
+pub fn render_svg(path: &Path, spec: &FigureSpec, table: &Table, plot: &Plot) -> Result<()> {
+    let text = svg_string(spec, table, plot)?;
+    crate::output::write_file_atomic(path, text.as_bytes())
+}
+
+fn draw(backend: SVGBackend<'_>, spec: &FigureSpec, table: &Table, plot: &Plot) -> Result<()> {
     let pts = series_points(table, plot);
-    let (mut x0, mut x1) = range(pts.iter().flatten().map(|p| p.0));
-    let (mut y0, mut y1) = range(pts.iter().flatten().map(|p| p.1));
+    let unplottable = |axis: &str| XtaskError::Plot {
+        id: spec.id,
+        message: format!("the {axis} values span a range too large to draw"),
+    };
+    let (mut x0, mut x1) = range(pts.iter().flatten().map(|p| p.0)).ok_or_else(|| unplottable("x"))?;
+    let (mut y0, mut y1) = range(pts.iter().flatten().map(|p| p.1)).ok_or_else(|| unplottable("y"))?;
     let (w, h) = (900u32, 620u32);
     if plot.equal_axes {
         let (cx, cy) = ((x0 + x1) / 2.0, (y0 + y1) / 2.0);
@@ -62,8 +106,12 @@ pub fn render_svg(path: &Path, spec: &FigureSpec, table: &Table, plot: &Plot) ->
         (x0, x1) = (cx - half * (w as f64 - 120.0), cx + half * (w as f64 - 120.0));
         (y0, y1) = (cy - half * (h as f64 - 110.0), cy + half * (h as f64 - 110.0));
     }
-    let err = |e: &dyn std::fmt::Display| format!("plot {}: {e}", path.display());
-    let root = SVGBackend::new(path, (w, h)).into_drawing_area();
+    let drawable = [x0, x1, y0, y1].iter().all(|v| v.is_finite()) && x1 > x0 && y1 > y0;
+    if !drawable {
+        return Err(unplottable("x or y"));
+    }
+    let err = |e: &dyn std::fmt::Display| XtaskError::Plot { id: spec.id, message: e.to_string() };
+    let root = backend.into_drawing_area();
     root.fill(&WHITE).map_err(|e| err(&e))?;
     let caption = format!("{} — {}", plot.title, spec.paper);
     let mut chart = ChartBuilder::on(&root)

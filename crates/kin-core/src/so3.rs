@@ -72,6 +72,8 @@ pub fn random_rotation(seed: u64, index: u64) -> UnitQuaternion<f64> {
 /// Sample `index` of the `n`-point super-Fibonacci spiral on SO(3) (Alexa 2022, "Super-Fibonacci
 /// spirals: fast, low-discrepancy sampling of SO(3)", CVPR), weight `1 / n`.
 ///
+/// `index` is taken modulo `n` (and `n = 0` as 1), so every call names a point of the set.
+///
 /// A deterministic, equal-weight, low-discrepancy set: much more even than an Euler grid near
 /// the identity, so small neighbourhoods are covered well at modest `n`.
 pub fn super_fibonacci(index: usize, n: usize) -> WeightedRotation {
@@ -79,7 +81,8 @@ pub fn super_fibonacci(index: usize, n: usize) -> WeightedRotation {
     const PHI: f64 = core::f64::consts::SQRT_2;
     const PSI: f64 = 1.533_751_168_755_204_3;
     let n = n.max(1);
-    let s = index as f64 + 0.5;
+    // Indices repeat with period n (every index names a point of the set).
+    let s = (index % n) as f64 + 0.5;
     let t = s / n as f64;
     let (r, big_r) = (t.sqrt(), (1.0 - t).sqrt());
     let (alpha, beta) = (TAU * s / PHI, TAU * s / PSI);
@@ -138,7 +141,9 @@ impl So3Grid {
                 return Err(InputError::InvalidCount { name, value: n, min: 1, max: MAX_GRID_CELLS }.into());
             }
         }
-        let total = (n_alpha as u128) * (n_beta as u128) * (n_gamma as u128);
+        let total =
+            (n_alpha as u128).checked_mul(n_beta as u128).and_then(|p| p.checked_mul(n_gamma as u128));
+        let total = total.unwrap_or(u128::MAX);
         if total > MAX_GRID_CELLS as u128 {
             return Err(InputError::InvalidCount {
                 name: "n_alpha * n_beta * n_gamma",

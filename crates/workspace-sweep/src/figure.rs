@@ -38,29 +38,69 @@ pub struct DesignFile {
     pub text: String,
 }
 
+/// The largest design file accepted (1 MiB): a design is a few kilobytes of TOML or JSON, and
+/// a cap keeps a mistaken path (`/dev/zero`, a data file) from exhausting memory.
+pub const MAX_DESIGN_BYTES: usize = 1 << 20;
+
 impl DesignFile {
     /// Parses the file as TOML or JSON (by extension) into a design type.
     ///
-    /// A file that does not parse gives [`FigureError::Design`] with the parser's message, which
-    /// names the line and the field.
+    /// A file that does not parse gives [`FigureError::Design`] with the field's path (for
+    /// example `field geometry.d0_mm`) and the parser's message, which names the line. A text
+    /// longer than [`MAX_DESIGN_BYTES`] is refused before parsing. Unknown fields are refused
+    /// by the design types themselves (`#[serde(deny_unknown_fields)]`).
     ///
     /// ```
-    /// #[derive(serde::Deserialize)]
+    /// #[derive(serde::Deserialize, Debug)]
     /// struct D { h: f64 }
     /// let f = workspace_sweep::figure::DesignFile { path: "d.toml".into(), text: "h = \"x\"".into() };
     /// let err = f.parse::<D>().err().unwrap().to_string();
-    /// assert!(err.contains("d.toml") && err.contains("line 1"), "{err}");
+    /// assert!(err.contains("d.toml") && err.contains("line 1") && err.contains("field h"), "{err}");
     /// ```
     pub fn parse<T: DeserializeOwned>(&self) -> Result<T, FigureError> {
-        let lower = self.path.to_ascii_lowercase();
         let design_err = |message: String| FigureError::Design { path: self.path.clone(), message };
+        if self.text.len() > MAX_DESIGN_BYTES {
+            return Err(design_err(format!(
+                "{} bytes is more than the {MAX_DESIGN_BYTES} a design file may have",
+                self.text.len()
+            )));
+        }
+        let with_field = |path: String, message: String| {
+            if path.is_empty() || path == "." { message } else { format!("field {path}: {message}") }
+        };
+        let lower = self.path.to_ascii_lowercase();
         if lower.ends_with(".json") {
-            serde_json::from_str(&self.text).map_err(|e| design_err(e.to_string()))
+            let mut de = serde_json::Deserializer::from_str(&self.text);
+            let value: T = serde_path_to_error::deserialize(&mut de)
+                .map_err(|e| design_err(with_field(e.path().to_string(), e.inner().to_string())))?;
+            de.end().map_err(|e| design_err(e.to_string()))?;
+            Ok(value)
         } else if lower.ends_with(".toml") {
-            toml::from_str(&self.text).map_err(|e| design_err(e.to_string()))
+            let table: toml::Table = toml::from_str(&self.text).map_err(|e| design_err(e.to_string()))?;
+            if let Some((field, x)) = non_finite_toml("", &toml::Value::Table(table)) {
+                return Err(design_err(format!("field {field}: {x} is not a finite number")));
+            }
+            let de = toml::Deserializer::parse(&self.text).map_err(|e| design_err(e.to_string()))?;
+            serde_path_to_error::deserialize(de)
+                .map_err(|e| design_err(with_field(e.path().to_string(), e.inner().to_string())))
         } else {
             Err(design_err("the file name must end in .toml or .json".into()))
         }
+    }
+}
+
+/// The first NaN or infinite float of a TOML value (TOML has `nan` and `inf` literals; JSON has
+/// none), with its field path.
+fn non_finite_toml(path: &str, v: &toml::Value) -> Option<(String, f64)> {
+    match v {
+        toml::Value::Float(x) if !x.is_finite() => Some((path.to_string(), *x)),
+        toml::Value::Table(t) => t.iter().find_map(|(k, v)| {
+            non_finite_toml(&if path.is_empty() { k.clone() } else { format!("{path}.{k}") }, v)
+        }),
+        toml::Value::Array(a) => {
+            a.iter().enumerate().find_map(|(i, v)| non_finite_toml(&format!("{path}[{i}]"), v))
+        }
+        _ => None,
     }
 }
 
@@ -239,11 +279,22 @@ impl Table {
     }
 }
 
-/// A number with a fixed count of decimals; negative zero prints as zero, NaN as `nan`.
+/// The most decimals [`format_fixed`] writes (17 significant digits are all an f64 has).
+pub const MAX_DECIMALS: usize = 20;
+
+/// A number with a fixed count of decimals (at most [`MAX_DECIMALS`]; more are written as
+/// that many); negative zero prints as zero, NaN as `nan`.
+///
+/// ```
+/// use workspace_sweep::figure::format_fixed;
+/// assert_eq!(format_fixed(-0.0001, 2), "0.00");
+/// assert_eq!(format_fixed(1.5, 65536).len(), 22);
+/// ```
 pub fn format_fixed(x: f64, decimals: usize) -> String {
     if x.is_nan() {
         return "nan".into();
     }
+    let decimals = decimals.min(MAX_DECIMALS);
     let s = format!("{x:.decimals$}");
     if s.starts_with('-') && s[1..].chars().all(|c| c == '0' || c == '.') { s[1..].to_string() } else { s }
 }
@@ -341,13 +392,70 @@ pub struct Figure {
     pub headlines: Vec<Headline>,
 }
 
+/// The mechanism a figure belongs to: the crate whose design a `--design` file describes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Mechanism {
+    /// The pipeline's own checks (kin-core's samplers); takes no design file.
+    KinCore,
+    /// Lenarčič et al.'s parallel shoulder (`parallel-shoulder`).
+    ParallelShoulder,
+    /// Korayem's serial arm (`serial-arm-dh`).
+    SerialArmDh,
+    /// Suh et al.'s actuated arm (`actuated-arm`).
+    ActuatedArm,
+}
+
+impl Mechanism {
+    /// Every mechanism, in registry order.
+    pub const ALL: [Mechanism; 4] =
+        [Mechanism::KinCore, Mechanism::ParallelShoulder, Mechanism::SerialArmDh, Mechanism::ActuatedArm];
+
+    /// The crate's name, as `--mechanism` takes it and `summary.json` writes it.
+    ///
+    /// ```
+    /// use workspace_sweep::figure::Mechanism;
+    /// assert_eq!(Mechanism::SerialArmDh.name(), "serial-arm-dh");
+    /// assert_eq!("actuated-arm".parse::<Mechanism>(), Ok(Mechanism::ActuatedArm));
+    /// assert!("puma".parse::<Mechanism>().is_err());
+    /// ```
+    pub fn name(self) -> &'static str {
+        match self {
+            Mechanism::KinCore => "kin-core",
+            Mechanism::ParallelShoulder => "parallel-shoulder",
+            Mechanism::SerialArmDh => "serial-arm-dh",
+            Mechanism::ActuatedArm => "actuated-arm",
+        }
+    }
+}
+
+impl core::fmt::Display for Mechanism {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// A `--mechanism` name that is not one of [`Mechanism::ALL`].
+#[derive(Debug, Clone, PartialEq, Eq, Error)]
+#[error(
+    "unknown mechanism `{0}`; the mechanisms are kin-core, parallel-shoulder, serial-arm-dh, actuated-arm"
+)]
+pub struct UnknownMechanism(pub String);
+
+impl core::str::FromStr for Mechanism {
+    type Err = UnknownMechanism;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        Mechanism::ALL.into_iter().find(|m| m.name() == s).ok_or_else(|| UnknownMechanism(s.to_string()))
+    }
+}
+
 /// A registered figure.
 #[derive(Debug, Clone, Copy)]
 pub struct FigureSpec {
     /// Unique id, also the output file stem, e.g. `lenarcic_fig6`.
     pub id: &'static str,
-    /// The mechanism crate whose design `--design` files describe, e.g. `parallel-shoulder`.
-    pub mechanism: &'static str,
+    /// The mechanism whose design `--design` files describe.
+    pub mechanism: Mechanism,
     /// Paper and figure, e.g. `Lenarčič et al., Fig. 6`.
     pub paper: &'static str,
     /// One line on what it shows.

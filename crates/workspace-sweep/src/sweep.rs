@@ -7,8 +7,8 @@
 //!
 //! Samples are evaluated and folded on the fly: nothing of size `n` is ever stored.
 
+use kin_core::input::{self, InputError};
 use rayon::prelude::*;
-use std::io::IsTerminal;
 
 /// Indices per chunk. Fixed, so that the reduction tree does not depend on the thread count.
 pub const CHUNK: usize = 4096;
@@ -24,6 +24,9 @@ pub trait Reduce<T>: Send {
 /// Evaluates `eval(i)` for every `i` in `0..n` in parallel and folds the items into one
 /// accumulator made by `make`, deterministically (see the module docs).
 ///
+/// After each chunk the [`ProgressObserver`] installed by the application, if any, is told how
+/// many samples were done; the sweep itself prints nothing.
+///
 /// ```
 /// use workspace_sweep::sweep::{reduce, Extremum};
 /// // The smallest of (i - 500)^2 over 0..10000, with the index attaining it.
@@ -34,51 +37,43 @@ pub fn reduce<T, R>(n: usize, make: impl Fn() -> R + Sync, eval: impl Fn(usize) 
 where
     R: Reduce<T>,
 {
-    reduce_with_progress(n, None, make, eval)
-}
-
-/// [`reduce`] with a progress bar on standard error when it is a terminal (quiet otherwise).
-pub fn reduce_with_progress<T, R>(
-    n: usize,
-    label: Option<&str>,
-    make: impl Fn() -> R + Sync,
-    eval: impl Fn(usize) -> T + Sync,
-) -> R
-where
-    R: Reduce<T>,
-{
     let chunks = n.div_ceil(CHUNK);
-    let bar = label.filter(|_| std::io::stderr().is_terminal()).map(|l| {
-        let b = indicatif::ProgressBar::new(n as u64);
-        b.set_style(
-            indicatif::ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} ({eta})")
-                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
-        );
-        b.set_message(l.to_string());
-        b
-    });
+    let observer = OBSERVER.get();
     let parts: Vec<R> = (0..chunks)
         .into_par_iter()
         .map(|c| {
             let mut acc = make();
-            let end = ((c + 1) * CHUNK).min(n);
-            for i in c * CHUNK..end {
+            let start = c * CHUNK;
+            let end = start.saturating_add(CHUNK).min(n);
+            for i in start..end {
                 acc.add(i, &eval(i));
             }
-            if let Some(b) = &bar {
-                b.inc((end - c * CHUNK) as u64);
+            if let Some(o) = observer {
+                o.samples_done((end - start) as u64);
             }
             acc
         })
         .collect();
-    if let Some(b) = bar {
-        b.finish_and_clear();
-    }
     let mut out = make();
     for p in parts {
         out.merge(p);
     }
     out
+}
+
+/// Told the progress of every [`reduce`] in the process: an application (the xtask) installs
+/// one to show a progress bar; the library never prints.
+pub trait ProgressObserver: Sync {
+    /// `samples` more samples of some sweep were evaluated.
+    fn samples_done(&self, samples: u64);
+}
+
+static OBSERVER: std::sync::OnceLock<&'static dyn ProgressObserver> = std::sync::OnceLock::new();
+
+/// Installs the process's progress observer; returns `false` (and changes nothing) if one is
+/// already installed. Results do not depend on it.
+pub fn set_progress_observer(observer: &'static dyn ProgressObserver) -> bool {
+    OBSERVER.set(observer).is_ok()
 }
 
 /// One full reduction per value of a design parameter (the shape of Lenarčič et al.'s Figs.
@@ -189,22 +184,57 @@ impl<S: Clone + Send> Reduce<Option<(f64, S)>> for Extremum<S> {
 /// A fixed-bin histogram on `[lo, hi)`, with under- and overflow counts.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Histogram {
-    /// Lower edge.
-    pub lo: f64,
-    /// Upper edge.
-    pub hi: f64,
-    /// Counts (weights) per bin.
-    pub bins: Vec<f64>,
-    /// Weight below `lo`.
-    pub underflow: f64,
-    /// Weight at or above `hi`, or NaN.
-    pub overflow: f64,
+    lo: f64,
+    hi: f64,
+    bins: Vec<f64>,
+    underflow: f64,
+    overflow: f64,
 }
 
+/// The most bins a [`Histogram`] may have.
+pub const MAX_BINS: usize = 1 << 24;
+
 impl Histogram {
-    /// `n_bins` equal bins on `[lo, hi)`.
-    pub fn new(lo: f64, hi: f64, n_bins: usize) -> Self {
-        Self { lo, hi, bins: vec![0.0; n_bins.max(1)], underflow: 0.0, overflow: 0.0 }
+    /// `n_bins` equal bins on `[lo, hi)`: `lo < hi`, both finite with a finite width, and
+    /// `1 <= n_bins <= MAX_BINS`.
+    ///
+    /// ```
+    /// use workspace_sweep::sweep::Histogram;
+    /// assert!(Histogram::new(0.0, 1.0, 10).is_ok());
+    /// assert!(Histogram::new(0.0, 1.0, usize::MAX).is_err());
+    /// assert!(Histogram::new(1.0, 0.0, 10).is_err());
+    /// ```
+    pub fn new(lo: f64, hi: f64, n_bins: usize) -> Result<Self, InputError> {
+        input::finite("histogram lower edge", lo)?;
+        input::in_range("histogram upper edge", hi, lo, f64::MAX)?;
+        input::positive("histogram width", hi - lo, f64::MAX)?;
+        input::count("histogram bins", n_bins, 1, MAX_BINS)?;
+        Ok(Self { lo, hi, bins: vec![0.0; n_bins], underflow: 0.0, overflow: 0.0 })
+    }
+
+    /// Lower edge.
+    pub fn lo(&self) -> f64 {
+        self.lo
+    }
+
+    /// Upper edge.
+    pub fn hi(&self) -> f64 {
+        self.hi
+    }
+
+    /// Counts (weights) per bin.
+    pub fn bins(&self) -> &[f64] {
+        &self.bins
+    }
+
+    /// Weight below `lo`.
+    pub fn underflow(&self) -> f64 {
+        self.underflow
+    }
+
+    /// Weight at or above `hi`, or at NaN.
+    pub fn overflow(&self) -> f64 {
+        self.overflow
     }
 
     /// Adds `weight` at `x`.
@@ -226,7 +256,8 @@ impl Histogram {
         self.lo + (self.hi - self.lo) * (k as f64 + 0.5) / self.bins.len() as f64
     }
 
-    /// Adds another histogram with the same bins.
+    /// Adds another histogram with the same bins (a histogram of other bins is not merged: the
+    /// accumulators of one sweep are all made by the same constructor).
     pub fn merge_from(&mut self, other: &Self) {
         for (a, b) in self.bins.iter_mut().zip(&other.bins) {
             *a += b;
@@ -422,7 +453,7 @@ mod tests {
 
     #[test]
     fn histogram_and_coverage_count_everything() {
-        let h = reduce(10_000, || Histogram::new(0.0, 1.0, 10), |i| (i as f64 / 10_000.0, 1.0));
+        let h = reduce(10_000, || Histogram::new(0.0, 1.0, 10).unwrap(), |i| (i as f64 / 10_000.0, 1.0));
         assert!(h.bins.iter().all(|&b| b == 1000.0), "{:?}", h.bins);
         let c = reduce(10_000, Coverage::default, |i| (i % 4 == 0, 1e-4));
         assert!((c.fraction() - 0.25).abs() < 1e-12);

@@ -23,7 +23,7 @@ fn sweep() -> String {
                 (
                     Stats::default(),
                     (
-                        Histogram::new(0.0, 3.2, 16),
+                        Histogram::new(0.0, 3.2, 16).unwrap(),
                         (Extremum::<usize>::min(), VoxelLadder::halving(0.5, 3).unwrap()),
                     ),
                 ),
@@ -41,7 +41,7 @@ fn sweep() -> String {
         "{:?} {:?} {:?} {:?} {:?} {:?}",
         cov.fraction().to_bits(),
         stats.sum.to_bits(),
-        hist.bins.iter().map(|b| b.to_bits()).collect::<Vec<_>>(),
+        hist.bins().iter().map(|b| b.to_bits()).collect::<Vec<_>>(),
         (ext.value().map(f64::to_bits), ext.index(), ext.sample()),
         vox.table(),
         stats.mean().to_bits()

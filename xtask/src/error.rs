@@ -1,0 +1,124 @@
+//! The errors of the command line: everything a run can refuse or fail at, with the file or the
+//! figure it concerns. Only the CLI has these; the library crates know nothing of files.
+
+use std::path::PathBuf;
+
+use thiserror::Error;
+use workspace_sweep::figure::{FigureError, UnknownMechanism};
+
+/// Why a command failed (printed as `error: ...`, exit code 1).
+#[derive(Debug, Error)]
+#[non_exhaustive]
+pub enum XtaskError {
+    /// `--only` names a figure that is not registered.
+    #[error("unknown figure id `{0}`; `cargo xtask figures --list` shows them")]
+    UnknownFigure(String),
+    /// `--mechanism` names no mechanism.
+    #[error(transparent)]
+    UnknownMechanism(#[from] UnknownMechanism),
+    /// `--design` without a way to tell which mechanism the file describes.
+    #[error(
+        "--design needs --mechanism NAME (or --only ids of one mechanism) to know which figures the design is for"
+    )]
+    DesignNeedsMechanism,
+    /// `--design` and `--mechanism` select no figure.
+    #[error("no figure of mechanism `{0}` is selected")]
+    NoFigureOfMechanism(String),
+    /// A file or folder could not be read or written.
+    #[error("{action} {}: {source}", path.display())]
+    Io {
+        /// What was being done (`"cannot read"`, `"cannot write"`, ...).
+        action: &'static str,
+        /// The path.
+        path: PathBuf,
+        /// The operating system's error.
+        source: std::io::Error,
+    },
+    /// A design file larger than [`crate::design::MAX_DESIGN_BYTES`] (or not a regular file that ends).
+    #[error("design file {} is larger than {max} bytes: a design is a few kilobytes of TOML or JSON", path.display())]
+    DesignTooLarge {
+        /// The file.
+        path: PathBuf,
+        /// The cap.
+        max: u64,
+    },
+    /// A design file that is not UTF-8 text.
+    #[error("design file {} is not UTF-8 text", path.display())]
+    DesignNotText {
+        /// The file.
+        path: PathBuf,
+    },
+    /// A figure's computation failed.
+    #[error("figure {id}: {source}")]
+    Figure {
+        /// The figure id.
+        id: &'static str,
+        /// The mechanism crate's error.
+        source: FigureError,
+    },
+    /// A figure produced a NaN or infinite number (in a cell or a headline).
+    #[error("figure {id}: {place} is {value}, not a finite number")]
+    NonFinite {
+        /// The figure id.
+        id: &'static str,
+        /// Where (`column "x" (unit), row 3` or `headline "..."`).
+        place: String,
+        /// The value (`NaN`, `inf` or `-inf`).
+        value: f64,
+    },
+    /// The SVG renderer failed.
+    #[error("figure {id}: plot: {message}")]
+    Plot {
+        /// The figure id.
+        id: &'static str,
+        /// The renderer's message.
+        message: String,
+    },
+    /// Writing to standard output failed (a closed pipe, a full disk).
+    #[error("cannot write to standard output: {0}")]
+    Stdout(std::io::Error),
+    /// The run was interrupted (SIGINT); nothing was changed.
+    #[error("interrupted; the output folder is unchanged")]
+    Interrupted,
+    /// A failure injected by the hidden test hook `XTASK_FAIL_AT` (for the atomicity tests).
+    #[error("injected failure at {0} (XTASK_FAIL_AT)")]
+    Injected(String),
+    /// `cargo xtask urdf` was given a model it does not know.
+    #[error("unknown model `{0}`; the models are: korayem, chain (with --design FILE)")]
+    UnknownModel(String),
+    /// `cargo xtask urdf chain` without `--design`.
+    #[error("model \"chain\" needs --design FILE (a chain file with [chain] and [[inertia]])")]
+    ChainNeedsDesign,
+    /// The URDF writer refused the model.
+    #[error("urdf: {0}")]
+    Urdf(String),
+    /// `figures --check`: the recomputed figures differ from the committed ones.
+    #[error(
+        "{count} committed figure file(s) differ from a fresh computation (run `cargo xtask figures --out docs/figures`):\n{details}"
+    )]
+    FiguresDiffer {
+        /// How many files differ.
+        count: usize,
+        /// One line per difference.
+        details: String,
+    },
+    /// A repository check (architecture, dependencies, snapshots, docs) failed.
+    #[error("{check}:\n{details}")]
+    Check {
+        /// Which check.
+        check: &'static str,
+        /// One line per finding.
+        details: String,
+    },
+}
+
+impl XtaskError {
+    /// An I/O error at `path`.
+    pub fn io(action: &'static str, path: impl Into<PathBuf>) -> impl FnOnce(std::io::Error) -> Self {
+        let path = path.into();
+        move |source| XtaskError::Io { action, path, source }
+    }
+}
+
+/// Result alias of the xtask.
+pub type Result<T, E = XtaskError> = core::result::Result<T, E>;

@@ -1,0 +1,258 @@
+//! `cargo xtask figures`: compute the selected figures, refuse non-finite numbers, and write
+//! `ID.csv`, `ID.svg` and `summary.json` as one atomic set ([`crate::output::StagedDir`]);
+//! `--check` recomputes them and compares with the committed set instead of writing.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use workspace_sweep::figure::{DesignFile, Figure, FigureContext, FigureSpec, Mechanism, Resolution, Value};
+
+use crate::error::{Result, XtaskError};
+use crate::output::StagedDir;
+use crate::progress::FigureProgress;
+use crate::{plot, registry};
+
+/// What `cargo xtask figures` was asked for.
+#[derive(Debug, Clone, Default)]
+pub struct FiguresArgs {
+    /// Output folder, if given.
+    pub out: Option<PathBuf>,
+    /// Only these ids (all when empty).
+    pub only: Vec<String>,
+    /// A user's design file.
+    pub design: Option<PathBuf>,
+    /// The mechanism the design describes.
+    pub mechanism: Option<String>,
+    /// Snapshot resolution.
+    pub snapshot: bool,
+}
+
+/// The figures `only`, `design` and `mechanism` select, in registry order.
+pub fn select(only: &[String], design: bool, mechanism: Option<&str>) -> Result<Vec<FigureSpec>> {
+    let all = registry::all();
+    if let Some(id) = only.iter().find(|id| !all.iter().any(|f| f.id == id.as_str())) {
+        return Err(XtaskError::UnknownFigure(id.clone()));
+    }
+    let mut chosen: Vec<FigureSpec> =
+        all.into_iter().filter(|f| only.is_empty() || only.iter().any(|o| o == f.id)).collect();
+    if design {
+        let mech: Mechanism = match mechanism {
+            Some(m) => m.parse()?,
+            None => {
+                let mut ms: Vec<Mechanism> = chosen.iter().map(|f| f.mechanism).collect();
+                ms.sort_unstable();
+                ms.dedup();
+                match ms.as_slice() {
+                    [m] => *m,
+                    _ => return Err(XtaskError::DesignNeedsMechanism),
+                }
+            }
+        };
+        chosen.retain(|f| f.mechanism == mech);
+        if chosen.is_empty() {
+            return Err(XtaskError::NoFigureOfMechanism(mech.name().to_string()));
+        }
+    }
+    Ok(chosen)
+}
+
+/// The default output folder: `target/figures/paper`, or `target/figures/<design stem>`.
+/// The committed figures are refreshed only with `--out docs/figures`.
+pub fn default_out(root: &Path, design: Option<&Path>) -> PathBuf {
+    let stem = design
+        .map(|d| d.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| "design".into()))
+        .unwrap_or_else(|| "paper".into());
+    root.join("target/figures").join(stem)
+}
+
+/// One computed figure with its time.
+struct Computed {
+    spec: FigureSpec,
+    figure: Figure,
+    secs: f64,
+}
+
+/// Computes every figure of `specs`, checking each for non-finite numbers; prints the
+/// per-figure times and the total on standard error.
+fn compute_all(specs: &[FigureSpec], ctx: &FigureContext) -> Result<Vec<Computed>> {
+    let mut out = Vec::with_capacity(specs.len());
+    let mut total = 0.0;
+    for (k, spec) in specs.iter().enumerate() {
+        crate::fail_point(spec.id)?;
+        let start = Instant::now();
+        let figure = {
+            let _progress = FigureProgress::start(spec.id, k + 1, specs.len());
+            (spec.run)(ctx).map_err(|source| XtaskError::Figure { id: spec.id, source })?
+        };
+        let secs = start.elapsed().as_secs_f64();
+        total += secs;
+        check_finite(spec.id, &figure)?;
+        eprintln!("{:<28} {:>8.2} s  {} rows", spec.id, secs, figure.table.rows.len());
+        out.push(Computed { spec: *spec, figure, secs });
+    }
+    eprintln!("{:<28} {:>8.2} s  compute, {} figures", "total", total, specs.len());
+    Ok(out)
+}
+
+/// An error naming the first NaN or infinite cell (figure, column, row) or headline.
+pub fn check_finite(id: &'static str, fig: &Figure) -> Result<()> {
+    for (r, row) in fig.table.rows.iter().enumerate() {
+        for (c, v) in row.iter().enumerate() {
+            if let Value::Num(x) = v
+                && !x.is_finite()
+            {
+                let column = fig.table.columns.get(c).map(|c| c.header()).unwrap_or_else(|| format!("#{c}"));
+                return Err(XtaskError::NonFinite {
+                    id,
+                    place: format!("column \"{column}\", row {r}"),
+                    value: *x,
+                });
+            }
+        }
+    }
+    for h in &fig.headlines {
+        let paper = h.paper.as_ref().map_or(0.0, |p| p.value);
+        for x in [h.value, paper] {
+            if !x.is_finite() {
+                return Err(XtaskError::NonFinite {
+                    id,
+                    place: format!("headline \"{}\"", h.name),
+                    value: x,
+                });
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The `summary.json` entry of one figure.
+fn summary_entry(c: &Computed, design: Option<&DesignFile>, snapshot: bool) -> serde_json::Value {
+    serde_json::json!({
+        "paper": c.spec.paper,
+        "description": c.spec.description,
+        "mechanism": c.spec.mechanism,
+        "design": design.map(|d| d.path.clone()).unwrap_or_else(|| "paper".into()),
+        "resolution": if snapshot { "snapshot" } else { "full" },
+        "headlines": c.figure.headlines,
+    })
+}
+
+/// Writes the CSV and SVG of every figure and the merged `summary.json` into `stage`.
+fn stage_all(
+    stage: &mut StagedDir,
+    computed: &[Computed],
+    design: Option<&DesignFile>,
+    snapshot: bool,
+) -> Result<()> {
+    let mut summary: BTreeMap<String, serde_json::Value> = stage
+        .read("summary.json")
+        .and_then(|s| serde_json::from_str::<serde_json::Value>(&s).ok())
+        .and_then(|v| v.get("figures").cloned())
+        .and_then(|v| serde_json::from_value(v).ok())
+        .unwrap_or_default();
+    for c in computed {
+        stage.write(&format!("{}.csv", c.spec.id), c.figure.table.to_csv().as_bytes())?;
+        if let Some(p) = &c.figure.plot {
+            let svg = plot::svg_string(&c.spec, &c.figure.table, p)?;
+            stage.write(&format!("{}.svg", c.spec.id), svg.as_bytes())?;
+        }
+        summary.insert(c.spec.id.to_string(), summary_entry(c, design, snapshot));
+    }
+    let json = serde_json::to_string_pretty(&serde_json::json!({ "figures": summary }))
+        .map_err(|e| XtaskError::Check { check: "summary.json", details: e.to_string() })?;
+    stage.write("summary.json", (json + "\n").as_bytes())
+}
+
+/// `cargo xtask figures`: computes, then puts the whole set into place atomically.
+pub fn figures(root: &Path, args: &FiguresArgs) -> Result<()> {
+    let chosen = select(&args.only, args.design.is_some(), args.mechanism.as_deref())?;
+    let design = args.design.as_deref().map(crate::design::read_design).transpose()?;
+    let out = args.out.clone().unwrap_or_else(|| default_out(root, args.design.as_deref()));
+    let ctx = FigureContext {
+        resolution: if args.snapshot { Resolution::Snapshot } else { Resolution::Full },
+        design: design.clone(),
+    };
+    let computed = compute_all(&chosen, &ctx)?;
+    let mut stage = StagedDir::new(&out)?;
+    stage_all(&mut stage, &computed, design.as_ref(), args.snapshot)?;
+    stage.commit()?;
+    if crate::output::interrupt::pending() {
+        return Err(XtaskError::Interrupted);
+    }
+    let secs: f64 = computed.iter().map(|c| c.secs).sum();
+    eprintln!("wrote {} figures to {} ({secs:.2} s of compute)", computed.len(), out.display());
+    Ok(())
+}
+
+/// `cargo xtask figures --check`: recomputes the selected figures of the paper at full
+/// resolution and compares them with the committed set in `committed`: every CSV byte for byte
+/// (the CSVs hold each number at its printed precision), and every headline of `summary.json`
+/// to 1e-9 relative (JSON prints all 17 digits, which differ across libms only in the last).
+/// SVGs are drawn from the same tables and are not compared.
+pub fn check(committed: &Path, only: &[String]) -> Result<()> {
+    let chosen = select(only, false, None)?;
+    let computed = compute_all(&chosen, &FigureContext::paper(Resolution::Full))?;
+    let summary: serde_json::Value = std::fs::read_to_string(committed.join("summary.json"))
+        .ok()
+        .and_then(|s| serde_json::from_str(&s).ok())
+        .unwrap_or(serde_json::Value::Null);
+    let mut diffs = Vec::new();
+    for c in &computed {
+        let name = format!("{}.csv", c.spec.id);
+        let fresh = c.figure.table.to_csv();
+        match std::fs::read_to_string(committed.join(&name)) {
+            Ok(old) if old == fresh => {}
+            Ok(old) => diffs.push(format!("  {name}: {}", first_difference(&old, &fresh))),
+            Err(e) => diffs.push(format!("  {name}: {e}")),
+        }
+        let entry = summary_entry(c, None, false);
+        let old = &summary["figures"][c.spec.id];
+        if let Some(d) = json_difference(old, &entry, c.spec.id) {
+            diffs.push(format!("  summary.json: {d}"));
+        }
+    }
+    if diffs.is_empty() {
+        eprintln!("figures --check: {} figures agree with {}", computed.len(), committed.display());
+        Ok(())
+    } else {
+        Err(XtaskError::FiguresDiffer { count: diffs.len(), details: diffs.join("\n") })
+    }
+}
+
+/// The first differing line of two CSV texts.
+fn first_difference(old: &str, new: &str) -> String {
+    let (a, b): (Vec<&str>, Vec<&str>) = (old.lines().collect(), new.lines().collect());
+    for (i, (x, y)) in a.iter().zip(&b).enumerate() {
+        if x != y {
+            return format!("line {}: committed `{x}`, computed `{y}`", i + 1);
+        }
+    }
+    format!("{} committed lines, {} computed", a.len(), b.len())
+}
+
+/// Where two JSON values differ (numbers to 1e-9 relative), if they do.
+fn json_difference(old: &serde_json::Value, new: &serde_json::Value, at: &str) -> Option<String> {
+    use serde_json::Value as J;
+    match (old, new) {
+        (J::Number(a), J::Number(b)) => {
+            let (a, b) = (a.as_f64()?, b.as_f64()?);
+            let close = (a - b).abs() <= 1e-9 * a.abs().max(b.abs()).max(1e-300);
+            (!close).then(|| format!("{at}: committed {a}, computed {b}"))
+        }
+        (J::Object(a), J::Object(b)) => {
+            let keys: std::collections::BTreeSet<&String> = a.keys().chain(b.keys()).collect();
+            keys.into_iter().find_map(|k| {
+                json_difference(
+                    a.get(k).unwrap_or(&J::Null),
+                    b.get(k).unwrap_or(&J::Null),
+                    &format!("{at}.{k}"),
+                )
+            })
+        }
+        (J::Array(a), J::Array(b)) if a.len() == b.len() => {
+            a.iter().zip(b).enumerate().find_map(|(i, (x, y))| json_difference(x, y, &format!("{at}[{i}]")))
+        }
+        _ => (old != new).then(|| format!("{at}: committed {old}, computed {new}")),
+    }
+}

@@ -1,0 +1,35 @@
+//! `cargo xtask urdf MODEL [--design FILE] [--out FILE]`: the URDF of a serial chain, on
+//! standard output (with write errors handled) or written atomically to `--out`.
+
+use std::io::Write;
+use std::path::Path;
+
+use crate::error::{Result, XtaskError};
+
+/// The models `urdf` knows.
+pub const MODELS: [&str; 2] = ["korayem", "chain"];
+
+/// The URDF text of `model` (`korayem`, optionally with a design; `chain`, with one).
+pub fn urdf_text(model: &str, design: Option<&Path>) -> Result<String> {
+    if !MODELS.contains(&model) {
+        return Err(XtaskError::UnknownModel(model.to_string()));
+    }
+    if model == "chain" && design.is_none() {
+        return Err(XtaskError::ChainNeedsDesign);
+    }
+    let design = design.map(crate::design::read_design).transpose()?;
+    serial_arm_dh::urdf::cli_urdf(model, design.as_ref()).map_err(XtaskError::Urdf)
+}
+
+/// `cargo xtask urdf`: prints the text, or writes it to `out` through a temporary name.
+pub fn urdf(model: &str, design: Option<&Path>, out: Option<&Path>) -> Result<()> {
+    let text = urdf_text(model, design)?;
+    crate::fail_point("urdf")?;
+    match out {
+        Some(path) => crate::output::write_file_atomic(path, text.as_bytes()),
+        None => {
+            let mut stdout = std::io::stdout().lock();
+            stdout.write_all(text.as_bytes()).and_then(|()| stdout.flush()).map_err(XtaskError::Stdout)
+        }
+    }
+}
