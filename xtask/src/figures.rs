@@ -182,6 +182,13 @@ pub fn figures(root: &Path, args: &FiguresArgs) -> Result<()> {
     }
     let secs: f64 = computed.iter().map(|c| c.secs).sum();
     eprintln!("wrote {} figures to {} ({secs:.2} s of compute)", computed.len(), out.display());
+    let committed = root.join("docs/figures");
+    let is_committed =
+        out.canonicalize().ok().zip(committed.canonicalize().ok()).is_some_and(|(a, b)| a == b);
+    if is_committed && args.design.is_none() && !args.snapshot {
+        let n = crate::spans::update(root, &read_summary(&committed))?;
+        eprintln!("rewrote the generated numbers of {n} doc file(s) from summary.json");
+    }
     Ok(())
 }
 
@@ -190,13 +197,12 @@ pub fn figures(root: &Path, args: &FiguresArgs) -> Result<()> {
 /// (the CSVs hold each number at its printed precision), and every headline of `summary.json`
 /// to 1e-9 relative (JSON prints all 17 digits, which differ across libms only in the last).
 /// SVGs are drawn from the same tables and are not compared.
-pub fn check(committed: &Path, only: &[String]) -> Result<()> {
+pub fn check(root: &Path, only: &[String]) -> Result<()> {
+    let committed = root.join("docs/figures");
+    let summary = read_summary(&committed);
+    crate::spans::check(root, &summary)?;
     let chosen = select(only, false, None)?;
     let computed = compute_all(&chosen, &FigureContext::paper(Resolution::Full))?;
-    let summary: serde_json::Value = std::fs::read_to_string(committed.join("summary.json"))
-        .ok()
-        .and_then(|s| serde_json::from_str(&s).ok())
-        .unwrap_or(serde_json::Value::Null);
     let mut diffs = Vec::new();
     for c in &computed {
         let name = format!("{}.csv", c.spec.id);
@@ -218,6 +224,14 @@ pub fn check(committed: &Path, only: &[String]) -> Result<()> {
     } else {
         Err(XtaskError::FiguresDiffer { count: diffs.len(), details: diffs.join("\n") })
     }
+}
+
+/// The `summary.json` of a folder (JSON null if absent or unreadable).
+fn read_summary(dir: &Path) -> serde_json::Value {
+    std::fs::read_to_string(dir.join("summary.json"))
+        .ok()
+        .and_then(|s| serde_json::from_str(&s).ok())
+        .unwrap_or(serde_json::Value::Null)
 }
 
 /// The first differing line of two CSV texts.

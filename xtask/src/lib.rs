@@ -20,6 +20,7 @@ pub mod output;
 pub mod plot;
 pub mod progress;
 pub mod registry;
+pub mod spans;
 pub mod urdf;
 
 pub use error::{Result, XtaskError};

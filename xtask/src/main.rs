@@ -81,7 +81,7 @@ fn main() -> ExitCode {
     let root = project_root();
     let result = match cli.command {
         Command::Figures { list: true, .. } => list_figures(),
-        Command::Figures { check: true, only, .. } => figures::check(&root.join("docs/figures"), &only),
+        Command::Figures { check: true, only, .. } => figures::check(&root, &only),
         Command::Figures { out, only, design, mechanism, snapshot, .. } => {
             figures::figures(&root, &FiguresArgs { out, only, design, mechanism, snapshot })
         }

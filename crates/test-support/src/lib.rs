@@ -307,7 +307,7 @@ mod tests {
     #[test]
     #[should_panic(expected = "returned Ok holding")]
     fn non_finite_ok_fails() {
-        check_n("identity", 200, hostile_f64(), |x| Outcome::ok(x));
+        check_n("identity", 200, hostile_f64(), Outcome::ok);
     }
 
     #[test]

@@ -1,0 +1,111 @@
+//! Numbers in the docs that the code computes, generated from `summary.json`.
+//!
+//! A span is written `<!-- summary FIGURE_ID "HEADLINE NAME" DECIMALS -->VALUE<!-- /summary -->`
+//! in README.md or a file of `docs/`. `cargo xtask figures --out docs/figures` rewrites every
+//! VALUE from the new summary (in the same atomic manner as the figures); `cargo xtask figures
+//! --check` and [`check`] fail when a VALUE differs from the committed summary.
+
+use std::path::{Path, PathBuf};
+
+use crate::error::{Result, XtaskError};
+
+const OPEN: &str = "<!-- summary ";
+const CLOSE: &str = "<!-- /summary -->";
+
+/// The files that may hold spans: README.md and every `.md` of docs/.
+pub fn files(root: &Path) -> Vec<PathBuf> {
+    let mut v = vec![root.join("README.md")];
+    if let Ok(entries) = std::fs::read_dir(root.join("docs")) {
+        let mut md: Vec<PathBuf> = entries
+            .flatten()
+            .map(|e| e.path())
+            .filter(|p| p.extension().is_some_and(|x| x == "md"))
+            .collect();
+        md.sort();
+        v.extend(md);
+    }
+    v
+}
+
+/// The value of headline `name` of figure `id` in a summary, with `decimals` decimals.
+fn value(summary: &serde_json::Value, id: &str, name: &str, decimals: usize) -> Option<String> {
+    let h =
+        summary["figures"][id]["headlines"].as_array()?.iter().find(|h| h["name"].as_str() == Some(name))?;
+    Some(workspace_sweep::figure::format_fixed(h["value"].as_f64()?, decimals))
+}
+
+/// `text` with every span's value taken from `summary`; errors name the file and the span.
+pub fn rewrite(text: &str, summary: &serde_json::Value, file: &Path) -> Result<String> {
+    let mut out = String::with_capacity(text.len());
+    let mut rest = text;
+    while let Some(start) = rest.find(OPEN) {
+        let bad = |why: &str| XtaskError::Check {
+            check: "summary spans",
+            details: format!("  {}: {why}", file.display()),
+        };
+        let head_end = rest[start..].find("-->").ok_or_else(|| bad("unclosed span header"))? + start;
+        let header = &rest[start + OPEN.len()..head_end];
+        let close =
+            rest[head_end..].find(CLOSE).ok_or_else(|| bad("span without <!-- /summary -->"))? + head_end;
+        let (id, after) =
+            header.trim().split_once(' ').ok_or_else(|| bad("span header needs ID \"NAME\" DECIMALS"))?;
+        let after = after.trim().strip_prefix('"').ok_or_else(|| bad("headline name must be quoted"))?;
+        let (name, decimals) = after.split_once('"').ok_or_else(|| bad("headline name must be quoted"))?;
+        let decimals: usize = decimals.trim().parse().map_err(|_| bad("decimals must be a count"))?;
+        let v = value(summary, id, name, decimals)
+            .ok_or_else(|| bad(&format!("summary.json has no headline \"{name}\" of figure {id}")))?;
+        out.push_str(&rest[..head_end + 3]);
+        out.push_str(&v);
+        out.push_str(CLOSE);
+        rest = &rest[close + CLOSE.len()..];
+    }
+    out.push_str(rest);
+    Ok(out)
+}
+
+/// Fails when a span of the docs differs from `summary`.
+pub fn check(root: &Path, summary: &serde_json::Value) -> Result<()> {
+    let mut details = Vec::new();
+    for f in files(root) {
+        let Ok(text) = std::fs::read_to_string(&f) else { continue };
+        if rewrite(&text, summary, &f)? != text {
+            details.push(format!("  {}: a generated number differs from summary.json", f.display()));
+        }
+    }
+    if details.is_empty() {
+        Ok(())
+    } else {
+        details.push("  run `cargo xtask figures --out docs/figures` to rewrite them".into());
+        Err(XtaskError::Check { check: "summary spans", details: details.join("\n") })
+    }
+}
+
+/// Rewrites the spans of the docs from `summary`, each file atomically.
+pub fn update(root: &Path, summary: &serde_json::Value) -> Result<usize> {
+    let mut changed = 0;
+    for f in files(root) {
+        let Ok(text) = std::fs::read_to_string(&f) else { continue };
+        let new = rewrite(&text, summary, &f)?;
+        if new != text {
+            crate::output::write_file_atomic(&f, new.as_bytes())?;
+            changed += 1;
+        }
+    }
+    Ok(changed)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn spans_are_rewritten_from_the_summary() {
+        let s =
+            serde_json::json!({"figures": {"f": {"headlines": [{"name": "peak torque", "value": 149.72}]}}});
+        let t = "Peak <!-- summary f \"peak torque\" 1 -->0<!-- /summary --> N m.";
+        let r = rewrite(t, &s, Path::new("x.md")).unwrap();
+        assert_eq!(r, "Peak <!-- summary f \"peak torque\" 1 -->149.7<!-- /summary --> N m.");
+        assert_eq!(rewrite(&r, &s, Path::new("x.md")).unwrap(), r);
+        assert!(rewrite("<!-- summary g \"x\" 1 -->0<!-- /summary -->", &s, Path::new("x.md")).is_err());
+    }
+}
