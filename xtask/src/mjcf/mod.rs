@@ -20,7 +20,6 @@ pub mod suh;
 pub mod xml;
 
 use nalgebra::{Isometry3, Rotation3, UnitQuaternion, Vector3};
-use std::path::Path;
 use workspace_sweep::figure::DesignFile;
 use xml::Element;
 
@@ -99,19 +98,6 @@ pub(crate) fn design_or<T: serde::de::DeserializeOwned>(
         Some(f) => f.parse().map_err(|e| e.to_string()),
         None => Ok(default),
     }
-}
-
-/// Writes `text` to `path` atomically: a staging file in the same folder, then a rename.
-pub fn write_atomic(path: &Path, text: &str) -> Result<(), String> {
-    let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
-    std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
-    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_else(|| "out".into());
-    let staging = dir.join(format!(".{name}.{}.tmp", std::process::id()));
-    std::fs::write(&staging, text).map_err(|e| format!("cannot write {}: {e}", staging.display()))?;
-    std::fs::rename(&staging, path).map_err(|e| {
-        let _ = std::fs::remove_file(&staging);
-        format!("cannot move {} to {}: {e}", staging.display(), path.display())
-    })
 }
 
 /// A rotation as MuJoCo's quaternion `[w, x, y, z]`.
@@ -262,16 +248,5 @@ mod tests {
     fn unknown_models_and_huge_counts_are_errors() {
         assert!(export("puma", None, 0).unwrap_err().contains("lenarcic"));
         assert!(export("korayem", None, MAX_POSES + 1).unwrap_err().contains("limit"));
-    }
-
-    #[test]
-    fn atomic_write_replaces_the_file() {
-        let dir = std::env::temp_dir().join(format!("xtask-mjcf-{}", std::process::id()));
-        let path = dir.join("m.xml");
-        write_atomic(&path, "one").unwrap();
-        write_atomic(&path, "two").unwrap();
-        assert_eq!(std::fs::read_to_string(&path).unwrap(), "two");
-        assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 1, "no staging file left");
-        std::fs::remove_dir_all(&dir).unwrap();
     }
 }
