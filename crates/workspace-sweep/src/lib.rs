@@ -24,6 +24,7 @@
 //! assert!((c.fraction() - fraction_within_angle(alpha)).abs() < 0.01);
 //! ```
 
+pub mod explore;
 pub mod figure;
 pub mod figures;
 pub mod sweep;
