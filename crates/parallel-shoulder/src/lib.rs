@@ -41,6 +41,7 @@ pub mod figures;
 pub mod interference;
 pub mod inverse;
 pub mod jacobian;
+pub mod metrics;
 pub mod sensitivity;
 pub mod serial;
 pub mod survey;

@@ -1,0 +1,210 @@
+//! The metrics `cargo xtask explore` searches designs by, each a function of a [`Design`] at a
+//! stated resolution, computed by this crate's own machinery (no second implementation):
+//!
+//! | group | metrics | machinery | resolution (test / default / full) |
+//! |---|---|---|---|
+//! | `survey` | `min_delta_f`, `min_delta_a`, `min_delta_r` (Eqs. 20-22, l0 fixed as printed); `l0_min` .. `l3_max` (Eqs. 12-13); `overlap_min` (Eq. 23, smallest o_i); `min_leg_leg_distance`, `min_leg_central_distance` (Eqs. 25-30) | [`Mechanism::survey`] | workspace grid 6x12x6 / [`DEFAULT_GRID`] / [`crate::figures::full_grid`] |
+//! | `conditioning` | `sigma_min`: smallest singular value of J (Eq. 15) over the workspace | [`Mechanism::jacobian`], [`Conditioning::of`] | same grids |
+//! | `direct` | `dk_unique_fraction`: share of random workspace poses whose direct kinematics has exactly one assembly in the workspace | [`crate::direct::tally_workspace`] (seed 2026) | 200 / [`DEFAULT_DK_POSES`] / 20 000 poses |
+//! | `human` | `human_coverage` (the box of Tbs. 1-3), `human_coverage_frontal`, `_horizontal`, `_sagittal` | [`Mechanism::human_coverage`] (default mounting, platform-orientation mapping) | 5 / [`DEFAULT_HUMAN_STEPS`] / 121 steps per range (the box at n³) |
+//!
+//! Lengths are in units of h (divided by [`Design::h`]), as the figures report them. The test
+//! level equals the figures' snapshot resolution, so a design's metrics can be compared with
+//! `cargo xtask figures --snapshot --design FILE` exactly; the default level lies within 1% of
+//! the full level on the paper's design (test `default_resolution_is_within_one_percent`).
+
+use workspace_sweep::explore::metric::{
+    DesignError, MechanismSpec, MetricGroup, MetricResolution, MetricSpec, design_from_value, design_to_value,
+};
+use workspace_sweep::sweep::{Stats, reduce};
+
+use crate::design::{Design, Mechanism};
+use crate::jacobian::{CentralLeg, Conditioning};
+use crate::serial::{BaseMounting, HumanMapping};
+use crate::workspace::WorkspaceGrid;
+
+/// The default workspace grid of the `survey` and `conditioning` metrics.
+pub const DEFAULT_GRID: WorkspaceGrid = WorkspaceGrid { n_inclination: 13, n_azimuth: 24, n_rotation: 9 };
+/// Random poses of the default `direct` metric.
+pub const DEFAULT_DK_POSES: usize = 64;
+/// Steps per human range of the default `human` metrics.
+pub const DEFAULT_HUMAN_STEPS: usize = 41;
+/// Seed of the direct-kinematics poses (the `lenarcic_dk_counts` figure's).
+pub const DK_SEED: u64 = 2026;
+
+/// The workspace grid at a resolution.
+pub fn grid(res: MetricResolution) -> WorkspaceGrid {
+    res.pick(
+        WorkspaceGrid { n_inclination: 6, n_azimuth: 12, n_rotation: 6 },
+        DEFAULT_GRID,
+        crate::figures::full_grid(),
+    )
+}
+
+fn mechanism_of(v: &serde_json::Value) -> Result<Mechanism, DesignError> {
+    let d: Design = design_from_value(v)?;
+    Ok(d.build()?)
+}
+
+const fn metric(name: &'static str, unit: &'static str, description: &'static str) -> MetricSpec {
+    MetricSpec { name, unit, description }
+}
+
+const SURVEY: [MetricSpec; 14] = [
+    metric("min_delta_f", "h/rad", "minimum over the workspace of delta_F (Eq. 20, l0 fixed as printed)"),
+    metric("min_delta_a", "h/rad", "minimum over the workspace of delta_A (Eq. 21)"),
+    metric("min_delta_r", "h/rad", "minimum over the workspace of delta_R (Eq. 22)"),
+    metric("l0_min", "h", "shortest central leg over the workspace (Eq. 12)"),
+    metric("l0_max", "h", "longest central leg"),
+    metric("l1_min", "h", "shortest leg 1 (Eq. 13)"),
+    metric("l1_max", "h", "longest leg 1"),
+    metric("l2_min", "h", "shortest leg 2"),
+    metric("l2_max", "h", "longest leg 2"),
+    metric("l3_min", "h", "shortest leg 3"),
+    metric("l3_max", "h", "longest leg 3"),
+    metric("overlap_min", "h", "smallest overlap o_i = 2 l_imin - l_imax of the four legs (Eq. 23)"),
+    metric("min_leg_leg_distance", "h", "smallest distance between two outer legs (Eqs. 25-30)"),
+    metric("min_leg_central_distance", "h", "smallest distance of an outer leg to the central leg"),
+];
+
+/// The `survey` group: one [`Mechanism::survey`] over the grid.
+pub fn survey(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<f64>, DesignError> {
+    let m = mechanism_of(v)?;
+    let s = m.survey(&grid(res));
+    let h = m.h();
+    let n = s.min_norms;
+    let mut out = vec![n.delta_f / h, n.delta_a / h, n.delta_r / h];
+    for i in 0..4 {
+        out.extend([s.leg_min[i] / h, s.leg_max[i] / h]);
+    }
+    out.push(s.overlap().iter().fold(f64::INFINITY, |a, &o| a.min(o)) / h);
+    let d = s.min_distances;
+    out.push(d[..3].iter().fold(f64::INFINITY, |a, &x| a.min(x)) / h);
+    out.push(d[3..].iter().fold(f64::INFINITY, |a, &x| a.min(x)) / h);
+    Ok(out)
+}
+
+/// The `conditioning` group: the smallest σ_min(J) over the grid (J of Eq. 15, l0 fixed).
+pub fn conditioning(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<f64>, DesignError> {
+    let m = mechanism_of(v)?;
+    let g = grid(res);
+    let s: Stats = reduce(g.len(), Stats::default, |i| {
+        m.jacobian(&g.sample(&m, i), CentralLeg::Fixed)
+            .map_or(f64::NAN, |(_, j)| Conditioning::of(&j).sigma_min)
+    });
+    if s.nan_count > 0 {
+        return Err(format!("{} workspace poses have no inverse kinematics", s.nan_count).into());
+    }
+    Ok(vec![s.min / m.h()])
+}
+
+/// The `direct` group: the share of random workspace poses with exactly one assembly in the
+/// workspace (Sec. 5's "only one solution").
+pub fn direct(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<f64>, DesignError> {
+    let m = mechanism_of(v)?;
+    let n = res.pick(200, DEFAULT_DK_POSES, 20_000);
+    let t = crate::direct::tally_workspace(&m, n, DK_SEED);
+    Ok(vec![t.by_real.iter().map(|r| r[1]).sum::<usize>() as f64 / n as f64])
+}
+
+/// The `human` group: coverage of the human shoulder's ranges (Tbs. 1-3) by the workspace.
+pub fn human(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<f64>, DesignError> {
+    let m = mechanism_of(v)?;
+    let n = res.pick(5, DEFAULT_HUMAN_STEPS, 121);
+    let c = m.human_coverage(&BaseMounting::default(), HumanMapping::PlatformOrientation, n)?;
+    Ok(vec![c.combined, c.frontal, c.horizontal, c.sagittal])
+}
+
+/// This crate's registration for `cargo xtask explore`.
+pub fn mechanism() -> MechanismSpec {
+    MechanismSpec {
+        name: "parallel-shoulder",
+        design_type: "parallel_shoulder::design::Design",
+        paper_design: || design_to_value(&Design::default()),
+        check: |v| mechanism_of(v).map(|_| ()),
+        groups: vec![
+            MetricGroup {
+                name: "survey",
+                resolution: "workspace grid 6x12x6 / 13x24x9 / 25x64x64",
+                metrics: SURVEY.to_vec(),
+                eval: survey,
+            },
+            MetricGroup {
+                name: "conditioning",
+                resolution: "workspace grid 6x12x6 / 13x24x9 / 25x64x64",
+                metrics: vec![metric(
+                    "sigma_min",
+                    "h/rad",
+                    "smallest singular value of J (Eq. 15) over the workspace",
+                )],
+                eval: conditioning,
+            },
+            MetricGroup {
+                name: "direct",
+                resolution: "200 / 64 / 20000 random workspace poses (seed 2026)",
+                metrics: vec![metric(
+                    "dk_unique_fraction",
+                    "1",
+                    "share of workspace poses whose direct kinematics has exactly one assembly in the workspace",
+                )],
+                eval: direct,
+            },
+            MetricGroup {
+                name: "human",
+                resolution: "5 / 41 / 121 steps per human range (the box at n^3)",
+                metrics: vec![
+                    metric(
+                        "human_coverage",
+                        "1",
+                        "share of the box of the human ranges (Tbs. 1-3) in the workspace",
+                    ),
+                    metric("human_coverage_frontal", "1", "share of the frontal range (Tb. 1)"),
+                    metric("human_coverage_horizontal", "1", "share of the horizontal range (Tb. 2)"),
+                    metric("human_coverage_sagittal", "1", "share of the sagittal range (Tb. 3)"),
+                ],
+                eval: human,
+            },
+        ],
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn all(res: MetricResolution) -> Vec<(&'static str, f64)> {
+        let spec = mechanism();
+        let v = (spec.paper_design)();
+        spec.groups
+            .iter()
+            .flat_map(|g| {
+                g.metrics.iter().map(|m| m.name).zip((g.eval)(&v, res).unwrap()).collect::<Vec<_>>()
+            })
+            .collect()
+    }
+
+    #[test]
+    fn survey_metrics_are_the_surveys_numbers() {
+        let m = Design::default().build().unwrap();
+        let s = m.survey(&grid(MetricResolution::Test));
+        let v = survey(&design_to_value(&Design::default()), MetricResolution::Test).unwrap();
+        assert_eq!(v[2], s.min_norms.delta_r);
+        assert_eq!(v[3], m.l0_min());
+        assert_eq!(v.len(), SURVEY.len());
+        let bad = serde_json::json!({"d_over_h": 1.5});
+        assert!(survey(&bad, MetricResolution::Test).unwrap_err().to_string().contains("d_over_h"));
+    }
+
+    #[test]
+    #[ignore = "full resolution: cargo test -p parallel-shoulder --lib metrics -- --ignored --nocapture (a few seconds)"]
+    fn default_resolution_is_within_one_percent() {
+        let full = all(MetricResolution::Full);
+        let default = all(MetricResolution::Default);
+        for ((name, f), (_, d)) in full.iter().zip(&default) {
+            println!("| {name} | {d:.6} | {f:.6} | {:+.3}% |", 100.0 * (d - f) / f.abs().max(1e-300));
+        }
+        for ((name, f), (_, d)) in full.iter().zip(&default) {
+            assert!((d - f).abs() <= 0.01 * f.abs(), "{name}: default {d} vs full {f}");
+        }
+    }
+}
