@@ -30,6 +30,7 @@ pub mod elbow;
 pub mod error;
 pub mod figures;
 pub mod forward;
+pub mod metrics;
 pub mod revolute;
 pub mod shoulder;
 pub mod wrist;
