@@ -39,6 +39,7 @@ pub mod error;
 pub mod figures;
 pub mod inverse;
 pub mod korayem;
+pub mod metrics;
 pub mod path;
 pub mod sampling;
 pub mod trig;

@@ -1,0 +1,176 @@
+//! The metrics `cargo xtask explore` searches Korayem's arm by, each a function of a
+//! [`TorqueDesign`] (link lengths, body mass and stature through de Leva's anthropometry, the
+//! hand-rim path with its centre relative to the shoulder, the rim force) at a stated
+//! resolution, computed with this crate's own machinery:
+//!
+//! | group | metrics | machinery | resolution (test / default / full) |
+//! |---|---|---|---|
+//! | `workspace` | `workspace_volume`, `workspace_volume_torso`: the wrist's reachable volume at a [`VOXEL_M`] voxel, without and with the torso | [`crate::workspace::sweep`] (Halton joint samples) | 5 000 / [`DEFAULT_WORKSPACE_SAMPLES`] / 1 000 000 samples |
+//! | `path` | `path_max_joint_step` (largest change of one joint between consecutive digitised points of the arc); `peak_shoulder_torque`, `rms_shoulder_torque` (joints 3-5, with the rim force), `peak_elbow_torque` (joint 6) | [`JointTrajectory::new`] (IK continuation within the ranges of Eq. 4-1), [`spline_states`], [`propulsion_torques`] (Eq. 5-1 by Newton-Euler) | 11 / [`DEFAULT_TIME_SAMPLES`] / 1001 time samples |
+//!
+//! **The volume is not within 1% of its full resolution**, and cannot be at this cost: the
+//! count of voxels the wrist touches keeps growing with the samples (boundary voxels are hit
+//! rarely: 0.700, 0.769, 0.817, 0.827 m³ at 2e4, 1e5, 1e6, 4e6 samples for the paper's arm), so
+//! at 20 000 samples it is about 14% (18% with the torso) below the 10^6-sample count. It ranks designs (the same
+//! sample count has a similar bias) but is no absolute volume; `korayem_fig4_volume` gives that.
+//! The path metrics are within 0.4% of 1001 time samples at the default 101.
+//!
+//! A path that leaves the reachable workspace within the joint ranges makes the design invalid
+//! with [`crate::ArmError::Unreachable`]'s message (which point, how far): the arc must be
+//! reachable for the torques to exist. The test level is the figures' snapshot resolution
+//! (`korayem_fig7_torques --snapshot` gives the same peak shoulder torque).
+
+use workspace_sweep::explore::metric::{
+    DesignError, MechanismSpec, MetricGroup, MetricResolution, MetricSpec, design_from_value, design_to_value,
+};
+
+use crate::anthropometry::korayem_dynamic_chain_with;
+use crate::dynamics::TorqueDesign;
+use crate::dynamics::propulsion::{propulsion_torques, spline_states};
+use crate::korayem::{arm_with, base_position};
+use crate::path::JointTrajectory;
+use crate::workspace::{WorkspaceSpec, sweep};
+
+/// The voxel side (m) of the volume metrics: the coarsest of `korayem_fig4_volume`'s ladder.
+pub const VOXEL_M: f64 = 0.08;
+/// Joint samples of the default volume.
+pub const DEFAULT_WORKSPACE_SAMPLES: usize = 20_000;
+/// Time samples of the default torques.
+pub const DEFAULT_TIME_SAMPLES: usize = 101;
+
+fn valid(v: &serde_json::Value) -> Result<TorqueDesign, DesignError> {
+    let d: TorqueDesign = design_from_value(v)?;
+    korayem_dynamic_chain_with(&d.geometry, &d.body)?;
+    d.path.validate()?;
+    Ok(d)
+}
+
+const fn metric(name: &'static str, unit: &'static str, description: &'static str) -> MetricSpec {
+    MetricSpec { name, unit, description }
+}
+
+/// The `workspace` group.
+pub fn workspace(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<f64>, DesignError> {
+    let d = valid(v)?;
+    let arm = arm_with(&d.geometry)?;
+    let spec = WorkspaceSpec {
+        samples: res.pick(5_000, DEFAULT_WORKSPACE_SAMPLES, 1_000_000),
+        coarsest_voxel_m: VOXEL_M,
+        levels: 1,
+        ..WorkspaceSpec::default()
+    };
+    let w = sweep(&arm, &spec)?;
+    Ok(vec![w.free[0].volume(), w.with_torso[0].volume()])
+}
+
+/// The `path` group.
+pub fn path(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<f64>, DesignError> {
+    let d = valid(v)?;
+    let arm = arm_with(&d.geometry)?;
+    let chain = korayem_dynamic_chain_with(&d.geometry, &d.body)?;
+    let trajectory = JointTrajectory::new(&arm, &d.path, &base_position())?;
+    let knots = trajectory.digitised();
+    let step = knots.windows(2).map(|w| (w[1] - w[0]).amax()).fold(0.0, f64::max);
+    let samples = res.pick(11, DEFAULT_TIME_SAMPLES, 1001);
+    let states = spline_states(&knots, d.path.duration_s, samples)?;
+    let rows = propulsion_torques(&chain, &d.path, &states, &d.rim_force)?;
+    let shoulder =
+        |r: &crate::dynamics::propulsion::PropulsionSample<6>| r.tau_rim.fixed_rows::<3>(2).into_owned();
+    let peak = rows.iter().map(|r| shoulder(r).amax()).fold(0.0, f64::max);
+    let rms = (rows.iter().map(|r| shoulder(r).norm_squared()).sum::<f64>() / rows.len() as f64).sqrt();
+    let elbow = rows.iter().map(|r| r.tau_rim[5].abs()).fold(0.0, f64::max);
+    Ok(vec![step, peak, rms, elbow])
+}
+
+/// This crate's registration for `cargo xtask explore` (Korayem's arm).
+pub fn mechanism() -> MechanismSpec {
+    MechanismSpec {
+        name: "serial-arm-dh",
+        design_type: "serial_arm_dh::dynamics::TorqueDesign",
+        paper_design: || design_to_value(&TorqueDesign::default()),
+        check: |v| valid(v).map(|_| ()),
+        groups: vec![
+            MetricGroup {
+                name: "workspace",
+                resolution: "5 000 / 20 000 / 1 000 000 Halton joint samples, 0.08 m voxels",
+                metrics: vec![
+                    metric("workspace_volume", "m^3", "wrist workspace volume at 0.08 m voxels, no torso"),
+                    metric(
+                        "workspace_volume_torso",
+                        "m^3",
+                        "wrist workspace volume at 0.08 m voxels, arm clear of the torso",
+                    ),
+                ],
+                eval: workspace,
+            },
+            MetricGroup {
+                name: "path",
+                resolution: "11 / 101 / 1001 time samples of the push (the IK continuation is fixed: 16 steps per arc interval)",
+                metrics: vec![
+                    metric(
+                        "path_max_joint_step",
+                        "rad",
+                        "largest joint change between consecutive digitised points of the arc",
+                    ),
+                    metric(
+                        "peak_shoulder_torque",
+                        "N m",
+                        "peak |torque| of joints 3-5 along the push, with the rim force (Eq. 5-1)",
+                    ),
+                    metric(
+                        "rms_shoulder_torque",
+                        "N m",
+                        "RMS over the push of the norm of the joint 3-5 torques, with the rim force",
+                    ),
+                    metric(
+                        "peak_elbow_torque",
+                        "N m",
+                        "peak |torque| of joint 6 along the push, with the rim force",
+                    ),
+                ],
+                eval: path,
+            },
+        ],
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn all(res: MetricResolution) -> Vec<(&'static str, f64)> {
+        let spec = mechanism();
+        let v = (spec.paper_design)();
+        spec.groups
+            .iter()
+            .flat_map(|g| {
+                g.metrics.iter().map(|m| m.name).zip((g.eval)(&v, res).unwrap()).collect::<Vec<_>>()
+            })
+            .collect()
+    }
+
+    #[test]
+    fn an_axle_out_of_reach_is_a_clear_error() {
+        let mut v = (mechanism().paper_design)();
+        v["path"]["centre_m"][2] = serde_json::json!(1.5);
+        let e = path(&v, MetricResolution::Test).unwrap_err().to_string();
+        assert!(e.contains("reach"), "{e}");
+        let m = all(MetricResolution::Test);
+        assert!(m.iter().all(|(_, x)| x.is_finite() && *x > 0.0), "{m:?}");
+    }
+
+    #[test]
+    #[ignore = "full resolution: cargo test -p serial-arm-dh --lib metrics -- --ignored --nocapture"]
+    fn default_resolution_is_within_one_percent() {
+        let full = all(MetricResolution::Full);
+        let default = all(MetricResolution::Default);
+        for ((name, f), (_, d)) in full.iter().zip(&default) {
+            println!("| {name} | {d:.6} | {f:.6} | {:+.3}% |", 100.0 * (d - f) / f.abs().max(1e-300));
+        }
+        // The voxel volumes are excluded (see the module docs: they grow with the samples).
+        for ((name, f), (_, d)) in full.iter().zip(&default).filter(|((n, _), _)| !n.starts_with("workspace"))
+        {
+            assert!((d - f).abs() <= 0.01 * f.abs(), "{name}: default {d} vs full {f}");
+        }
+    }
+}
