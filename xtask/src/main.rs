@@ -45,6 +45,8 @@ enum Command {
         #[arg(long)]
         snapshot: bool,
     },
+    /// Explore a design space: Sobol designs, Pareto front, refined designs (README "Design exploration").
+    Explore(xtask::explore::ExploreArgs),
     /// Print the URDF of a serial chain (with its inertias) on standard output.
     Urdf {
         /// The model: `korayem` (the paper's arm), or `chain` with --design.
@@ -80,6 +82,7 @@ fn main() -> ExitCode {
             }
         }
         Command::Urdf { model, design } => urdf(&model, design.as_deref()),
+        Command::Explore(args) => xtask::explore::run(&args, &project_root()),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -64,6 +64,8 @@ impl std::fmt::Display for Shard {
 /// The first line of a journal: which space and which shard.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
 pub struct JournalHeader {
+    /// The space file's name (its extension picks TOML or JSON).
+    pub space_file: String,
     /// The space file's text.
     pub space: String,
     /// The shard.
@@ -71,8 +73,8 @@ pub struct JournalHeader {
 }
 
 /// A journal's header line (with its newline).
-pub fn header_line(space_text: &str, shard: Shard) -> String {
-    let h = JournalHeader { space: space_text.to_string(), shard };
+pub fn header_line(space_file: &str, space_text: &str, shard: Shard) -> String {
+    let h = JournalHeader { space_file: space_file.to_string(), space: space_text.to_string(), shard };
     serde_json::to_string(&h).unwrap_or_default() + "\n"
 }
 
@@ -116,7 +118,7 @@ pub fn merge(journals: &[Journal], designs: usize) -> Result<(Record, Vec<Record
     let n = first.header.shard.count;
     let mut seen = vec![false; n];
     for j in journals {
-        if j.header.space != first.header.space {
+        if (&j.header.space, &j.header.space_file) != (&first.header.space, &first.header.space_file) {
             return Err(err(format!("shard {} comes from another space file", j.header.shard)));
         }
         if j.header.shard.count != n {
@@ -167,7 +169,7 @@ mod tests {
             metrics: vec![Some(1.0 / 3.0), None],
             status: super::super::evaluate::Status::Feasible,
         };
-        let text = header_line("x", Shard::ALL) + &record_line(&rec) + &record_line(&rec)[..10];
+        let text = header_line("s.toml", "x", Shard::ALL) + &record_line(&rec) + &record_line(&rec)[..10];
         let j = parse_journal("j", &text).unwrap();
         assert_eq!(j.records, vec![rec.clone()], "lossless, and the torn line dropped");
         assert!(parse_journal("j", "").is_err());

@@ -15,6 +15,7 @@
 //! field = "phi_r0_rad"   # a number in the design type, by field path
 //! min = -1.5
 //! max = -0.3
+//! # linked = [{ field = "other.number", scale = -0.5 }]  # fields that follow it
 //!
 //! [[objective]]
 //! metric = "min_delta_r"
@@ -80,6 +81,20 @@ pub struct ParameterSpec {
     pub min: f64,
     /// Upper end.
     pub max: f64,
+    /// Further fields set to `scale` times the value (symmetric designs: the three attachment
+    /// points of a circle move together).
+    #[serde(default)]
+    pub linked: Vec<LinkedSpec>,
+}
+
+/// A field that follows a parameter: `field = scale * value`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LinkedSpec {
+    /// Field path.
+    pub field: String,
+    /// Factor.
+    pub scale: f64,
 }
 
 /// One objective.
@@ -165,6 +180,19 @@ pub struct Parameter {
     pub min: f64,
     /// Upper end.
     pub max: f64,
+    /// Fields set to `scale * value` with it.
+    pub linked: Vec<(FieldPath, f64)>,
+}
+
+impl Parameter {
+    /// Sets the parameter (and its linked fields) in a design value.
+    pub fn apply(&self, v: &mut Value, x: f64) -> Result<(), ExploreError> {
+        self.path.set_number(v, x)?;
+        for (p, s) in &self.linked {
+            p.set_number(v, s * x)?;
+        }
+        Ok(())
+    }
 }
 
 /// A recorded metric: its name, unit, group and index in the group.
@@ -307,7 +335,7 @@ impl Space {
     pub fn design_at(&self, x: &[f64]) -> Result<Value, ExploreError> {
         let mut v = self.base.clone();
         for (p, &xi) in self.parameters.iter().zip(x) {
-            p.path.set_number(&mut v, xi)?;
+            p.apply(&mut v, xi)?;
         }
         Ok(v)
     }
@@ -345,12 +373,31 @@ fn parameters(
         if out.iter().any(|p| p.path == path) {
             return Err(ExploreError::Space { message: format!("parameter {} is given twice", s.field) });
         }
-        if !path.get(base).is_some_and(Value::is_number) {
-            return Err(ExploreError::FieldPath {
-                path: s.field.clone(),
-                reason: format!("is not a number field of {}", mech.design_type),
-            });
-        }
+        let number_field = |f: &str| -> Result<FieldPath, ExploreError> {
+            let p = FieldPath::parse(f)?;
+            if !p.get(base).is_some_and(Value::is_number) {
+                return Err(ExploreError::FieldPath {
+                    path: f.to_string(),
+                    reason: format!("is not a number field of {}", mech.design_type),
+                });
+            }
+            Ok(p)
+        };
+        number_field(&s.field)?;
+        count("linked fields", s.linked.len(), 0, MAX_PARAMETERS)?;
+        let linked = s
+            .linked
+            .iter()
+            .map(|l| {
+                if !l.scale.is_finite() {
+                    return Err(ExploreError::NonFinite {
+                        what: format!("scale of {}", l.field),
+                        value: l.scale,
+                    });
+                }
+                Ok((number_field(&l.field)?, l.scale))
+            })
+            .collect::<Result<Vec<_>, _>>()?;
         if !(s.min.is_finite() && s.max.is_finite() && s.min < s.max) {
             return Err(ExploreError::Range {
                 field: s.field.clone(),
@@ -359,9 +406,10 @@ fn parameters(
                 reason: "must be finite with min < max".into(),
             });
         }
+        let param = Parameter { path, min: s.min, max: s.max, linked };
         for end in [s.min, s.max] {
             let mut v = base.clone();
-            path.set_number(&mut v, end)?;
+            param.apply(&mut v, end)?;
             (mech.check)(&v).map_err(|e| ExploreError::Range {
                 field: s.field.clone(),
                 min: s.min,
@@ -373,7 +421,7 @@ fn parameters(
                 ),
             })?;
         }
-        out.push(Parameter { path, min: s.min, max: s.max });
+        out.push(param);
     }
     Ok(out)
 }

@@ -159,7 +159,10 @@ fn bit_identical_at_any_thread_count_and_through_shards() {
             let shard = Shard { index: i, count: 4 };
             let mut records = vec![evaluate_paper(&s)];
             records.extend(evaluate_samples(&s, &shard.indices(61)));
-            Journal { header: JournalHeader { space: s.text.clone(), shard }, records }
+            Journal {
+                header: JournalHeader { space_file: "s.toml".into(), space: s.text.clone(), shard },
+                records,
+            }
         })
         .rev()
         .collect();
