@@ -1,0 +1,65 @@
+//! Design-exploration speed at the default metric resolution: one design's metrics per
+//! mechanism (the groups of its worked example, and every group), and a whole exploration of
+//! 1 000 designs of each worked example (evaluation only; the refinement is excluded).
+//! Goals (designs/s, this 2-core machine): parallel shoulder >= 200, Suh >= 500, Korayem >= 50.
+
+use std::hint::black_box;
+use std::path::Path;
+
+use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use workspace_sweep::explore::evaluate::evaluate_samples;
+use workspace_sweep::explore::{MetricResolution, Space};
+use workspace_sweep::figure::DesignFile;
+
+fn space(file: &str, designs: usize) -> Space {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../docs/designs").join(file);
+    let text = std::fs::read_to_string(&path).unwrap();
+    let text = text.replacen(
+        &text.lines().find(|l| l.starts_with("designs =")).unwrap().to_string(),
+        &format!("designs = {designs}"),
+        1,
+    );
+    Space::parse(&DesignFile { path: file.into(), text }, &xtask::explore::mechanisms()).unwrap()
+}
+
+const EXAMPLES: [(&str, &str); 3] = [
+    ("parallel-shoulder", "lenarcic-space.toml"),
+    ("actuated-arm", "suh-space.toml"),
+    ("serial-arm-dh", "korayem-space.toml"),
+];
+
+fn one_design(c: &mut Criterion) {
+    let mut g = c.benchmark_group("explore/one_design");
+    g.sample_size(10);
+    for (name, file) in EXAMPLES {
+        let s = space(file, 1);
+        g.bench_function(format!("{name}/example_metrics"), |b| {
+            b.iter(|| black_box(evaluate_samples(&s, &[0])))
+        });
+        let mech = xtask::explore::mechanisms().into_iter().find(|m| m.name == name).unwrap();
+        let v = (mech.paper_design)();
+        g.bench_function(format!("{name}/all_metrics"), |b| {
+            b.iter(|| {
+                for grp in &mech.groups {
+                    black_box((grp.eval)(&v, MetricResolution::Default).unwrap());
+                }
+            })
+        });
+    }
+    g.finish();
+}
+
+fn thousand_designs(c: &mut Criterion) {
+    let mut g = c.benchmark_group("explore/1000_designs");
+    g.sample_size(10);
+    g.throughput(Throughput::Elements(1000));
+    for (name, file) in EXAMPLES {
+        let s = space(file, 1000);
+        let all: Vec<usize> = (0..1000).collect();
+        g.bench_function(name, |b| b.iter(|| black_box(evaluate_samples(&s, &all))));
+    }
+    g.finish();
+}
+
+criterion_group!(benches, one_design, thousand_designs);
+criterion_main!(benches);
