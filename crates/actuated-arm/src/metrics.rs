@@ -42,6 +42,14 @@ fn valid(v: &serde_json::Value) -> Result<Design, DesignError> {
     Ok(d)
 }
 
+/// A group's values, or an error naming the group when one is not finite (a design at the edge
+/// of what the machinery handles, e.g. an enormous length scale).
+fn checked(group: &'static str, values: Result<Vec<f64>, DesignError>) -> Result<Vec<f64>, DesignError> {
+    let values = values?;
+    kin_core::input::finite_output(group, &values)?;
+    Ok(values)
+}
+
 const fn metric(name: &'static str, unit: &'static str, description: &'static str) -> MetricSpec {
     MetricSpec { name, unit, description }
 }
@@ -81,6 +89,10 @@ impl Reduce<Item> for Acc {
 
 /// The `dexterity` group.
 pub fn dexterity(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<f64>, DesignError> {
+    checked("dexterity", dexterity_values(v, res))
+}
+
+fn dexterity_values(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<f64>, DesignError> {
     let d = valid(v)?;
     let shoulder = Shoulder::new(&d.shoulder)?;
     let bodies = ShoulderBodies::new(&d.shoulder, &d.bodies);
@@ -108,6 +120,10 @@ pub fn dexterity(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<f64
 
 /// The `cone` group: the smallest boundary tilt over the azimuths, any twist.
 pub fn cone(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<f64>, DesignError> {
+    checked("cone", cone_values(v, res))
+}
+
+fn cone_values(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<f64>, DesignError> {
     let d = valid(v)?;
     let shoulder = Shoulder::new(&d.shoulder)?;
     let bodies = ShoulderBodies::new(&d.shoulder, &d.bodies);
@@ -127,7 +143,11 @@ pub fn cone(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<f64>, De
 }
 
 /// The `joints` group (closed form: no resolution).
-pub fn joints(v: &serde_json::Value, _res: MetricResolution) -> Result<Vec<f64>, DesignError> {
+pub fn joints(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<f64>, DesignError> {
+    checked("joints", joints_values(v, res))
+}
+
+fn joints_values(v: &serde_json::Value, _res: MetricResolution) -> Result<Vec<f64>, DesignError> {
     let arm = Arm::new(&valid(v)?)?;
     let [e0, e1] = arm.elbow.allowed_hull();
     let [w0, w1] = arm.wrist.allowed_hull();

@@ -46,6 +46,14 @@ fn mechanism_of(v: &serde_json::Value) -> Result<Mechanism, DesignError> {
     Ok(d.build()?)
 }
 
+/// A group's values, or an error naming the group when one is not finite (a design at the edge
+/// of what the machinery handles, e.g. an enormous length scale).
+fn checked(group: &'static str, values: Result<Vec<f64>, DesignError>) -> Result<Vec<f64>, DesignError> {
+    let values = values?;
+    kin_core::input::finite_output(group, &values)?;
+    Ok(values)
+}
+
 const fn metric(name: &'static str, unit: &'static str, description: &'static str) -> MetricSpec {
     MetricSpec { name, unit, description }
 }
@@ -69,6 +77,10 @@ const SURVEY: [MetricSpec; 14] = [
 
 /// The `survey` group: one [`Mechanism::survey`] over the grid.
 pub fn survey(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<f64>, DesignError> {
+    checked("survey", survey_values(v, res))
+}
+
+fn survey_values(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<f64>, DesignError> {
     let m = mechanism_of(v)?;
     let s = m.survey(&grid(res));
     let h = m.h();
@@ -86,6 +98,10 @@ pub fn survey(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<f64>, 
 
 /// The `conditioning` group: the smallest σ_min(J) over the grid (J of Eq. 15, l0 fixed).
 pub fn conditioning(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<f64>, DesignError> {
+    checked("conditioning", conditioning_values(v, res))
+}
+
+fn conditioning_values(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<f64>, DesignError> {
     let m = mechanism_of(v)?;
     let g = grid(res);
     let s: Stats = reduce(g.len(), Stats::default, |i| {
@@ -101,6 +117,10 @@ pub fn conditioning(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<
 /// The `direct` group: the share of random workspace poses with exactly one assembly in the
 /// workspace (Sec. 5's "only one solution").
 pub fn direct(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<f64>, DesignError> {
+    checked("direct", direct_values(v, res))
+}
+
+fn direct_values(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<f64>, DesignError> {
     let m = mechanism_of(v)?;
     let n = res.pick(200, DEFAULT_DK_POSES, 20_000);
     let t = crate::direct::tally_workspace(&m, n, DK_SEED);
@@ -109,6 +129,10 @@ pub fn direct(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<f64>, 
 
 /// The `human` group: coverage of the human shoulder's ranges (Tbs. 1-3) by the workspace.
 pub fn human(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<f64>, DesignError> {
+    checked("human", human_values(v, res))
+}
+
+fn human_values(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<f64>, DesignError> {
     let m = mechanism_of(v)?;
     let n = res.pick(5, DEFAULT_HUMAN_STEPS, 121);
     let c = m.human_coverage(&BaseMounting::default(), HumanMapping::PlatformOrientation, n)?;

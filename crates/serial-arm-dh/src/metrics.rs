@@ -45,12 +45,24 @@ fn valid(v: &serde_json::Value) -> Result<TorqueDesign, DesignError> {
     Ok(d)
 }
 
+/// A group's values, or an error naming the group when one is not finite (a design at the edge
+/// of what the machinery handles, e.g. an enormous length scale).
+fn checked(group: &'static str, values: Result<Vec<f64>, DesignError>) -> Result<Vec<f64>, DesignError> {
+    let values = values?;
+    kin_core::input::finite_output(group, &values)?;
+    Ok(values)
+}
+
 const fn metric(name: &'static str, unit: &'static str, description: &'static str) -> MetricSpec {
     MetricSpec { name, unit, description }
 }
 
 /// The `workspace` group.
 pub fn workspace(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<f64>, DesignError> {
+    checked("workspace", workspace_values(v, res))
+}
+
+fn workspace_values(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<f64>, DesignError> {
     let d = valid(v)?;
     let arm = arm_with(&d.geometry)?;
     let spec = WorkspaceSpec {
@@ -65,6 +77,10 @@ pub fn workspace(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<f64
 
 /// The `path` group.
 pub fn path(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<f64>, DesignError> {
+    checked("path", path_values(v, res))
+}
+
+fn path_values(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<f64>, DesignError> {
     let d = valid(v)?;
     let arm = arm_with(&d.geometry)?;
     let chain = korayem_dynamic_chain_with(&d.geometry, &d.body)?;
