@@ -89,6 +89,9 @@ pub enum XtaskError {
     /// `cargo xtask urdf chain` without `--design`.
     #[error("model \"chain\" needs --design FILE (a chain file with [chain] and [[inertia]])")]
     ChainNeedsDesign,
+    /// `cargo xtask explore` failed (its message names the space file, design or shard).
+    #[error("explore: {0}")]
+    Explore(String),
     /// The MJCF exporter refused the model or design.
     #[error("mjcf: {0}")]
     Mjcf(String),

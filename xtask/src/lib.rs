@@ -15,6 +15,7 @@
 pub mod checks;
 pub mod design;
 pub mod error;
+pub mod explore;
 pub mod figures;
 pub mod mjcf;
 pub mod output;

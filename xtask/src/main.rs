@@ -55,6 +55,8 @@ enum Command {
         #[arg(long)]
         snapshot: bool,
     },
+    /// Explore a design space: Sobol designs, Pareto front, refined designs (README "Design exploration").
+    Explore(xtask::explore::ExploreArgs),
     /// Print the URDF of a serial chain (with its inertias), or write it to --out.
     Urdf {
         /// The model: `korayem` (the paper's arm), or `chain` with --design.
@@ -111,6 +113,7 @@ fn main() -> ExitCode {
         Command::CheckArchitecture => checks::architecture(&root),
         Command::CheckDeps => checks::dependencies(&root),
         Command::CheckSnapshots { references } => checks::snapshots(&root, &references),
+        Command::Explore(args) => xtask::explore::run(&args, &root).map_err(XtaskError::Explore),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

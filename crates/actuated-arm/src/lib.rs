@@ -62,6 +62,7 @@ pub mod error;
 pub mod figures;
 pub mod forward;
 pub mod max_tilt;
+pub mod metrics;
 pub mod revolute;
 pub mod sensitivity;
 pub mod shoulder;

@@ -53,6 +53,7 @@ pub mod human_shoulder;
 pub mod interference;
 pub mod inverse;
 pub mod jacobian;
+pub mod metrics;
 pub mod sensitivity;
 pub mod survey;
 pub mod workspace;

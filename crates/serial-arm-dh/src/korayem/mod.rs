@@ -14,6 +14,7 @@
 pub mod anthropometry;
 pub mod closed_form;
 pub mod figures;
+pub mod metrics;
 pub mod model;
 pub mod path;
 pub mod torques;
