@@ -106,8 +106,9 @@ impl EllipticCylinder {
     pub fn closest_point(&self, p: &Vector3<f64>) -> Vector3<f64> {
         let (a, b, h) = (self.semi_axis_x, self.semi_axis_y, self.half_height);
         let (x, y) = (p.x.abs(), p.y.abs());
-        let (fx, fy) = if a == 0.0 || b == 0.0 {
-            // a flat strip |x| <= a, |y| <= b (one of them zero)
+        let (fx, fy) = if a * a == 0.0 || b * b == 0.0 {
+            // a flat strip |x| <= a, |y| <= b (one of them zero, or so small that its square
+            // underflows and the ellipse foot's division would give NaN)
             (x.min(a), y.min(b))
         } else if (x / a).powi(2) + (y / b).powi(2) <= 1.0 {
             (x, y)

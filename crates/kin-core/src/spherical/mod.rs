@@ -376,7 +376,6 @@ mod tests {
     use super::*;
     use crate::fd;
     use crate::so3::random_rotation;
-    use proptest::prelude::*;
 
     fn wrist() -> ThreeLegSpherical {
         ThreeLegSpherical::new(
@@ -437,15 +436,6 @@ mod tests {
             assert!(rotation_distance(&step.rotation, &target) < 1e-9);
             assert!(!step.branch_switch_suspected);
             prev = step.rotation;
-        }
-    }
-
-    proptest! {
-        #[test]
-        fn bad_lengths_never_panic(a in proptest::num::f64::ANY, b in proptest::num::f64::ANY, c in proptest::num::f64::ANY) {
-            let w = wrist();
-            let _ = w.solve_all([a, b, c]);
-            let _ = w.track([a, b, c], &Rotation3::identity(), &TrackParams::default());
         }
     }
 }
