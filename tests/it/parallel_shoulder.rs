@@ -22,10 +22,15 @@ fn fig6_trends_as_stated_and_the_delta_r_maximum_where_we_find_it() {
         assert!(w[0].1.min_norms.delta_f < w[1].1.min_norms.delta_f, "{:?}", w[0].0);
         assert!(w[0].1.min_norms.delta_a < w[1].1.min_norms.delta_a, "{:?}", w[0].0);
     }
-    // "while norm δ_R increases": from (near) zero at φ_R0 = 0, where the workspace contains the
-    // singular pose φ_F = φ_A = φ_R = 0 (the grid's φ_R values miss it by at most 1.5°).
-    let last = rows.last().unwrap().1.min_norms.delta_r;
-    assert!(last < 0.01, "{last}");
+    // "while norm δ_R increases": from zero wherever the workspace contains the singular pose
+    // φ_F = φ_A = φ_R = 0 (φ_R0 in [-π/30, π/10]; the survey then adds the φ_R = 0 layer).
+    for (phi_r0, s) in &rows {
+        if *phi_r0 >= -PI / 30.0 {
+            assert!(s.min_norms.delta_r < 1e-15, "{phi_r0}: {}", s.min_norms.delta_r);
+        } else {
+            assert!(s.min_norms.delta_r > 1e-4, "{phi_r0}: {}", s.min_norms.delta_r);
+        }
+    }
     // "(the maximum is at about φ_R0 = -π/8)": we find it far lower, near -80°, with the
     // workspace of our reading (docs/errata.md). At -π/8 δ_R is still rising.
     let (arg, _) = rows
@@ -114,4 +119,86 @@ fn figures_are_registered_and_run_through_the_pipeline() {
         assert!(!fig.table.rows.is_empty() && !fig.headlines.is_empty(), "{}", spec.id);
         assert!(fig.headlines.iter().all(|h| h.value.is_finite()), "{}", spec.id);
     }
+}
+
+#[test]
+fn smallest_singular_value_over_the_workspace() {
+    // Sec. 6: "doesn't suffer from singularities ... inside the imposed workspace". With J as
+    // printed (l0 fixed) σ_min stays well above zero; the reported pose is checked independently.
+    use parallel_shoulder::figures::full_grid;
+    use parallel_shoulder::jacobian::{CentralLeg, Conditioning};
+    let m = Design::default().build().unwrap();
+    let fixed = m.singularity_margin(&full_grid(), CentralLeg::Fixed).unwrap();
+    assert!(fixed.sigma_min > 0.05, "{fixed:?}");
+    let (_, j) = m.jacobian(&fixed.at, CentralLeg::Fixed).unwrap();
+    assert_eq!(Conditioning::of(&j).unwrap().sigma_min, fixed.sigma_min);
+    assert!(m.in_workspace(&fixed.at, 1e-12));
+    // Random workspace poses (an independent sample) do not go below the grid's minimum, which
+    // lies on the boundary (full inclination, a rotation limit) that the grid samples exactly.
+    for i in 0..5000 {
+        let p = random_pose(&m, 99, i);
+        let (_, j) = m.jacobian(&p, CentralLeg::Fixed).unwrap();
+        assert!(Conditioning::of(&j).unwrap().sigma_min >= fixed.sigma_min - 1e-9, "{p:?}");
+    }
+    // The total derivative (C moving by the control law) is another matter: det J changes sign
+    // inside the workspace, so the total-form J is singular on a surface crossing it
+    // (docs/errata.md), and its grid minimum of σ_min is near zero.
+    let total = m.singularity_margin(&full_grid(), CentralLeg::ControlLaw).unwrap();
+    assert!(total.sigma_min < 1e-3, "{total:?}");
+    let dets: Vec<f64> = (0..5000)
+        .map(|i| m.jacobian(&random_pose(&m, 98, i), CentralLeg::ControlLaw).unwrap().1.determinant())
+        .collect();
+    assert!(dets.iter().any(|&d| d > 0.0) && dets.iter().any(|&d| d < 0.0));
+}
+
+#[test]
+fn naive_segment_clamp_on_the_mechanism_legs() {
+    // docs/errata.md, Eqs. (28)-(29): read literally (each parameter clamped on its own) the
+    // distance between legs is never below the segment distance, is close for the outer pairs
+    // and is far too large for the pairs with the central leg, whose minima over the workspace
+    // are attained at the shared end C.
+    use parallel_shoulder::figures::full_grid;
+    let m = Design::default().build().unwrap();
+    let n = m.naive_clamp_survey(&full_grid());
+    let exact = m.survey(&full_grid()).min_distances;
+    for k in 0..9 {
+        assert_eq!(n.min_exact[k], exact[k], "the exact column is Fig. 8's");
+        assert!(n.min_naive[k] >= n.min_exact[k] - 1e-12 && n.max_error[k] >= 0.0, "{k}: {n:?}");
+    }
+    for k in 0..3 {
+        assert!(n.min_naive[k] - n.min_exact[k] < 1e-3, "outer pair {k}: {n:?}");
+        assert!(n.max_error[k] > 0.01 && n.max_error[k] < 0.05, "outer pair {k}: {n:?}");
+    }
+    for k in 3..6 {
+        // Lower central part: the naive minima are 0.02-0.05 h too large.
+        let raise = n.min_naive[k] - n.min_exact[k];
+        assert!(raise > 0.02 && raise < 0.05, "lower central pair {k}: {raise}");
+        assert!(n.max_error[k] > 0.2 && n.max_error[k] < 0.5, "{k}: {n:?}");
+    }
+    for k in 6..9 {
+        let raise = n.min_naive[k] - n.min_exact[k];
+        assert!(raise > 1e-3 && raise < 0.01, "upper central pair {k}: {raise}");
+        assert!(n.max_error[k] > 0.3 && n.max_error[k] < 0.5, "{k}: {n:?}");
+    }
+}
+
+#[test]
+fn direct_kinematics_uniqueness_needs_the_rotation_window_and_phi_r0() {
+    // docs/errata.md, Sec. 5: "only one solution" holds at φ_R0 = -π/3, but not just below
+    // -π/30 (where the workspace nearly reaches the singular pose), nor with the inclination cone
+    // alone (any φ_R).
+    use parallel_shoulder::direct::tally_workspace;
+    use parallel_shoulder::workspace::WorkspaceLimits;
+    let several = |d: Design| {
+        let t = tally_workspace(&d.build().unwrap(), 4000, 2026).unwrap();
+        assert_eq!((t.found, t.errors), (4000, 0));
+        t.by_real.iter().map(|c| c.several).sum::<usize>() as f64 / 4000.0
+    };
+    assert_eq!(several(Design::default()), 0.0);
+    let near = several(Design::default().with_phi_r0(-PI / 30.0 - 0.01));
+    assert!(near > 0.02 && near < 0.07, "{near}");
+    let cone =
+        WorkspaceLimits { rotation_min_rad: -PI, rotation_max_rad: PI - 1e-9, inclination_max_rad: None };
+    let cone = several(Design { workspace: cone, ..Design::default() });
+    assert!(cone > 0.85 && cone < 0.97, "{cone}");
 }

@@ -82,6 +82,12 @@ pub enum ShoulderError {
         /// The sweeps allowed.
         iterations: usize,
     },
+    /// No pose of a workspace survey gave finite singular values.
+    #[error("no singular values over the workspace: none of its {samples} poses gave a finite SVD")]
+    NoSingularValues {
+        /// The poses swept.
+        samples: usize,
+    },
     /// The direct-kinematics tracker did not reach the given lengths from the previous pose.
     #[error(
         "the direct-kinematics tracker did not converge in {iterations} iterations (length residual {}); \

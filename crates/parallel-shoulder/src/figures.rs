@@ -22,7 +22,8 @@ use workspace_sweep::sweep::{design_sweep, linspace};
 use kin_core::input::count;
 
 use crate::design::{Design, Mechanism};
-use crate::survey::WorkspaceSurvey;
+use crate::jacobian::CentralLeg;
+use crate::survey::{NaiveClampSurvey, SingularityMargin, WorkspaceSurvey};
 use crate::workspace::WorkspaceGrid;
 
 /// Every figure of this crate, in the order `cargo xtask figures --list` shows them.
@@ -83,6 +84,10 @@ fn mechanism(ctx: &FigureContext, design: &Design) -> Result<Mechanism, FigureEr
 struct PhiR0Sweep {
     rows: Vec<(f64, WorkspaceSurvey)>,
     at_design: WorkspaceSurvey,
+    /// σ_min(J) over the workspace at the design's φ_R0, J as printed (l0 fixed) and total.
+    margins: [SingularityMargin; 2],
+    /// Fig. 8 by the naive reading of Eqs. (28)-(29), at the design's φ_R0.
+    naive: NaiveClampSurvey,
     design: Design,
 }
 
@@ -129,7 +134,10 @@ fn sweep(ctx: &FigureContext) -> Result<Arc<PhiR0Sweep>, FigureError> {
     let grid = ctx.resolution.pick(snapshot_grid(), full_grid());
     let n = ctx.resolution.pick(10, FULL_PHI_R0_VALUES);
     let rows = phi_r0_sweep(&design, &grid, n).map_err(|e| FigureError::Compute(e.to_string()))?;
-    let sw = Arc::new(PhiR0Sweep { rows, at_design: m.survey(&grid), design });
+    let margin = |form| m.singularity_margin(&grid, form).map_err(|e| FigureError::Compute(e.to_string()));
+    let margins = [margin(CentralLeg::Fixed)?, margin(CentralLeg::ControlLaw)?];
+    let naive = m.naive_clamp_survey(&grid);
+    let sw = Arc::new(PhiR0Sweep { rows, at_design: m.survey(&grid), margins, naive, design });
     if let Ok(mut guard) = LAST_SWEEP.lock() {
         *guard = Some((design, full, Arc::clone(&sw)));
     }
@@ -202,7 +210,27 @@ fn fig6(ctx: &FigureContext) -> Result<Figure, FigureError> {
         Headline::new("design phi_R0", sw.design.phi_r0_rad, "rad", "")
             .with_paper(-core::f64::consts::PI / 3.0, PAPER_PHI_R0),
     ];
+    let mut headlines = headlines;
+    for (margin, form) in sw.margins.iter().zip(["l0 fixed", "total"]) {
+        headlines.extend(margin_headlines(margin, form, h));
+    }
     Ok(Figure { table, plot: Some(plot), headlines })
+}
+
+/// σ_min(J) over the workspace and its pose, for one form of J.
+fn margin_headlines(margin: &SingularityMargin, form: &str, h: f64) -> Vec<Headline> {
+    let at = format!("at the pose of the smallest sigma_min(J), J {form}");
+    vec![
+        Headline::new(
+            &format!("min sigma_min(J) over the workspace, J {form}, at design phi_R0"),
+            margin.sigma_min / h,
+            "h/rad",
+            "Sec. 6: 'doesn't suffer from singularities inside the imposed workspace'",
+        ),
+        Headline::new(&format!("phi_F {at}"), margin.at.phi_f, "rad", ""),
+        Headline::new(&format!("phi_A {at}"), margin.at.phi_a, "rad", ""),
+        Headline::new(&format!("phi_R {at}"), margin.at.phi_r, "rad", ""),
+    ]
 }
 
 fn fig7(ctx: &FigureContext) -> Result<Figure, FigureError> {
@@ -264,7 +292,7 @@ fn fig8(ctx: &FigureContext) -> Result<Figure, FigureError> {
         series: DISTANCE_NAMES.iter().enumerate().map(|(k, n)| line(n, 0, k + 1)).collect(),
         equal_axes: false,
     };
-    let headlines = DISTANCE_NAMES
+    let mut headlines: Vec<Headline> = DISTANCE_NAMES
         .iter()
         .zip(sw.at_design.min_distances)
         .map(|(n, v)| {
@@ -276,6 +304,21 @@ fn fig8(ctx: &FigureContext) -> Result<Figure, FigureError> {
             )
         })
         .collect();
+    let naive_note = "Eqs. (28)-(29) read literally, each parameter clamped on its own (docs/errata.md)";
+    for (k, n) in DISTANCE_NAMES.iter().enumerate() {
+        headlines.push(Headline::new(
+            &format!("min {n} at design phi_R0, naive clamp"),
+            sw.naive.min_naive[k] / h,
+            "h",
+            naive_note,
+        ));
+        headlines.push(Headline::new(
+            &format!("largest naive-clamp error of {n} over the workspace"),
+            sw.naive.max_error[k] / h,
+            "h",
+            naive_note,
+        ));
+    }
     Ok(Figure { table, plot: Some(plot), headlines })
 }
 

@@ -288,6 +288,19 @@ mod tests {
     }
 
     #[test]
+    fn coverage_of_the_planar_ranges() {
+        // docs/errata.md: with the default mounting the platform reading covers the frontal and
+        // horizontal ranges completely, the link reading less than half of either (a cap of
+        // radius s_max cannot hold the s_A = π/6 and s_F = -π/6 directions with the neutral one).
+        let m = Design::default().build().unwrap();
+        let mount = BaseMounting::default();
+        let p = m.human_coverage(&mount, HumanMapping::PlatformOrientation, 41).unwrap();
+        assert_eq!((p.frontal, p.horizontal), (1.0, 1.0), "{p:?}");
+        let l = m.human_coverage(&mount, HumanMapping::LinkDirection, 41).unwrap();
+        assert!(l.frontal < 0.5 && l.horizontal < 0.5, "{l:?}");
+    }
+
+    #[test]
     fn coverage_counts_are_fractions() {
         let m = Design::default().build().unwrap();
         let c = m.human_coverage(&BaseMounting::default(), HumanMapping::PlatformOrientation, 7).unwrap();

@@ -76,6 +76,34 @@ impl Mechanism {
     }
 }
 
+/// Eqs. (28)-(29) read literally for two segments `m` and `n` (`[start, end]`): the parameters
+/// of the two *lines*' closest points, each then clamped to [0, 1] on its own, and the distance
+/// between the two points they give. Not the segment distance (it can only be larger: both
+/// points lie on the segments); `None` for parallel segments, where Eqs. (28)-(29) are singular.
+/// Kept to measure what the naive reading would do to Fig. 8 (docs/errata.md).
+pub fn naive_clamped_distance(m: &[Vector3<f64>; 2], n: &[Vector3<f64>; 2]) -> Option<f64> {
+    let (km, kn) = collision::line_line_parameters(&m[0], &m[1], &n[0], &n[1])?;
+    let (km, kn) = (km.clamp(0.0, 1.0), kn.clamp(0.0, 1.0));
+    Some(((m[0] + (m[1] - m[0]) * km) - (n[0] + (n[1] - n[0]) * kn)).norm())
+}
+
+impl Mechanism {
+    /// The nine distances of [`Mechanism::leg_distances`] by [`naive_clamped_distance`] (the
+    /// exact distance where the naive one is undefined).
+    pub fn naive_leg_distances(&self, legs: &Legs) -> LegDistances {
+        let s = self.leg_segments(legs);
+        let d = |a: &[Vector3<f64>; 2], b: &[Vector3<f64>; 2]| {
+            naive_clamped_distance(a, b)
+                .unwrap_or_else(|| collision::segment_segment(&a[0], &a[1], &b[0], &b[1]).distance)
+        };
+        LegDistances {
+            outer: OUTER_PAIRS.map(|(i, j)| d(&s.outer[i], &s.outer[j])),
+            central_lower: [0, 1, 2].map(|i| d(&s.outer[i], &s.central_lower)),
+            central_upper: [0, 1, 2].map(|i| d(&s.outer[i], &s.central_upper)),
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -5,13 +5,13 @@
 //! [`workspace_sweep::sweep::reduce`]: parallel, allocation-free per sample, and bit-identical for
 //! any thread count.
 
-use workspace_sweep::sweep::{Stats, reduce};
+use workspace_sweep::sweep::{Extremum, Stats, reduce};
 
 use crate::design::Mechanism;
 use crate::inverse::PlatformAngles;
-use crate::jacobian::CentralLeg;
+use crate::jacobian::{CentralLeg, Conditioning};
 use crate::sensitivity::SensitivityNorms;
-use crate::workspace::WorkspaceGrid;
+use crate::workspace::{WorkspaceGrid, WorkspaceSamples};
 
 /// Quantities per sample: 3 norms (fixed l0), 3 norms (total), l0..l3, 9 distances.
 const K: usize = 19;
@@ -30,7 +30,7 @@ pub struct WorkspaceSurvey {
     /// Minimum over the workspace of L_12, L_13, L_23, then L_i0 to the lower central part,
     /// then L_i0 to the upper central part (the order of [`crate::interference::LegDistances::to_array`]).
     pub min_distances: [f64; 9],
-    /// Number of poses swept.
+    /// Number of poses swept ([`WorkspaceSamples::len`]).
     pub samples: usize,
 }
 
@@ -56,7 +56,8 @@ fn evaluate(m: &Mechanism, p: &PlatformAngles) -> [f64; K] {
 }
 
 impl Mechanism {
-    /// Sweeps the workspace grid and returns the extremes of Figs. 6-8.
+    /// Sweeps the workspace grid (with the φ_R = 0 layer of [`WorkspaceSamples`] where the
+    /// workspace holds φ_R = 0) and returns the extremes of Figs. 6-8.
     ///
     /// ```
     /// use parallel_shoulder::{design::Design, workspace::WorkspaceGrid};
@@ -66,8 +67,9 @@ impl Mechanism {
     /// # Ok::<(), parallel_shoulder::ShoulderError>(())
     /// ```
     pub fn survey(&self, grid: &WorkspaceGrid) -> WorkspaceSurvey {
+        let samples = WorkspaceSamples::new(self, grid);
         let stats: [Stats; K] =
-            reduce(grid.len(), || [Stats::default(); K], |i| evaluate(self, &grid.sample_unchecked(self, i)));
+            reduce(samples.len(), || [Stats::default(); K], |i| evaluate(self, &samples.sample_unchecked(i)));
         let min = |k: usize| stats[k].min;
         let norms = |k: usize| SensitivityNorms { delta_f: min(k), delta_a: min(k + 1), delta_r: min(k + 2) };
         WorkspaceSurvey {
@@ -76,7 +78,82 @@ impl Mechanism {
             leg_min: [6, 7, 8, 9].map(min),
             leg_max: [6, 7, 8, 9].map(|k| stats[k].max),
             min_distances: core::array::from_fn(|k| min(10 + k)),
-            samples: grid.len(),
+            samples: samples.len(),
+        }
+    }
+}
+
+/// The smallest singular value of J over the workspace and where it is: the number behind
+/// "doesn't suffer from singularities ... inside the imposed workspace" (Sec. 6).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SingularityMargin {
+    /// The smallest σ_min(J) over the samples (h/rad).
+    pub sigma_min: f64,
+    /// The pose where it is attained (the first such sample in sweep order).
+    pub at: PlatformAngles,
+    /// Number of poses swept.
+    pub samples: usize,
+}
+
+/// What reading Eqs. (28)-(29) literally (each line parameter clamped on its own,
+/// [`crate::interference::naive_clamped_distance`]) would do to Fig. 8, over one workspace.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NaiveClampSurvey {
+    /// Minimum over the workspace of each of the nine distances, naive reading (the order of
+    /// [`crate::interference::LegDistances::to_array`]).
+    pub min_naive: [f64; 9],
+    /// The same with the segment distance (Fig. 8 as plotted).
+    pub min_exact: [f64; 9],
+    /// Largest `naive - exact` over the workspace, per distance (never negative).
+    pub max_error: [f64; 9],
+}
+
+impl Mechanism {
+    /// The smallest σ_min(J) over the workspace samples of `grid` ([`WorkspaceSamples`]), in the
+    /// chosen form of J, with its pose. Errors: no sample gave a singular value (cannot happen
+    /// for a built mechanism; kept so that `Ok` is always finite).
+    pub fn singularity_margin(
+        &self,
+        grid: &WorkspaceGrid,
+        form: CentralLeg,
+    ) -> crate::Result<SingularityMargin> {
+        let samples = WorkspaceSamples::new(self, grid);
+        let best: Extremum<PlatformAngles> = reduce(samples.len(), Extremum::min, |i| {
+            let p = samples.sample_unchecked(i);
+            let legs = self.inverse_unchecked(&p);
+            let c = Conditioning::of(&self.jacobian_of(&p, &legs, form)).ok()?;
+            Some((c.sigma_min, p))
+        });
+        match (best.value(), best.sample()) {
+            (Some(sigma_min), Some(at)) if sigma_min.is_finite() => {
+                Ok(SingularityMargin { sigma_min, at: *at, samples: samples.len() })
+            }
+            _ => Err(crate::ShoulderError::NoSingularValues { samples: samples.len() }),
+        }
+    }
+
+    /// Fig. 8's nine minimum distances over the workspace samples of `grid`, by the segment
+    /// distance and by the naive reading of Eqs. (28)-(29), with the largest difference.
+    pub fn naive_clamp_survey(&self, grid: &WorkspaceGrid) -> NaiveClampSurvey {
+        let samples = WorkspaceSamples::new(self, grid);
+        let stats: [Stats; 27] = reduce(
+            samples.len(),
+            || [Stats::default(); 27],
+            |i| {
+                let legs = self.inverse_unchecked(&samples.sample_unchecked(i));
+                let exact = self.leg_distances(&legs).to_array();
+                let naive = self.naive_leg_distances(&legs).to_array();
+                let mut out = [0.0; 27];
+                for k in 0..9 {
+                    (out[k], out[9 + k], out[18 + k]) = (naive[k], exact[k], naive[k] - exact[k]);
+                }
+                out
+            },
+        );
+        NaiveClampSurvey {
+            min_naive: core::array::from_fn(|k| stats[k].min),
+            min_exact: core::array::from_fn(|k| stats[9 + k].min),
+            max_error: core::array::from_fn(|k| stats[18 + k].max),
         }
     }
 }

@@ -161,11 +161,87 @@ impl WorkspaceGrid {
         let k = index % self.n_rotation;
         let j = (index / self.n_rotation) % self.n_azimuth;
         let i = index / (self.n_rotation * self.n_azimuth);
-        let inclination = m.workspace_inclination_max() * i as f64 / (self.n_inclination - 1) as f64;
-        let azimuth = TAU * j as f64 / self.n_azimuth as f64;
         let (lo, hi) = m.workspace_rotation_range();
-        let phi_r = lo + (hi - lo) * k as f64 / (self.n_rotation - 1) as f64;
-        tilt_to_angles_unchecked(inclination, azimuth, phi_r)
+        tilt_to_angles_unchecked(
+            self.inclination_value(m, i),
+            self.azimuth_value(j),
+            self.rotation_value(lo, hi, k),
+        )
+    }
+
+    /// Inclination value `i` (rad).
+    #[inline]
+    fn inclination_value(&self, m: &Mechanism, i: usize) -> f64 {
+        m.workspace_inclination_max() * i as f64 / (self.n_inclination - 1) as f64
+    }
+
+    /// Azimuth value `j` (rad).
+    #[inline]
+    fn azimuth_value(&self, j: usize) -> f64 {
+        TAU * j as f64 / self.n_azimuth as f64
+    }
+
+    /// Rotation value `k` (rad) of the range `[lo, hi]`.
+    #[inline]
+    fn rotation_value(&self, lo: f64, hi: f64, k: usize) -> f64 {
+        lo + (hi - lo) * k as f64 / (self.n_rotation - 1) as f64
+    }
+}
+
+/// The poses one survey sweeps for one mechanism: every pose of a [`WorkspaceGrid`], plus, when
+/// the workspace's φ_R range contains 0 and no grid value is exactly 0, a layer of the grid's
+/// (inclination, azimuth) pairs at φ_R = 0, so that the singular pose φ_F = φ_A = φ_R = 0 of
+/// Sec. 4 is sampled wherever the workspace holds it.
+#[derive(Debug, Clone, Copy)]
+pub struct WorkspaceSamples<'a> {
+    grid: WorkspaceGrid,
+    m: &'a Mechanism,
+    zero_layer: bool,
+}
+
+impl<'a> WorkspaceSamples<'a> {
+    /// The samples of `grid` over the workspace of `m`.
+    pub fn new(m: &'a Mechanism, grid: &WorkspaceGrid) -> Self {
+        let (lo, hi) = m.workspace_rotation_range();
+        let on_grid = (0..grid.n_rotation).any(|k| grid.rotation_value(lo, hi, k) == 0.0);
+        Self { grid: *grid, m, zero_layer: lo <= 0.0 && 0.0 <= hi && !on_grid }
+    }
+
+    /// Whether the extra φ_R = 0 layer is swept.
+    #[inline]
+    pub fn has_zero_layer(&self) -> bool {
+        self.zero_layer
+    }
+
+    /// Number of poses (at most `grid.len()` plus one layer).
+    #[inline]
+    pub fn len(&self) -> usize {
+        let layer = if self.zero_layer { self.grid.n_inclination * self.grid.n_azimuth } else { 0 };
+        self.grid.len() + layer
+    }
+
+    /// Never true: a grid has at least four samples.
+    #[inline]
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// Pose `index` (below `len()`): the grid's, then the φ_R = 0 layer in grid order.
+    #[inline]
+    pub(crate) fn sample_unchecked(&self, index: usize) -> PlatformAngles {
+        let g = &self.grid;
+        if index < g.len() {
+            return g.sample_unchecked(self.m, index);
+        }
+        let layer = index - g.len();
+        let (i, j) = (layer / g.n_azimuth, layer % g.n_azimuth);
+        tilt_to_angles_unchecked(g.inclination_value(self.m, i), g.azimuth_value(j), 0.0)
+    }
+
+    /// Pose `index` of the samples. Errors: `index >= len()`.
+    pub fn sample(&self, index: usize) -> Result<PlatformAngles> {
+        count("workspace sample index", index, 0, self.len() - 1)?;
+        Ok(self.sample_unchecked(index))
     }
 }
 
