@@ -161,8 +161,8 @@ fn naive_segment_clamp_on_the_mechanism_legs() {
     let m = Design::default().build().unwrap();
     let n = m.naive_clamp_survey(&full_grid());
     let exact = m.survey(&full_grid()).min_distances;
+    assert_eq!(n.min_exact, exact, "the exact column is Fig. 8's");
     for k in 0..9 {
-        assert_eq!(n.min_exact[k], exact[k], "the exact column is Fig. 8's");
         assert!(n.min_naive[k] >= n.min_exact[k] - 1e-12 && n.max_error[k] >= 0.0, "{k}: {n:?}");
     }
     for k in 0..3 {
