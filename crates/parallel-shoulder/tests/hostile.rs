@@ -153,18 +153,27 @@ fn direct_kinematics() {
     });
     let m = paper();
     check("Mechanism::wrist", hostile_in(0.3, 0.7), |l0| Outcome::of(m.wrist(l0).map(|_| ())));
-    let params = (0usize..30, hostile_in(1e-12, 1e-6), hostile_in(0.0, 1.0), hostile_in(0.0, 1e-2)).prop_map(
-        |(max_iters, tol, max_step, min_conditioning)| TrackParams {
-            max_iters,
-            tol,
-            max_step,
-            min_conditioning,
-        },
-    );
-    check("Mechanism::track", (array::<4, _>(hostile_in(0.3, 1.3)), rotation(), params), |(l, r, p)| {
+    let params = || {
+        (0usize..30, hostile_in(1e-12, 1e-6), hostile_in(0.0, 1.0), hostile_in(0.0, 1e-2)).prop_map(
+            |(max_iters, tol, max_step, min_conditioning)| TrackParams {
+                max_iters,
+                tol,
+                max_step,
+                min_conditioning,
+            },
+        )
+    };
+    check("Mechanism::track", (array::<4, _>(hostile_in(0.3, 1.3)), rotation(), params()), |(l, r, p)| {
         Outcome::of(m.track(l, &r, &p).map(|t| {
             (*t.step.rotation.matrix(), [t.step.residual, t.step.step_angle, t.control_law_residual])
         }))
+    });
+    // Lengths of a pose and a previous pose near it (or a NaN one): the path a controller takes.
+    let near = (angles(), array::<3, _>(hostile_in(-0.05, 0.05)), params());
+    check("Mechanism::track (near the previous pose)", near, |(p, d, params)| {
+        let Ok(l) = m.actuator_lengths(&p) else { return Outcome::Err };
+        let previous = PlatformAngles::new(p.phi_f + d[0], p.phi_a + d[1], p.phi_r + d[2]).rotation();
+        Outcome::of(m.track(l, &previous, &params).map(|t| (*t.step.rotation.matrix(), t.angles.to_array())))
     });
     check("direct::tally_workspace", (count(), any::<u64>()), |(n, seed)| {
         let n = n.min(64).max(n * usize::from(n > 1 << 16));
