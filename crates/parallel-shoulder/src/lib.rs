@@ -28,9 +28,10 @@
 //! | Eqs. (15)-(18) | Jacobian, l0 fixed (as printed) or total | [`design::Mechanism::jacobian`], [`jacobian::CentralLeg`] |
 //! | Eq. (19) | angular velocity from leg rates | [`design::Mechanism::angular_velocity`], [`jacobian::euler_rate_matrix`] |
 //! | Sec. 4 | singularity measures | [`jacobian::Conditioning`] |
+//! | Sec. 6 ("no singularity in the workspace") | σ_min(J) over the workspace and its pose | [`design::Mechanism::singularity_margin`] |
 //! | Eqs. (20)-(22), Fig. 6 | sensitivity norms | [`sensitivity::SensitivityNorms`] |
 //! | Eq. (23), Fig. 7 | leg ranges and overlap | [`survey::WorkspaceSurvey`] |
-//! | Eqs. (25)-(30), Fig. 8 | leg distances (collision crate) | [`interference`] |
+//! | Eqs. (25)-(30), Fig. 8 | leg distances (collision crate); Eqs. (28)-(29) read literally, to measure | [`interference`], [`interference::naive_clamped_distance`], [`design::Mechanism::naive_clamp_survey`] |
 //! | Sec. 5 (direct kinematics) | every assembly, the one in the workspace, a tracker, the tally | [`direct`] |
 //! | Sec. 4-5 ("the workspace") | our reading, configurable | [`workspace`] |
 //! | Sec. 2, Tbs. 1-3, Eqs. (1)-(3), Fig. 1 | the human shoulder (serial model), human-to-platform map | [`human_shoulder`] |
