@@ -11,6 +11,7 @@ use kin_core::input::finite;
 /// The platform's external coordinates (φ_F, φ_A, φ_R) of Eq. (11), in radians:
 /// `R = T_F T_A T_R = Rx(φ_F) Ry(φ_A) Rz(φ_R)` ([`lenarcic_platform`]).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct PlatformAngles {
     /// Flexion-extension φ_F, about x (rad).
     pub phi_f: f64,
