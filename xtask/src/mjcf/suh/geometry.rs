@@ -62,7 +62,7 @@ impl SuhArm {
     }
 
     pub(super) fn design(&self) -> &Design {
-        &self.arm.design()
+        self.arm.design()
     }
 
     /// The configuration of given design angles and shoulder rotation.
