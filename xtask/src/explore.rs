@@ -41,7 +41,7 @@ pub struct ExploreArgs {
     /// The design-space file (TOML or JSON).
     #[arg(required_unless_present = "merge")]
     pub space: Option<PathBuf>,
-    /// Output folder (default: target/explore/<space stem>, with -shard-I-of-N for a shard).
+    /// Output folder (default: `target/explore/<space stem>`, with -shard-I-of-N for a shard).
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// Evaluate only shard I of N (1 <= I <= N): the designs whose index is I - 1 modulo N.

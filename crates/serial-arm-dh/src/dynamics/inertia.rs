@@ -156,7 +156,7 @@ pub struct Wrench {
 }
 
 impl Wrench {
-    /// Checks the force and moment: finite, each component within ±[`MAX_WRENCH`].
+    /// Checks the force and moment: finite, each component within ± `MAX_WRENCH`.
     pub fn validate(&self) -> Result<()> {
         kin_core::input::bounded_all("external force (N)", self.force.as_slice(), MAX_WRENCH)?;
         kin_core::input::bounded_all("external moment (N m)", self.moment.as_slice(), MAX_WRENCH)?;
