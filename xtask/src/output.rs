@@ -13,14 +13,21 @@
 
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicU8, Ordering};
 
 use crate::error::{Result, XtaskError};
 
 /// Staging folders to delete on SIGINT.
 static STAGING: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
-/// A commit is renaming files: SIGINT waits for it.
-static COMMITTING: AtomicBool = AtomicBool::new(false);
+/// What the process is doing, as far as SIGINT is concerned: [`IDLE`], [`COMMITTING`] (SIGINT
+/// waits for the commit) or [`EXITING`] (the handler is deleting the staging folders: no commit
+/// may start). One atomic state, so that the handler and a commit cannot both proceed: a
+/// handler that checked "not committing" while a commit started would delete the staging
+/// folder under the rename.
+static STATE: AtomicU8 = AtomicU8::new(IDLE);
+const IDLE: u8 = 0;
+const COMMITTING: u8 = 1;
+const EXITING: u8 = 2;
 /// SIGINT arrived during a commit.
 static INTERRUPTED: AtomicBool = AtomicBool::new(false);
 
@@ -31,7 +38,8 @@ pub mod interrupt {
     /// Installs the SIGINT handler (once per process; later calls do nothing).
     pub fn install() {
         let _ = ctrlc::set_handler(|| {
-            if COMMITTING.load(Ordering::SeqCst) {
+            if STATE.compare_exchange(IDLE, EXITING, Ordering::SeqCst, Ordering::SeqCst).is_err() {
+                // A commit is under way: it finishes, then the command exits 130.
                 INTERRUPTED.store(true, Ordering::SeqCst);
                 return;
             }
@@ -55,10 +63,20 @@ fn cleanup_all() {
     }
 }
 
-fn register(path: &Path) {
-    if let Ok(mut v) = STAGING.lock() {
-        v.push(path.to_path_buf());
+/// Registers `path` for deletion on SIGINT and creates it with `create`, both under the
+/// registry's lock: the handler (which takes the lock after announcing [`EXITING`]) either sees
+/// the path after it exists or no creation starts, so nothing is created after its cleanup.
+fn register_and_create<T>(path: &Path, create: impl FnOnce() -> Result<T>) -> Result<T> {
+    let mut registry = STAGING.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
+    if STATE.load(Ordering::SeqCst) == EXITING {
+        drop(registry);
+        // The handler is deleting the staging folders and exits the process.
+        loop {
+            std::thread::park();
+        }
     }
+    registry.push(path.to_path_buf());
+    create()
 }
 
 fn unregister(path: &Path) {
@@ -107,9 +125,10 @@ impl StagedDir {
         }
         let staging = sibling(target, "staging");
         remove_stale(target);
-        register(&staging);
         let me = Self { target: target.to_path_buf(), staging, written: Vec::new(), committed: false };
-        std::fs::create_dir(&me.staging).map_err(XtaskError::io("cannot create", &me.staging))?;
+        register_and_create(&me.staging, || {
+            std::fs::create_dir(&me.staging).map_err(XtaskError::io("cannot create", &me.staging))
+        })?;
         if target.is_dir() {
             for entry in std::fs::read_dir(target).map_err(XtaskError::io("cannot read", target))? {
                 let entry = entry.map_err(XtaskError::io("cannot read", target))?;
@@ -142,9 +161,14 @@ impl StagedDir {
     /// Puts the whole set into place, then deletes the staging folder.
     pub fn commit(mut self) -> Result<()> {
         crate::fail_point("commit")?;
-        COMMITTING.store(true, Ordering::SeqCst);
+        if STATE.compare_exchange(IDLE, COMMITTING, Ordering::SeqCst, Ordering::SeqCst).is_err() {
+            // SIGINT is deleting the staging folders and exiting: never swap a half-deleted set in.
+            loop {
+                std::thread::park();
+            }
+        }
         let result = self.swap_in();
-        COMMITTING.store(false, Ordering::SeqCst);
+        STATE.store(IDLE, Ordering::SeqCst);
         self.committed = result.is_ok();
         result
     }
@@ -198,10 +222,10 @@ pub fn write_file_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
     }
     let tmp = sibling(path, "tmp");
     remove_stale(path);
-    register(&tmp);
-    let result = std::fs::write(&tmp, bytes)
-        .map_err(XtaskError::io("cannot write", &tmp))
-        .and_then(|()| std::fs::rename(&tmp, path).map_err(XtaskError::io("cannot rename into", path)));
+    let result = register_and_create(&tmp, || {
+        std::fs::write(&tmp, bytes).map_err(XtaskError::io("cannot write", &tmp))
+    })
+    .and_then(|()| std::fs::rename(&tmp, path).map_err(XtaskError::io("cannot rename into", path)));
     if result.is_err() {
         let _ = std::fs::remove_file(&tmp);
     }
