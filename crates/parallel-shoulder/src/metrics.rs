@@ -48,16 +48,12 @@ fn mechanism_of(v: &serde_json::Value) -> Result<Mechanism, DesignError> {
     Ok(d.build()?)
 }
 
-/// A group's values, or an error naming the group when one is not finite (a design at the edge
-/// of what the machinery handles, e.g. an enormous length scale).
 fn checked(group: &'static str, values: Result<Vec<f64>, DesignError>) -> Result<Vec<f64>, DesignError> {
-    let values = values?;
-    kin_core::input::finite_output(group, &values)?;
-    Ok(values)
+    workspace_sweep::explore::metric::checked_group(group, values)
 }
 
 const fn metric(name: &'static str, unit: &'static str, description: &'static str) -> MetricSpec {
-    MetricSpec { name, unit, description }
+    MetricSpec::new(name, unit, description)
 }
 
 const SURVEY: [MetricSpec; 14] = [

@@ -53,6 +53,25 @@ pub struct MetricSpec {
     pub description: &'static str,
 }
 
+impl MetricSpec {
+    /// A metric's name, unit and description.
+    pub const fn new(name: &'static str, unit: &'static str, description: &'static str) -> Self {
+        Self { name, unit, description }
+    }
+}
+
+/// A group's values, or an error naming the group when one is not finite (a design at the edge
+/// of what a mechanism's machinery handles, e.g. an enormous length scale): the guard every
+/// mechanism's metric groups pass their results through, so that `Ok` is always finite.
+pub fn checked_group(
+    group: &'static str,
+    values: Result<Vec<f64>, DesignError>,
+) -> Result<Vec<f64>, DesignError> {
+    let values = values?;
+    kin_core::input::finite_output(group, &values)?;
+    Ok(values)
+}
+
 /// Evaluates every metric of a group for one design (a serde value of the mechanism's design
 /// type, already checked by [`MechanismSpec::check`]); one value per [`MetricGroup::metrics`].
 pub type GroupEval = fn(&serde_json::Value, MetricResolution) -> Result<Vec<f64>, DesignError>;
