@@ -12,6 +12,7 @@
 //! | [`spherical`] | every assembly of a three-leg spherical parallel wrist, and a Newton tracker | Innocenti and Parenti-Castelli 1993; used by both parallel mechanisms |
 //! | [`fd`] | central finite differences, for checking analytic derivatives | |
 //! | [`tol`] | the named tolerances tests use | |
+//! | [`trig`] | a fast `sin_cos` (and its branch-free array form) agreeing with libm to 1e-15, for the kinematic kernels | FreeBSD msun |
 //! | [`input`] | [`InputError`], the one input-error type of the workspace, and its checks | |
 //! | [`error`] | [`KinError`]: input errors and failed constructions of this crate | |
 //!
@@ -39,6 +40,7 @@ pub mod rotation;
 pub mod so3;
 pub mod spherical;
 pub mod tol;
+pub mod trig;
 
 pub use angle::{angle_distance, deg_to_rad, rad_to_deg, wrap_to_pi};
 pub use error::{KinError, Result, check_all_finite, check_finite, check_range};

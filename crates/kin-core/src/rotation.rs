@@ -137,7 +137,10 @@ impl EulerXyz {
     /// [`rot_z`]).
     #[inline]
     pub fn to_rotation(self) -> Rotation3<f64> {
-        let ((sx, cx), (sy, cy), (sz, cz)) = (self.x.sin_cos(), self.y.sin_cos(), self.z.sin_cos());
+        // The branch-free array form of the fast sin_cos (libm to 1e-15), so that the inverse
+        // kinematics built on this matrix is not dominated by three libm calls.
+        let (s, c) = crate::trig::sin_cos_array(&[self.x, self.y, self.z]);
+        let ((sx, cx), (sy, cy), (sz, cz)) = ((s[0], c[0]), (s[1], c[1]), (s[2], c[2]));
         Rotation3::from_matrix_unchecked(Matrix3::new(
             cy * cz,
             -cy * sz,

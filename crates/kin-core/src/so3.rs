@@ -64,8 +64,8 @@ pub fn random_rotation(seed: u64, index: u64) -> UnitQuaternion<f64> {
     let mut g = SplitMix64::for_index(seed, index);
     let (u1, u2, u3) = (g.next_f64(), g.next_f64(), g.next_f64());
     let (a, b) = ((1.0 - u1).sqrt(), u1.sqrt());
-    let (s2, c2) = (TAU * u2).sin_cos();
-    let (s3, c3) = (TAU * u3).sin_cos();
+    let (s, c) = crate::trig::sin_cos_array(&[TAU * u2, TAU * u3]);
+    let ((s2, c2), (s3, c3)) = ((s[0], c[0]), (s[1], c[1]));
     UnitQuaternion::new_unchecked(Quaternion::new(b * c3, a * s2, a * c2, b * s3))
 }
 
@@ -86,7 +86,8 @@ pub fn super_fibonacci(index: usize, n: usize) -> WeightedRotation {
     let t = s / n as f64;
     let (r, big_r) = (t.sqrt(), (1.0 - t).sqrt());
     let (alpha, beta) = (TAU * s / PHI, TAU * s / PSI);
-    let q = Quaternion::new(big_r * beta.cos(), r * alpha.sin(), r * alpha.cos(), big_r * beta.sin());
+    let (sin, cos) = crate::trig::sin_cos_array(&[alpha, beta]);
+    let q = Quaternion::new(big_r * cos[1], r * sin[0], r * cos[0], big_r * sin[1]);
     WeightedRotation {
         rotation: UnitQuaternion::new_unchecked(q).to_rotation_matrix(),
         weight: 1.0 / n as f64,

@@ -47,7 +47,8 @@ pub mod error;
 pub mod inverse;
 pub mod korayem;
 pub mod sampling;
-pub mod trig;
+/// The fast `sin_cos` of the kinematic kernels, now in kin-core (re-exported for compatibility).
+pub use kin_core::trig;
 pub mod urdf;
 pub mod workspace;
 

@@ -36,10 +36,15 @@ pub(crate) fn radical_inverse_unchecked(index: u64, base: u64) -> f64 {
     match base {
         2 if index < 1 << 51 => radical_inverse_2(index),
         2 => radical_inverse_in::<2>(index),
+        3 if index < 6561 * 6561 => radical_inverse_by_table::<6561>(index, &REVERSED_3),
         3 => radical_inverse_in::<3>(index),
+        5 if index < 15625 * 15625 => radical_inverse_by_table::<15625>(index, &REVERSED_5),
         5 => radical_inverse_in::<5>(index),
+        7 if index < 16807 * 16807 => radical_inverse_by_table::<16807>(index, &REVERSED_7),
         7 => radical_inverse_in::<7>(index),
+        11 if index < 14641 * 14641 => radical_inverse_by_table::<14641>(index, &REVERSED_11),
         11 => radical_inverse_in::<11>(index),
+        13 if index < 28561 * 28561 => radical_inverse_by_table::<28561>(index, &REVERSED_13),
         13 => radical_inverse_in::<13>(index),
         17 => radical_inverse_in::<17>(index),
         19 => radical_inverse_in::<19>(index),
@@ -57,6 +62,43 @@ pub(crate) fn radical_inverse_unchecked(index: u64, base: u64) -> f64 {
 #[inline(always)]
 fn radical_inverse_2(index: u64) -> f64 {
     (index.reverse_bits() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
+}
+
+/// `REVERSED[x]`: the `m` base-`b` digits of `x < b^m` in reverse order, as an integer
+/// (`x = Σ d_j b^j` gives `Σ d_j b^(m-1-j)`), for [`radical_inverse_by_table`].
+const fn digit_reversal_table<const LEN: usize>(b: u64, m: u32) -> [u16; LEN] {
+    let mut table = [0u16; LEN];
+    let mut x = 0;
+    while x < LEN {
+        let (mut v, mut r, mut k) = (x as u64, 0u64, 0);
+        while k < m {
+            r = r * b + v % b;
+            v /= b;
+            k += 1;
+        }
+        table[x] = r as u16;
+        x += 1;
+    }
+    table
+}
+
+// Blocks of m digits with b^m just below 2^15 (so the entries fit u16): 3^8, 5^6, 7^5, 11^4, 13^4.
+static REVERSED_3: [u16; 6561] = digit_reversal_table(3, 8);
+static REVERSED_5: [u16; 15625] = digit_reversal_table(5, 6);
+static REVERSED_7: [u16; 16807] = digit_reversal_table(7, 5);
+static REVERSED_11: [u16; 14641] = digit_reversal_table(11, 4);
+static REVERSED_13: [u16; 28561] = digit_reversal_table(13, 4);
+
+/// The radical inverse of `index < BM²` (`BM = b^m`) from two table look-ups: with
+/// `index = hi BM + lo`, the `2m` reversed digits are `R(lo) BM + R(hi)`, over `BM²`. Both are
+/// integers below 2^52, so the one division rounds the same rational as
+/// [`radical_inverse_in`]'s `num / b^k` (the same value times `b^(2m-k)` over itself): the same
+/// bits (tested), without a loop over the digits.
+#[inline(always)]
+fn radical_inverse_by_table<const BM: u64>(index: u64, reversed: &[u16]) -> f64 {
+    let (hi, lo) = ((index / BM) as usize, (index % BM) as usize);
+    let num = u64::from(reversed[lo]) * BM + u64::from(reversed[hi]);
+    num as f64 / (BM * BM) as f64
 }
 
 #[inline(always)]
@@ -147,11 +189,15 @@ pub(crate) fn halton_joints_towards_limits_unchecked<const N: usize>(
     limits: &[JointLimits; N],
     index: u64,
 ) -> SVector<f64, N> {
+    let angle: [f64; N] = core::array::from_fn(|i| {
+        let u = if i < PRIMES.len() { radical_inverse_unchecked(index + 1, PRIMES[i]) } else { 0.5 };
+        core::f64::consts::PI * ((u - 0.1) / 0.8).clamp(0.0, 1.0)
+    });
+    // All the cosines in one branch-free pass (the same bits as the scalar `sin_cos`).
+    let (_, cos) = crate::trig::sin_cos_array(&angle);
     SVector::from_fn(|i, _| {
         let (lo, hi) = finite_range(&limits[i]);
-        let u = if i < PRIMES.len() { radical_inverse_unchecked(index + 1, PRIMES[i]) } else { 0.5 };
-        let v = ((u - 0.1) / 0.8).clamp(0.0, 1.0);
-        lo + (hi - lo) * 0.5 * (1.0 - crate::trig::sin_cos(core::f64::consts::PI * v).1)
+        lo + (hi - lo) * 0.5 * (1.0 - cos[i])
     })
 }
 
@@ -188,6 +234,66 @@ mod tests {
         }
         for i in [0, 1, (1 << 51) - 1, (1 << 50) + 12345] {
             assert_eq!(radical_inverse_2(i).to_bits(), radical_inverse_in::<2>(i).to_bits(), "{i}");
+        }
+    }
+
+    #[test]
+    fn table_radical_inverse_equals_the_digit_loop() {
+        fn check<const B: u64>() {
+            let top = match B {
+                3 => 6561u64 * 6561,
+                5 => 15625 * 15625,
+                7 => 16807 * 16807,
+                11 => 14641 * 14641,
+                _ => 28561 * 28561,
+            };
+            let mut i = 0u64;
+            let probes = (0..300_000u64).map(|k| {
+                i = (i + k * 7919 + 1) % top;
+                i
+            });
+            let edges = [0, 1, top - 1, top, top + 1, top / B, top / B - 1, 1 << 40];
+            for i in probes.chain(edges) {
+                let fast = radical_inverse_unchecked(i, B);
+                assert_eq!(fast.to_bits(), radical_inverse_in::<B>(i).to_bits(), "base {B}, index {i}");
+            }
+            // Consecutive indices, as a sweep visits them.
+            for i in 0..100_000 {
+                assert_eq!(radical_inverse_unchecked(i, B).to_bits(), radical_inverse_in::<B>(i).to_bits());
+            }
+        }
+        check::<3>();
+        check::<5>();
+        check::<7>();
+        check::<11>();
+        check::<13>();
+    }
+
+    #[test]
+    fn towards_limits_cosines_equal_the_scalar_form() {
+        let lim = [
+            JointLimits { lower: -1.0, upper: 3.0 },
+            JointLimits::unlimited(),
+            JointLimits::new(0.0, 2.0).unwrap(),
+        ];
+        for i in (0..50_000).chain([1 << 30, u64::MAX - 2]) {
+            let q = halton_joints_towards_limits_unchecked(&lim, i);
+            for k in 0..3 {
+                let (lo, hi) = finite_range(&lim[k]);
+                let u = radical_inverse_in_any(i + 1, PRIMES[k]);
+                let v = ((u - 0.1) / 0.8).clamp(0.0, 1.0);
+                let scalar = lo + (hi - lo) * 0.5 * (1.0 - crate::trig::sin_cos(core::f64::consts::PI * v).1);
+                assert_eq!(q[k].to_bits(), scalar.to_bits(), "{i} {k}");
+            }
+        }
+    }
+
+    /// The radical inverse by the digit loop, whatever the base (the reference of the tests).
+    fn radical_inverse_in_any(i: u64, b: u64) -> f64 {
+        match b {
+            2 => radical_inverse_in::<2>(i),
+            3 => radical_inverse_in::<3>(i),
+            _ => radical_inverse_in::<5>(i),
         }
     }
 

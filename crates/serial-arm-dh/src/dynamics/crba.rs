@@ -46,16 +46,10 @@ impl<const N: usize> DynamicChain<N> {
     }
 
     pub(crate) fn crba_unchecked(&self, q: &SVector<f64, N>) -> SMatrix<f64, N, N> {
-        let mut steps = [LinkStep { r: Matrix3::identity(), p: Vector3::zeros() }; N];
-        let mut mass = [0.0; N];
-        let mut h = [Vector3::zeros(); N];
-        let mut io = [Matrix3::zeros(); N];
-        for (i, b) in self.bodies.iter().enumerate() {
-            steps[i] = b.step(q[i]);
-            mass[i] = b.mass;
-            h[i] = b.first_moment;
-            io[i] = b.inertia_origin;
-        }
+        let steps = self.steps(q);
+        let mut mass: [f64; N] = core::array::from_fn(|i| self.bodies[i].mass);
+        let mut h: [Vector3<f64>; N] = core::array::from_fn(|i| self.bodies[i].first_moment);
+        let mut io: [Matrix3<f64>; N] = core::array::from_fn(|i| self.bodies[i].inertia_origin);
         for i in (1..N).rev() {
             let LinkStep { r, p } = steps[i];
             let m = mass[i];
@@ -77,13 +71,27 @@ impl<const N: usize> DynamicChain<N> {
                 JointKind::Prismatic => f.z,
             };
             out[(i, i)] = project(i, &f, &n);
-            for j in (0..i).rev() {
+            for j in (1..i).rev() {
                 let LinkStep { r, p } = steps[j + 1];
                 f = r * f;
                 n = r * n + p.cross(&f);
                 let v = project(j, &f, &n);
                 out[(i, j)] = v;
                 out[(j, i)] = v;
+            }
+            if i > 0 {
+                // Into J_0 only the projected component is needed: the z rows of the same
+                // products (f_z, or n_z = (R n)_z + (p × R f)_z).
+                let LinkStep { r, p } = steps[1];
+                let v = match self.bodies[0].joint {
+                    JointKind::Revolute => {
+                        let (fx, fy) = (r.row(0).dot(&f.transpose()), r.row(1).dot(&f.transpose()));
+                        r.row(2).dot(&n.transpose()) + p.x * fy - p.y * fx
+                    }
+                    JointKind::Prismatic => r.row(2).dot(&f.transpose()),
+                };
+                out[(i, 0)] = v;
+                out[(0, i)] = v;
             }
         }
         out

@@ -69,19 +69,41 @@ pub(crate) fn mul_rot_z(r: &Matrix3<f64>, c: f64, s: f64) -> Matrix3<f64> {
 }
 
 impl Body {
-    /// The step `J_{i-1} -> J_i` at joint value `q`.
+    /// The joint angle θ at joint value `q`.
     #[inline(always)]
-    pub(crate) fn step(&self, q: f64) -> LinkStep {
+    fn angle(&self, q: f64) -> f64 {
         match self.joint {
-            JointKind::Revolute => {
-                let (s, c) = crate::trig::sin_cos(self.theta0 + q);
-                LinkStep { r: mul_rot_z(&self.rf, c, s), p: self.pf + self.rf.column(2) * self.d0 }
-            }
-            JointKind::Prismatic => {
-                let (s, c) = self.theta0.sin_cos();
-                LinkStep { r: mul_rot_z(&self.rf, c, s), p: self.pf + self.rf.column(2) * (self.d0 + q) }
-            }
+            JointKind::Revolute => self.theta0 + q,
+            JointKind::Prismatic => self.theta0,
         }
+    }
+
+    /// The step `J_{i-1} -> J_i` at joint value `q`, given `(sin θ, cos θ)` of its angle
+    /// ([`Body::angle`]).
+    #[inline(always)]
+    fn step_with(&self, q: f64, (s, c): (f64, f64)) -> LinkStep {
+        let d = match self.joint {
+            JointKind::Revolute => self.d0,
+            JointKind::Prismatic => self.d0 + q,
+        };
+        LinkStep { r: mul_rot_z(&self.rf, c, s), p: self.pf + self.rf.column(2) * d }
+    }
+
+    /// The step `J_{i-1} -> J_i` at joint value `q`.
+    #[cfg(test)]
+    pub(crate) fn step(&self, q: f64) -> LinkStep {
+        self.step_with(q, crate::trig::sin_cos(self.angle(q)))
+    }
+}
+
+impl<const N: usize> DynamicChain<N> {
+    /// Every step `J_{i-1} -> J_i` at `q`, with all the sines and cosines in one branch-free pass
+    /// ([`kin_core::trig::sin_cos_array`], the same bits as the scalar form).
+    #[inline(always)]
+    pub(crate) fn steps(&self, q: &SVector<f64, N>) -> [LinkStep; N] {
+        let angles: [f64; N] = core::array::from_fn(|i| self.bodies[i].angle(q[i]));
+        let (s, c) = crate::trig::sin_cos_array(&angles);
+        core::array::from_fn(|i| self.bodies[i].step_with(q[i], (s[i], c[i])))
     }
 }
 

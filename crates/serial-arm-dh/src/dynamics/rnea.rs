@@ -16,7 +16,7 @@
 
 use super::error::Result;
 use super::inertia::Wrench;
-use super::model::{DynamicChain, LinkStep, check_state, finite_or_overflow};
+use super::model::{DynamicChain, check_state, finite_or_overflow};
 use kin_core::dh::JointKind;
 use nalgebra::{Matrix3, SVector, Vector3};
 
@@ -67,7 +67,7 @@ impl<const N: usize> DynamicChain<N> {
         with_gravity: bool,
     ) -> SVector<f64, N> {
         let ez = Vector3::z();
-        let mut steps = [LinkStep { r: Matrix3::identity(), p: Vector3::zeros() }; N];
+        let steps = self.steps(q);
         let mut force = [Vector3::zeros(); N];
         let mut torque = [Vector3::zeros(); N];
         let mut w = Vector3::zeros();
@@ -75,7 +75,7 @@ impl<const N: usize> DynamicChain<N> {
         let mut a = if with_gravity { -self.gravity } else { Vector3::zeros() };
         let mut r_base = Matrix3::identity();
         for (i, b) in self.bodies.iter().enumerate() {
-            let s = b.step(q[i]);
+            let s = steps[i];
             let a_new = s.r.tr_mul(&(a + wd.cross(&s.p) + w.cross(&w.cross(&s.p))));
             let w_par = s.r.tr_mul(&w);
             let wd_par = s.r.tr_mul(&wd);
@@ -101,7 +101,6 @@ impl<const N: usize> DynamicChain<N> {
             if ext.is_some() {
                 r_base *= s.r;
             }
-            steps[i] = s;
         }
         let (mut f_out, mut n_out) = match ext {
             Some(e) => {

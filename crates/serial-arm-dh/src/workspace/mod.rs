@@ -210,15 +210,18 @@ impl Reduce<Sample> for Workspace {
         let _ = index;
         let (p, clear) = item;
         let point = Point3::from(*p);
-        for g in &mut self.free {
-            g.insert(&point);
+        // The two ladders have the same sizes and extent: one cell index serves both.
+        for (free, torso) in self.free.iter_mut().zip(&mut self.with_torso) {
+            if let Some(c) = free.cell(&point) {
+                free.insert_cell(c);
+                if *clear {
+                    torso.insert_cell(c);
+                }
+            }
         }
         self.bbox_free.add(p);
         self.samples += 1;
         if *clear {
-            for g in &mut self.with_torso {
-                g.insert(&point);
-            }
             self.bbox_torso.add(p);
             self.clear += 1;
         }
@@ -267,28 +270,53 @@ fn frames_clear<const N: usize>(f: &Frames<N>, (cyl, centre): &(EllipticCylinder
 /// same result for any thread count.
 pub fn sweep<const N: usize>(chain: &SerialChain<N>, spec: &WorkspaceSpec) -> Result<Workspace> {
     spec.validate()?;
+    let mut w = sweep_range(chain, spec, 0, spec.samples)?;
+    w.settle();
+    Ok(w)
+}
+
+/// The empty workspace of a spec: its voxel ladder, empty boxes, no samples.
+fn empty_workspace<const N: usize>(chain: &SerialChain<N>, spec: &WorkspaceSpec) -> Result<Workspace> {
     let half = reach_bound(chain) + spec.coarsest_voxel_m;
     let ladder = (0..spec.levels)
         .map(|k| OccupancyGrid::new(spec.coarsest_voxel_m / f64::powi(2.0, k as i32), half))
         .collect::<core::result::Result<Vec<_>, _>>()?;
-    let make = || Workspace {
+    Ok(Workspace {
         free: ladder.clone(),
-        with_torso: ladder.clone(),
+        with_torso: ladder,
         bbox_free: BoundingBox::empty(),
         bbox_torso: BoundingBox::empty(),
         samples: 0,
         clear: 0,
-    };
+    })
+}
+
+/// The samples `start..end` of the sweep (a checked spec), unsettled. Occupancy, boxes and counts
+/// merge exactly, so sweeping `0..a` and `a..b` and merging equals sweeping `0..b`.
+fn sweep_range<const N: usize>(
+    chain: &SerialChain<N>,
+    spec: &WorkspaceSpec,
+    start: usize,
+    end: usize,
+) -> Result<Workspace> {
+    let empty = empty_workspace(chain, spec)?;
     let limits = *chain.limits();
     let body = spec.torso.cylinder()?;
-    let mut w = reduce(spec.samples, make, |i| {
-        let q = halton_joints_towards_limits_unchecked(&limits, i as u64);
-        let f = chain.forward_unchecked(&q);
-        (f.end().translation, frames_clear(&f, &body))
-    });
-    w.free = w.free.into_iter().map(OccupancyGrid::settled).collect();
-    w.with_torso = w.with_torso.into_iter().map(OccupancyGrid::settled).collect();
-    Ok(w)
+    Ok(reduce(
+        end.saturating_sub(start),
+        || empty.clone(),
+        |i| {
+            let q = halton_joints_towards_limits_unchecked(&limits, (start + i) as u64);
+            let f = chain.forward_unchecked(&q);
+            (f.end().translation, frames_clear(&f, &body))
+        },
+    ))
+}
+
+impl Workspace {
+    fn settle(&mut self) {
+        self.free.iter_mut().chain(&mut self.with_torso).for_each(OccupancyGrid::settle);
+    }
 }
 
 /// One row of the convergence table.
@@ -304,15 +332,30 @@ pub struct ConvergenceRow {
     pub volume_torso_m3: f64,
 }
 
-/// The volume at `counts` samples (ascending) and every voxel size of the spec's ladder.
+/// Most sample counts of one convergence table.
+pub const MAX_COUNTS: usize = 64;
+
+/// The volume at `counts` samples and every voxel size of the spec's ladder. The Halton samples
+/// are nested (the first `n` of `2n` are the same), so ascending counts are swept incrementally:
+/// the table costs the largest count's sweep, not the sum of all.
 pub fn convergence<const N: usize>(
     chain: &SerialChain<N>,
     spec: &WorkspaceSpec,
     counts: &[usize],
 ) -> Result<Vec<ConvergenceRow>> {
-    let mut rows = Vec::new();
+    kin_core::input::count("convergence sample counts", counts.len(), 1, MAX_COUNTS)?;
     for &n in counts {
-        let w = sweep(chain, &WorkspaceSpec { samples: n, ..*spec })?;
+        WorkspaceSpec { samples: n, ..*spec }.validate()?;
+    }
+    let mut rows = Vec::new();
+    let mut w = empty_workspace(chain, spec)?;
+    for &n in counts {
+        if n < w.samples {
+            w = empty_workspace(chain, spec)?;
+        }
+        let more = sweep_range(chain, spec, w.samples, n)?;
+        w.merge(more);
+        w.settle();
         for (f, t) in w.free.iter().zip(&w.with_torso) {
             rows.push(ConvergenceRow {
                 samples: n,

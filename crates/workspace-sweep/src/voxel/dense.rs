@@ -76,12 +76,16 @@ impl OccupancyGrid {
         self.n
     }
 
-    /// The cell index of `p`, if inside the grid (NaN fails the range test).
+    /// The cell index of `p` (x fastest), if `p` lies inside the grid; NaN fails the range test.
+    /// Grids of the same size and extent give the same index, so a sweep that fills several
+    /// (all points, and those clear of a body) computes it once ([`OccupancyGrid::insert_cell`]).
     #[inline]
-    fn index(&self, p: &Point3<f64>) -> Option<u32> {
+    pub fn cell(&self, p: &Point3<f64>) -> Option<u32> {
         let mut idx = 0usize;
         for k in (0..3).rev() {
-            let c = ((p[k] + self.half) / self.size).floor();
+            let c = (p[k] + self.half) / self.size;
+            // For c >= 0 the truncating cast is the floor (no libm call), and floor(c) < n
+            // exactly when c < n, as n is an integer.
             if !(c >= 0.0 && c < self.n as f64) {
                 return None;
             }
@@ -89,6 +93,14 @@ impl OccupancyGrid {
             idx = idx * self.n + c as usize;
         }
         Some(idx as u32)
+    }
+
+    /// Marks cell `cell` ([`OccupancyGrid::cell`]); an index outside the grid is ignored.
+    #[inline]
+    pub fn insert_cell(&mut self, cell: u32) {
+        if (cell as usize) < self.n * self.n * self.n {
+            self.pending.push(cell);
+        }
     }
 
     /// The cell coordinates of an index.
@@ -99,7 +111,7 @@ impl OccupancyGrid {
     /// Marks the cell holding `p` (points outside the grid or not finite are ignored).
     #[inline]
     pub fn insert(&mut self, p: &Point3<f64>) {
-        if let Some(i) = self.index(p) {
+        if let Some(i) = self.cell(p) {
             self.pending.push(i);
         }
     }
@@ -130,7 +142,7 @@ impl OccupancyGrid {
 
     /// Whether the cell holding `p` is occupied.
     pub fn contains(&self, p: &Point3<f64>) -> bool {
-        self.index(p).is_some_and(|i| self.bit(i) || self.pending.contains(&i))
+        self.cell(p).is_some_and(|i| self.bit(i) || self.pending.contains(&i))
     }
 
     /// Occupied cells.

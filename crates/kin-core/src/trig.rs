@@ -70,7 +70,7 @@ fn sin_cos_reduced(x: f64) -> (f64, f64) {
 /// [`FAST_LIMIT`]; NaN in, NaN out).
 ///
 /// ```
-/// let (s, c) = serial_arm_dh::trig::sin_cos(2.5);
+/// let (s, c) = kin_core::trig::sin_cos(2.5);
 /// assert!((s - 2.5_f64.sin()).abs() < 1e-15 && (c - 2.5_f64.cos()).abs() < 1e-15);
 /// ```
 #[inline]
