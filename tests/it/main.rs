@@ -1,7 +1,6 @@
 //! Cross-crate integration tests, one module per area (one test binary, as ripgrep and parry do).
 
 mod actuated_arm;
-mod collision;
 mod parallel_shoulder;
 mod pipeline;
 mod serial_arm_dh;

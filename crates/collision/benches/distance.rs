@@ -85,33 +85,7 @@ fn bench(c: &mut Criterion) {
             )
         })
     });
-    // A three-leg platform with a central leg and a torso: 5 struts + 1 elliptic cylinder, 14 pairs.
-    let spec: collision::BodyModelSpec = serde_json::from_str(MODEL).expect("valid JSON");
-    let model = collision::BodyModel::from_spec(&spec).expect("valid model");
-    let poses = [Isometry3::identity(), Isometry3::translation(0.01, 0.0, 0.15)];
-    c.bench_function("BodyModel::min_distance (6 bodies, 14 pairs)", |b| {
-        b.iter(|| black_box(model.min_distance(black_box(&poses)).ok()))
-    });
 }
-
-const MODEL: &str = r#"{
-  "frames": ["base", "platform"],
-  "ignore": [["leg0_lower", "leg0_upper"]],
-  "bodies": [
-    {"kind": "strut", "name": "leg1", "radius": 0.01,
-     "from": {"frame": "base", "point": [0.068, 0, 0]}, "to": {"frame": "platform", "point": [0.03, -0.04, 0]}},
-    {"kind": "strut", "name": "leg2", "radius": 0.01,
-     "from": {"frame": "base", "point": [-0.034, 0.059, 0]}, "to": {"frame": "platform", "point": [0.02, 0.045, 0]}},
-    {"kind": "strut", "name": "leg3", "radius": 0.01,
-     "from": {"frame": "base", "point": [-0.034, -0.059, 0]}, "to": {"frame": "platform", "point": [-0.05, 0.0, 0]}},
-    {"kind": "strut", "name": "leg0_lower", "radius": 0.015,
-     "from": {"frame": "base", "point": [0, 0, 0]}, "to": {"frame": "platform", "point": [0, 0, 0]}},
-    {"kind": "strut", "name": "leg0_upper", "radius": 0.015,
-     "from": {"frame": "platform", "point": [0, 0, 0]}, "to": {"frame": "platform", "point": [0, 0, 0.05]}},
-    {"kind": "rigid", "name": "torso", "frame": "base", "offset": {"translation": [0, -0.25, 0]},
-     "shape": {"type": "elliptic_cylinder", "semi_axis_x": 0.15, "semi_axis_y": 0.1, "half_height": 0.3}}
-  ]
-}"#;
 
 criterion_group!(benches, bench);
 criterion_main!(benches);

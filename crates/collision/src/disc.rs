@@ -11,8 +11,12 @@
 //! * [`segment_disc`]: the distance from a segment. A segment whose ends lie on opposite sides
 //!   of the plane and which crosses the plane inside the disc touches it (distance 0, found
 //!   exactly first). Otherwise the distance to a convex set along a segment is a convex
-//!   function of the segment parameter, so a golden-section search on [0, 1] (48 steps,
-//!   bracket `0.618^48 ≈ 1e-10` of the length) finds its minimum, compared with both ends.
+//!   function `f(t)` of the segment parameter: written with the segment's height over the plane
+//!   (linear in `t`) and its in-plane distance from the centre (the square root of a quadratic),
+//!   its slope's sign `f f'` is a non-decreasing scalar function, whose root in (0, 1), when the
+//!   slope changes sign there, regula falsi (Illinois) finds to 1e-13 of the length in a few
+//!   steps; the distance is the smaller of `f` there and at both ends. (A golden-section search
+//!   on the same convex function is the reference of the tests.)
 //!
 //! The unchecked functions are total for finite input and allocation-free (the hot path of a
 //! sweep); [`Disc::new`], [`try_point_disc`] and [`try_segment_disc`] check their input first
@@ -106,8 +110,8 @@ pub fn point_disc(p: &Vector3<f64>, d: &Disc) -> f64 {
     if r <= d.radius { h.abs() } else { h.hypot(r - d.radius) }
 }
 
-/// Distance from the segment `a`-`b` to the disc (exact crossing test, then golden-section
-/// search on the convex distance along the segment; see the module docs). Unchecked.
+/// Distance from the segment `a`-`b` to the disc (exact crossing test, then the root of the
+/// distance's derivative along the segment; see the module docs). Unchecked.
 pub fn segment_disc(a: &Vector3<f64>, b: &Vector3<f64>, d: &Disc) -> f64 {
     let (ha, hb) = ((a - d.centre).dot(&d.normal), (b - d.centre).dot(&d.normal));
     if ha * hb <= 0.0 && ha != hb {
@@ -117,28 +121,101 @@ pub fn segment_disc(a: &Vector3<f64>, b: &Vector3<f64>, d: &Disc) -> f64 {
             return 0.0;
         }
     }
-    const INV_PHI: f64 = 0.618_033_988_749_894_9;
-    let f = |t: f64| point_disc(&(a + (b - a) * t), d);
-    let (mut lo, mut hi) = (0.0f64, 1.0f64);
-    let mut x1 = hi - INV_PHI * (hi - lo);
-    let mut x2 = lo + INV_PHI * (hi - lo);
-    let (mut f1, mut f2) = (f(x1), f(x2));
-    for _ in 0..48 {
-        if f1 < f2 {
-            hi = x2;
-            x2 = x1;
-            f2 = f1;
-            x1 = hi - INV_PHI * (hi - lo);
-            f1 = f(x1);
-        } else {
-            lo = x1;
-            x1 = x2;
-            f1 = f2;
-            x2 = lo + INV_PHI * (hi - lo);
-            f2 = f(x2);
+    let line = DiscLine::new(a, b, d, ha, hb);
+    let (g0, g1) = (line.slope_sign(0.0), line.slope_sign(1.0));
+    let ends = line.distance(0.0).min(line.distance(1.0));
+    if !(g0 < 0.0 && g1 > 0.0) {
+        // The convex distance is monotone on [0, 1]: its minimum is at an end.
+        return ends;
+    }
+    ends.min(line.distance(line.stationary_point(g0, g1)))
+}
+
+/// The segment `a + t (b - a)`, `t` in [0, 1], in the disc's frame: height `h(t) = h0 + t h1`
+/// over the plane and in-plane distance from the centre `ρ(t) = sqrt(A + 2 B t + C t²)`, so
+/// that the distance is `f(t) = sqrt(h² + max(0, ρ - r)²)` from a handful of scalars.
+struct DiscLine {
+    h0: f64,
+    h1: f64,
+    a: f64,
+    b: f64,
+    c: f64,
+    radius: f64,
+}
+
+impl DiscLine {
+    fn new(a: &Vector3<f64>, b: &Vector3<f64>, d: &Disc, ha: f64, hb: f64) -> Self {
+        let wa = (a - d.centre) - d.normal * ha;
+        let dir = b - a;
+        let wd = dir - d.normal * dir.dot(&d.normal);
+        Self {
+            h0: ha,
+            h1: hb - ha,
+            a: wa.norm_squared(),
+            b: wa.dot(&wd),
+            c: wd.norm_squared(),
+            radius: d.radius,
         }
     }
-    f(0.0).min(f(1.0)).min(f1.min(f2))
+
+    /// `(h, ρ)` at `t`.
+    #[inline(always)]
+    fn at(&self, t: f64) -> (f64, f64) {
+        let rho2 = (self.a + t * (2.0 * self.b + t * self.c)).max(0.0);
+        (self.h0 + t * self.h1, rho2.sqrt())
+    }
+
+    /// `f(t)`: `|h|` over the disc, the distance to the rim beside it.
+    #[inline(always)]
+    fn distance(&self, t: f64) -> f64 {
+        let (h, rho) = self.at(t);
+        if rho <= self.radius { h.abs() } else { h.hypot(rho - self.radius) }
+    }
+
+    /// `f(t) f'(t) = h h1 + max(0, ρ - r) (B + C t) / ρ`: the sign of the slope, and
+    /// non-decreasing in `t` (its derivative is `f'² + f f'' ≥ 0`, `f` being convex).
+    #[inline(always)]
+    fn slope_sign(&self, t: f64) -> f64 {
+        let (h, rho) = self.at(t);
+        let out = rho - self.radius;
+        let rim = if out > 0.0 { out * (self.b + self.c * t) / rho } else { 0.0 };
+        h * self.h1 + rim
+    }
+
+    /// The root of [`DiscLine::slope_sign`] in (0, 1), bracketed by `g0 < 0 < g1`: regula falsi
+    /// with the Illinois modification (superlinear, and the bracket always shrinks), stopped when
+    /// the bracket is below 1e-13 of the segment or after 200 steps.
+    fn stationary_point(&self, mut g_lo: f64, mut g_hi: f64) -> f64 {
+        let (mut lo, mut hi) = (0.0_f64, 1.0_f64);
+        let mut side = 0i8;
+        let mut t = 0.5;
+        for _ in 0..200 {
+            t = (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
+            if !(t > lo && t < hi) {
+                t = 0.5 * (lo + hi);
+            }
+            let g = self.slope_sign(t);
+            if g < 0.0 {
+                (lo, g_lo) = (t, g);
+                if side == -1 {
+                    g_hi *= 0.5;
+                }
+                side = -1;
+            } else if g > 0.0 {
+                (hi, g_hi) = (t, g);
+                if side == 1 {
+                    g_lo *= 0.5;
+                }
+                side = 1;
+            } else {
+                return t;
+            }
+            if hi - lo <= 1e-13 {
+                break;
+            }
+        }
+        t
+    }
 }
 
 /// [`point_disc`], checked: the point finite and within [`MAX_COORDINATE`].
@@ -185,6 +262,34 @@ mod tests {
             }
         }
         best
+    }
+
+    /// The previous method, a 48-step golden-section search on the convex distance: the reference.
+    fn golden(a: &Vector3<f64>, b: &Vector3<f64>, d: &Disc) -> f64 {
+        const INV_PHI: f64 = 0.618_033_988_749_894_9;
+        let f = |t: f64| point_disc(&(a + (b - a) * t), d);
+        let (mut lo, mut hi) = (0.0f64, 1.0f64);
+        for _ in 0..80 {
+            let (x1, x2) = (hi - INV_PHI * (hi - lo), lo + INV_PHI * (hi - lo));
+            if f(x1) < f(x2) { hi = x2 } else { lo = x1 }
+        }
+        f(0.0).min(f(1.0)).min(f(0.5 * (lo + hi)))
+    }
+
+    #[test]
+    fn stationary_point_agrees_with_golden_section() {
+        let r = |i: u32, k: f64| (f64::from(i) * k).sin() * 2.0;
+        let mut worst = 0.0_f64;
+        for i in 0..20_000 {
+            let n = Vector3::new(r(i, 0.3), r(i, 1.7), r(i, 2.9) + 0.01);
+            let d = Disc::new(Vector3::new(r(i, 0.11), 0.0, r(i, 0.5)), n, r(i, 0.23).abs()).unwrap();
+            let a = Vector3::new(r(i, 1.1), r(i, 2.3), r(i, 0.7));
+            let b = Vector3::new(r(i, 3.7), r(i, 0.37), r(i, 5.1));
+            let (fast, slow) = (segment_disc(&a, &b, &d), golden(&a, &b, &d));
+            assert!(fast <= slow + 1e-12, "{i}: {fast} > {slow}");
+            worst = worst.max(slow - fast);
+        }
+        assert!(worst < 1e-9, "golden section above the root by {worst:e}");
     }
 
     #[test]

@@ -42,6 +42,19 @@ impl EllipticCylinder {
     #[inline]
     pub fn segment_enters_interior(&self, a: &Vector3<f64>, b: &Vector3<f64>) -> bool {
         let h = self.half_height;
+        // A segment wholly on the far side of one face of the bounding box cannot enter (the
+        // exact test below would say the same, at the cost of its divisions). NaN fails every
+        // comparison, so it reaches the exact test, as before.
+        let (sx, sy) = (self.semi_axis_x, self.semi_axis_y);
+        if (a.x >= sx && b.x >= sx)
+            || (a.x <= -sx && b.x <= -sx)
+            || (a.y >= sy && b.y >= sy)
+            || (a.y <= -sy && b.y <= -sy)
+            || (a.z >= h && b.z >= h)
+            || (a.z <= -h && b.z <= -h)
+        {
+            return false;
+        }
         let d = b - a;
         let (mut lo, mut hi) = (0.0_f64, 1.0_f64);
         if d.z == 0.0 {

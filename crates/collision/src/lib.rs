@@ -22,9 +22,8 @@
 //! | [`segment`] | the closed forms above (about 12 ns per segment pair, on-CPU) |
 //! | [`shape`] | [`Shape`]: ball, capsule, cylinder (axis z), cuboid, convex hull, and Korayem's elliptical-cylinder body as an exact support map ([`EllipticCylinder`]) |
 //! | [`query`] | distance, contact flag and closest points of two shapes at two poses: the closed form for balls and capsules, exact foot points for capsules against (elliptical) cylinders, parry3d's GJK otherwise |
-//! | [`body`] | [`BodyModel`]: named bodies on frames (struts between two frames for legs and actuators, rigid solids), ignored pairs, all pairwise distances, the minimum and its pair, collision-free with clearance |
-//! | [`description`] | [`BodyModelSpec`]: the serde (TOML/JSON) description users edit: actuator radii, torso size, clearances |
-//! | [`error`] | [`CollisionError`]: every bad input (negative radius, NaN pose, unknown body) is an error, never a panic |
+//! | [`disc`] | distances to a flat disc (Suh et al.'s plates): point in closed form, segment by the root of its convex distance's slope |
+//! | [`error`] | [`CollisionError`]: every bad input (negative radius, NaN pose) is an error, never a panic |
 //!
 //! Invariants: lengths are in the caller's unit (the papers use metres) and bounded by
 //! [`MAX_COORDINATE`] at the checked entry points; poses map local into world coordinates; this
@@ -43,8 +42,6 @@
 //! assert_eq!((p.t, p.distance), (1.0, 2f64.sqrt()));
 //! ```
 
-pub mod body;
-pub mod description;
 pub mod disc;
 pub mod error;
 mod interior;
@@ -52,8 +49,6 @@ pub mod query;
 pub mod segment;
 pub mod shape;
 
-pub use body::{Body, BodyGeometry, BodyModel, CheckedPair, PairDistance};
-pub use description::{BodyModelSpec, BodySpec, FramePointSpec, OffsetSpec, PairClearanceSpec, ShapeSpec};
 pub use error::{CollisionError, MAX_COORDINATE, Result};
 pub use segment::{
     PointSegmentDistance, SegmentDistance, line_line_parameters, point_segment, segment_segment,

@@ -1,9 +1,7 @@
 //! Property tests: the closed form's invariants on arbitrary segments, and "bad input never
 //! panics" for every checked entry point (segments, shapes, poses, descriptions).
 
-use collision::{
-    BodyModel, Shape, point_segment, query, segment_segment, try_point_segment, try_segment_segment,
-};
+use collision::{Shape, point_segment, query, segment_segment, try_point_segment, try_segment_segment};
 use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion, Vector3};
 use proptest::prelude::*;
 
@@ -107,28 +105,6 @@ proptest! {
                 prop_assert!(d.is_finite() && d >= 0.0);
             }
             let _ = query::proximity(&pose, s, &Isometry3::identity(), &torso);
-        }
-    }
-
-    #[test]
-    fn descriptions_and_poses_never_panic(radius in wild(), x in wild(), pose_t in wild_point(), clearance in wild()) {
-        let text = format!(r#"{{
-            "frames": ["base", "arm"], "clearance": 0.0, "ignore": [["upper", "torso"]],
-            "bodies": [
-              {{"kind": "strut", "name": "upper", "radius": {radius:?},
-                "from": {{"frame": "base", "point": [0, 0, 0]}}, "to": {{"frame": "arm", "point": [{x:?}, 0, 0]}}}},
-              {{"kind": "strut", "name": "fore", "radius": 0.02,
-                "from": {{"frame": "arm", "point": [0, 0, 0]}}, "to": {{"frame": "arm", "point": [0.23, 0, 0]}}}},
-              {{"kind": "rigid", "name": "torso", "frame": "base",
-                "shape": {{"type": "elliptic_cylinder", "semi_axis_x": 0.15, "semi_axis_y": 0.1, "half_height": 0.3}}}}
-            ]}}"#);
-        // NaN and infinity are not JSON: those give a parse error, the rest a model or an error
-        if let Some(m) = serde_json::from_str::<collision::BodyModelSpec>(&text).ok().and_then(|s| BodyModel::from_spec(&s).ok()) {
-            let poses = [Isometry3::identity(), Isometry3::from_parts(Translation3::from(pose_t), UnitQuaternion::identity())];
-            if let Ok(Some(min)) = m.min_distance(&poses) {
-                prop_assert!(min.distance.is_finite() && min.distance >= 0.0);
-            }
-            let _ = (m.is_collision_free(&poses, clearance), m.meets_clearances(&poses), m.pair_distances(&poses));
         }
     }
 }

@@ -1,6 +1,6 @@
 //! The error type of kin-core: every check of caller input names the value and the valid range.
 
-use crate::input::{self, InputError, Sci};
+use crate::input::{InputError, Sci};
 use thiserror::Error;
 
 /// An input that kin-core cannot work with.
@@ -46,33 +46,3 @@ pub enum KinError {
 
 /// Result alias of kin-core.
 pub type Result<T, E = KinError> = core::result::Result<T, E>;
-
-/// Checks that `value` is finite ([`input::finite`] as a [`KinError`]).
-///
-/// ```
-/// assert!(kin_core::check_finite("l1 (m)", 0.3).is_ok());
-/// let err = kin_core::check_finite("l1 (m)", f64::NAN).unwrap_err();
-/// assert_eq!(err.to_string(), "l1 (m) must be finite, got NaN");
-/// ```
-#[inline]
-pub fn check_finite(name: &'static str, value: f64) -> Result<f64> {
-    Ok(input::finite(name, value)?)
-}
-
-/// Checks that `value` is finite and inside `[min, max]` ([`input::in_range`] as a [`KinError`]).
-///
-/// ```
-/// use kin_core::{check_range, KinError};
-/// assert_eq!(check_range("theta (rad)", 0.5, 0.0, 1.0), Ok(0.5));
-/// assert!(matches!(check_range("theta (rad)", 2.0, 0.0, 1.0), Err(KinError::Input(_))));
-/// ```
-#[inline]
-pub fn check_range(name: &'static str, value: f64, min: f64, max: f64) -> Result<f64> {
-    Ok(input::in_range(name, value, min, max)?)
-}
-
-/// Checks that every entry of a slice is finite; the error names the first bad index.
-#[inline]
-pub fn check_all_finite(name: &'static str, values: &[f64]) -> Result<()> {
-    Ok(input::finite_all(name, values)?)
-}

@@ -43,5 +43,5 @@ pub mod tol;
 pub mod trig;
 
 pub use angle::{angle_distance, deg_to_rad, rad_to_deg, wrap_to_pi};
-pub use error::{KinError, Result, check_all_finite, check_finite, check_range};
+pub use error::{KinError, Result};
 pub use input::InputError;

@@ -24,13 +24,13 @@ pub trait LeastSquares<const M: usize, const N: usize> {
     }
 }
 
-/// Lower and upper bounds of the unknowns (use `±f64::INFINITY` for a free unknown).
+/// Lower and upper bounds of the unknowns (use `±f64::INFINITY` for a free unknown). Private
+/// fields: built by [`Bounds::new`] (no NaN, `lower <= upper`), so that [`Bounds::clamp`]
+/// never meets crossed bounds.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Bounds<const N: usize> {
-    /// Lower bounds.
-    pub lower: SVector<f64, N>,
-    /// Upper bounds.
-    pub upper: SVector<f64, N>,
+    lower: SVector<f64, N>,
+    upper: SVector<f64, N>,
 }
 
 impl<const N: usize> Bounds<N> {
@@ -58,6 +58,16 @@ impl<const N: usize> Bounds<N> {
             }
         }
         Ok(Self { lower, upper })
+    }
+
+    /// The lower bounds.
+    pub fn lower(&self) -> &SVector<f64, N> {
+        &self.lower
+    }
+
+    /// The upper bounds.
+    pub fn upper(&self) -> &SVector<f64, N> {
+        &self.upper
     }
 
     /// No bounds at all.

@@ -110,7 +110,7 @@ pub fn phi_r0_sweep(
 ) -> crate::Result<Vec<(f64, WorkspaceSurvey)>> {
     count("phi_R0 values", n_values, 2, MAX_PHI_R0_VALUES)?;
     count("phi_R0 sweep poses", n_values.saturating_mul(grid.len()), 1, MAX_SWEEP_POSES)?;
-    let values = linspace(-FRAC_PI_2, 0.0, n_values);
+    let values = linspace(-FRAC_PI_2, 0.0, n_values)?;
     let mechanisms =
         values.iter().map(|&v| design.with_phi_r0(v).build()).collect::<crate::Result<Vec<_>>>()?;
     Ok(design_sweep(&mechanisms, |m| (m.phi_r0(), m.survey(grid))))

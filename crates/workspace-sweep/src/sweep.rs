@@ -85,13 +85,32 @@ pub fn design_sweep<P: Sync, O: Send>(params: &[P], f: impl Fn(&P) -> O + Sync) 
     params.iter().map(f).collect()
 }
 
-/// `n` evenly spaced values from `lo` to `hi` inclusive (`n >= 2`; `n == 1` gives `lo`).
-pub fn linspace(lo: f64, hi: f64, n: usize) -> Vec<f64> {
-    match n {
+/// Most values of one [`linspace`] (2^24: a grid axis, not a data set).
+pub const MAX_LINSPACE: usize = 1 << 24;
+
+/// `n` evenly spaced values from `lo` to `hi` inclusive (`n >= 2`; `n == 1` gives `lo`), the
+/// ends exact.
+///
+/// Errors: `lo` or `hi` not finite or beyond ±1e300 (the spacing would overflow), `n` above
+/// [`MAX_LINSPACE`].
+///
+/// ```
+/// use workspace_sweep::sweep::linspace;
+/// assert_eq!(linspace(0.0, 1.0, 3).unwrap(), vec![0.0, 0.5, 1.0]);
+/// assert!(linspace(0.0, f64::NAN, 3).is_err());
+/// assert!(linspace(0.0, 1.0, usize::MAX).is_err());
+/// ```
+pub fn linspace(lo: f64, hi: f64, n: usize) -> Result<Vec<f64>, InputError> {
+    input::in_range("linspace start", lo, -1e300, 1e300)?;
+    input::in_range("linspace end", hi, -1e300, 1e300)?;
+    input::count("linspace values", n, 0, MAX_LINSPACE)?;
+    Ok(match n {
         0 => Vec::new(),
         1 => vec![lo],
-        _ => (0..n).map(|i| lo + (hi - lo) * i as f64 / (n - 1) as f64).collect(),
-    }
+        _ => {
+            (0..n).map(|i| if i + 1 == n { hi } else { lo + (hi - lo) * i as f64 / (n - 1) as f64 }).collect()
+        }
+    })
 }
 
 /// The extremum (min or max) of a scalar over a sweep, with the index and the sample attaining it.
@@ -466,7 +485,7 @@ mod tests {
 
     #[test]
     fn linspace_ends_exactly() {
-        let v = linspace(-1.0, 2.0, 4);
+        let v = linspace(-1.0, 2.0, 4).unwrap();
         assert_eq!(v, vec![-1.0, 0.0, 1.0, 2.0]);
     }
 }

@@ -52,14 +52,11 @@ fn formatting() {
         let _ = t.push(vec![x.into()]);
         Outcome::ok(t.to_csv())
     });
-    check("linspace", (array::<2, _>(hostile_in(-10.0, 10.0)), 0usize..1000), |([lo, hi], n)| {
-        let v = linspace(lo, hi, n);
-        if lo.is_finite() && hi.is_finite() && lo.abs() <= 1e300 && hi.abs() <= 1e300 {
-            Outcome::ok(v)
-        } else {
-            Outcome::Err
-        }
-    });
+    check(
+        "linspace",
+        (array::<2, _>(hostile_in(-10.0, 10.0)), prop_oneof![0usize..1000, Just(usize::MAX)]),
+        |([lo, hi], n)| Outcome::of(linspace(lo, hi, n)),
+    );
 }
 
 #[derive(serde::Deserialize, Debug)]

@@ -341,6 +341,21 @@ impl<const N: usize> SerialChain<N> {
         Frames { frames }
     }
 
+    /// The origins of frames `1..=N` (the last is the end point) without the finite check: the
+    /// link segments a sweep tests against a body, without storing the rotations.
+    #[inline]
+    pub fn origins_unchecked(&self, q: &SVector<f64, N>) -> [Vector3<f64>; N] {
+        let (s, c, d) = self.joint_trig(q);
+        let mut r = Matrix3::identity();
+        let mut p = Vector3::zeros();
+        let mut origins = [Vector3::zeros(); N];
+        for i in 0..N {
+            self.apply_link(i, &mut r, &mut p, s[i], c[i], d[i]);
+            origins[i] = p;
+        }
+        origins
+    }
+
     /// The end pose without the finite check.
     #[inline]
     pub fn end_pose_unchecked(&self, q: &SVector<f64, N>) -> Pose {

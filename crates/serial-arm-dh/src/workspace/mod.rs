@@ -16,7 +16,7 @@ use serde::{Deserialize, Serialize};
 use workspace_sweep::sweep::{Reduce, reduce};
 use workspace_sweep::voxel::OccupancyGrid;
 
-use crate::chain::{Frames, SerialChain};
+use crate::chain::SerialChain;
 use crate::error::{ArmError, MAX_LENGTH_M, Result, check_positive};
 use crate::sampling::halton_joints_towards_limits_unchecked;
 
@@ -248,16 +248,19 @@ pub fn clears_torso<const N: usize>(
 ) -> Result<bool> {
     let body = torso.cylinder()?;
     chain.check_limits(q)?;
-    Ok(frames_clear(&chain.forward_unchecked(q), &body))
+    Ok(frames_clear(&chain.origins_unchecked(q), &body))
 }
 
-/// Whether no segment between consecutive frame origins passes through the cylinder (centred
-/// at `centre`).
+/// Whether no segment between consecutive frame origins (the base origin, then `origins`)
+/// passes through the cylinder (centred at `centre`).
 #[inline]
-fn frames_clear<const N: usize>(f: &Frames<N>, (cyl, centre): &(EllipticCylinder, Vector3<f64>)) -> bool {
+fn frames_clear<const N: usize>(
+    origins: &[Vector3<f64>; N],
+    (cyl, centre): &(EllipticCylinder, Vector3<f64>),
+) -> bool {
     let mut prev = -centre;
-    for i in 1..=N {
-        let o = f.frame(i).translation - centre;
+    for origin in origins {
+        let o = origin - centre;
         if cyl.segment_enters_interior(&prev, &o) {
             return false;
         }
@@ -307,8 +310,8 @@ fn sweep_range<const N: usize>(
         || empty.clone(),
         |i| {
             let q = halton_joints_towards_limits_unchecked(&limits, (start + i) as u64);
-            let f = chain.forward_unchecked(&q);
-            (f.end().translation, frames_clear(&f, &body))
+            let origins = chain.origins_unchecked(&q);
+            (origins.last().copied().unwrap_or_default(), frames_clear(&origins, &body))
         },
     ))
 }
