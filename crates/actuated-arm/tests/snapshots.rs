@@ -7,20 +7,7 @@ fn figure_tables() {
     for spec in actuated_arm::figures::figures() {
         let fig = (spec.run)(&FigureContext::paper(Resolution::Snapshot)).unwrap();
         insta::assert_snapshot!(spec.id, fig.table.to_csv());
-        let heads: Vec<String> = fig
-            .headlines
-            .iter()
-            .map(|h| {
-                format!(
-                    "{} = {:.4} {} (paper {:?})",
-                    h.name,
-                    h.value,
-                    h.unit,
-                    h.paper.as_ref().map(|p| p.value)
-                )
-            })
-            .collect();
-        insta::assert_snapshot!(format!("{}_headlines", spec.id), heads.join("\n"));
+        insta::assert_snapshot!(format!("{}_headlines", spec.id), fig.headlines_text());
     }
 }
 

@@ -7,6 +7,7 @@ fn figure_tables() {
     for spec in parallel_shoulder::figures::figures() {
         let fig = (spec.run)(&FigureContext::paper(Resolution::Snapshot)).unwrap();
         insta::assert_snapshot!(spec.id, fig.table.to_csv());
+        insta::assert_snapshot!(format!("{}_headlines", spec.id), fig.headlines_text());
     }
 }
 

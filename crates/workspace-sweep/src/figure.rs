@@ -392,6 +392,27 @@ pub struct Figure {
     pub headlines: Vec<Headline>,
 }
 
+impl Figure {
+    /// The headlines one per line, `name = value unit (paper value)` with four decimals: what the
+    /// crates' snapshot tests compare beside the table, so that a changed headline shows in
+    /// review like a changed row.
+    pub fn headlines_text(&self) -> String {
+        self.headlines
+            .iter()
+            .map(|h| {
+                format!(
+                    "{} = {:.4} {} (paper {:?})",
+                    h.name,
+                    h.value,
+                    h.unit,
+                    h.paper.as_ref().map(|p| p.value)
+                )
+            })
+            .collect::<Vec<_>>()
+            .join("\n")
+    }
+}
+
 /// The mechanism a figure belongs to: the crate whose design a `--design` file describes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize)]
 #[serde(rename_all = "kebab-case")]
