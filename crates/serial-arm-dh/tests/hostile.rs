@@ -15,7 +15,9 @@ use serial_arm_dh::korayem::path::{JointTrajectory, PropulsionPath};
 use serial_arm_dh::korayem::torques::{HandRimForce, JointSpline, propulsion_torques, spline_states};
 use serial_arm_dh::korayem::{self, KorayemGeometry};
 use serial_arm_dh::sampling::{halton_joints, halton_joints_towards_limits, radical_inverse};
-use serial_arm_dh::workspace::{BoundingBox, Torso, WorkspaceSpec, clears_torso, monte_carlo_volume, sweep};
+use serial_arm_dh::workspace::{
+    BoundingBox, Torso, WorkspaceSpec, clears_torso, membership_survey, monte_carlo_volume, sweep,
+};
 use serial_arm_dh::{trig, urdf};
 use test_support::{Outcome, array, check, hostile_f64, hostile_in};
 use workspace_sweep::voxel::OccupancyGrid;
@@ -212,6 +214,15 @@ fn workspace_entry_points() {
             Ok(bb) => Outcome::of(monte_carlo_volume(&arm, &bb, n, tol)),
             Err(_) => Outcome::Err,
         }
+    });
+    let survey =
+        (corner(), corner(), 0usize..20, 0usize..70, hostile_in(0.0, 1e-6), proptest::option::of(torso()));
+    check("membership_survey", survey, |(a, b, n, k, tol, t)| match BoundingBox::new(a, b) {
+        Ok(bb) => Outcome::of(membership_survey(&arm, &bb, n, k, tol, t.as_ref()).map(|s| {
+            let ((v, se), vt) = s.volume(k);
+            [v, se, vt.map_or(0.0, |t| t.0), s.missed_fraction(k).0]
+        })),
+        Err(_) => Outcome::Err,
     });
     check(
         "OccupancyGrid::new + insert",

@@ -104,6 +104,39 @@ fn monte_carlo_volume_lies_below_the_coarse_voxel_volume() {
     assert!(monte_carlo_volume(&arm, &w.bbox_free, 0, 1e-9).is_err());
 }
 
+/// Doubling the starts per point from 16 to 32 moves the Monte-Carlo volume, without and with
+/// the torso, by less than its standard error; and 16 starts miss under 1% of the points 32
+/// find. 4000 points (the figure takes 32 000): the share of points a start count misses does
+/// not depend on the number of points, and at 4000 the standard error is about 1.6% of the
+/// volume, so a miss share of 1.6% at 16 starts would fail the first test and one of 1% the
+/// second; the figure's own doubling headline checks it at full resolution.
+#[test]
+fn doubling_the_starts_moves_the_volume_by_less_than_its_standard_error() {
+    let arm = korayem::arm();
+    let w = sweep(&arm, &small_spec()).unwrap();
+    let s = membership_survey(&arm, &w.bbox_free, 4000, 32, 1e-9, Some(&korayem::torso())).unwrap();
+    let ((v, se), torso) = s.volume(32);
+    let ((h, _), half_torso) = s.volume(16);
+    let ((vt, set), (ht, _)) = (torso.unwrap(), half_torso.unwrap());
+    assert!((v - h).abs() < se && (vt - ht).abs() < set, "{h} -> {v} ± {se}; torso {ht} -> {vt} ± {set}");
+    let (missed, missed_t) = s.missed_fraction(16);
+    assert!(missed < 0.01 && missed_t.unwrap() < 0.01, "{missed} {missed_t:?}");
+    // A point counts with the torso only if it counts without it, and one start misses more.
+    assert!(vt < v && s.found(1).0 < s.found(32).0);
+}
+
+#[test]
+fn the_membership_survey_is_identical_for_any_thread_count() {
+    let arm = korayem::arm();
+    let w = sweep(&arm, &small_spec()).unwrap();
+    let run = |threads| {
+        rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap().install(|| {
+            membership_survey(&arm, &w.bbox_free, 9000, 8, 1e-9, Some(&korayem::torso())).unwrap()
+        })
+    };
+    assert_eq!(run(1), run(2));
+}
+
 #[test]
 fn converged_volume_takes_the_finest_size_under_tolerance() {
     let row = |n, h, v| ConvergenceRow { samples: n, voxel_m: h, volume_free_m3: v, volume_torso_m3: v };

@@ -21,7 +21,7 @@ use crate::error::{ArmError, MAX_LENGTH_M, Result, check_positive};
 use crate::sampling::halton_joints_towards_limits_unchecked;
 
 mod monte_carlo;
-pub use monte_carlo::monte_carlo_volume;
+pub use monte_carlo::{DEFAULT_STARTS, MembershipSurvey, membership_survey, monte_carlo_volume};
 
 /// Most joint samples of one sweep.
 pub const MAX_SAMPLES: usize = 1 << 32;

@@ -4,6 +4,7 @@
 //! |---|---|---|
 //! | `korayem_fig3_plan` | Fig. 3 | plan-view section of the wrist workspace, without and with the torso |
 //! | `korayem_fig4_volume` | Figs. 3-4 | workspace volume against sample count and voxel size; bounding box |
+//! | `korayem_fig4_membership` | Figs. 3-4 | Monte-Carlo volume through the IK against the starts per point |
 //! | `korayem_fig5_joints` | Fig. 5 | joint displacements at the 14 points of the propulsion arc |
 //! | `korayem_fig7_torques` | Fig. 7 | joint torques along the path ([`super::torques`]) |
 //!
@@ -66,6 +67,13 @@ pub fn figures() -> Vec<FigureSpec> {
             paper: "Korayem, Figs. 3-4",
             description: "reachable-workspace volume of the wrist against joint samples and voxel size",
             run: workspace::run_volume,
+        },
+        FigureSpec {
+            id: "korayem_fig4_membership",
+            mechanism: workspace_sweep::figure::Mechanism::SerialArmDh,
+            paper: "Korayem, Figs. 3-4",
+            description: "Monte-Carlo volume of the wrist workspace against the IK starts per point (miss rate)",
+            run: workspace::run_membership,
         },
         FigureSpec {
             id: "korayem_fig5_joints",

@@ -1,4 +1,5 @@
-//! Figs. 3-4: the plan-view section and the volume of the wrist's reachable workspace.
+//! Figs. 3-4: the plan-view section and the volume of the wrist's reachable workspace, and the
+//! membership survey that checks the volume independently.
 
 use workspace_sweep::figure::{
     Column, Figure, FigureContext, FigureError, Headline, Plot, Resolution, Series, SeriesStyle, Table, Value,
@@ -6,7 +7,7 @@ use workspace_sweep::figure::{
 
 use super::{compute_err, design};
 use crate::chain::SerialChain;
-use crate::workspace::{self, Torso, WorkspaceSpec};
+use crate::workspace::{self, BoundingBox, MembershipSurvey, Torso, WorkspaceSpec};
 
 fn workspace_spec(
     ctx: &FigureContext,
@@ -81,21 +82,54 @@ pub(super) fn run_volume(ctx: &FigureContext) -> Result<Figure, FigureError> {
         Resolution::Snapshot => (vec![25_000, 50_000, 100_000], 0.08, 2),
         Resolution::Full => (vec![1_000_000, 2_000_000, 4_000_000, 8_000_000, 16_000_000], 0.04, 3),
     };
-    with_chain!(d, |chain| volume_figure(&chain, &workspace_spec(ctx, d.torso, 1, coarsest, levels), &counts))
+    with_chain!(d, |chain| {
+        volume_figure(&chain, &workspace_spec(ctx, d.torso, 1, coarsest, levels), &counts, ctx.resolution)
+    })
 }
+
+/// The bounding box of the Monte-Carlo points: the sampled box of all wrist points (at most
+/// 10^6 samples, towards the limits) grown by 1 mm on every side, so that a box face the samples
+/// fall short of by rounding cuts nothing off (points outside the workspace count as outside).
+fn survey_box<const N: usize>(
+    chain: &SerialChain<N>,
+    spec: &WorkspaceSpec,
+    samples: usize,
+) -> Result<BoundingBox, FigureError> {
+    let b = workspace::sweep(chain, &WorkspaceSpec { samples: samples.min(1_000_000), levels: 1, ..*spec })
+        .map_err(compute_err)?
+        .bbox_free;
+    BoundingBox::new(b.min.add_scalar(-1e-3), b.max.add_scalar(1e-3)).map_err(compute_err)
+}
+
+/// The membership survey of a figure: `(points, starts)` by resolution, with the torso.
+fn survey<const N: usize>(
+    chain: &SerialChain<N>,
+    spec: &WorkspaceSpec,
+    resolution: Resolution,
+) -> Result<MembershipSurvey, FigureError> {
+    let (box_samples, points) = resolution.pick((100_000, MC_POINTS.0), (1_000_000, MC_POINTS.1));
+    let bbox = survey_box(chain, spec, box_samples)?;
+    workspace::membership_survey(chain, &bbox, points, MC_STARTS, MC_TOL_M, Some(&spec.torso))
+        .map_err(compute_err)
+}
+
+/// Monte-Carlo points (snapshot, full).
+const MC_POINTS: (usize, usize) = (400, 32_000);
+
+/// Starts per point of the survey; the figure shows every power of two up to it.
+const MC_STARTS: usize = 32;
+
+/// Membership tolerance on the wrist point (m).
+const MC_TOL_M: f64 = 1e-9;
 
 fn volume_figure<const N: usize>(
     chain: &SerialChain<N>,
     spec: &WorkspaceSpec,
     counts: &[usize],
+    resolution: Resolution,
 ) -> Result<Figure, FigureError> {
     let rows = workspace::convergence(chain, spec, counts).map_err(compute_err)?;
-    let n_max = counts.last().copied().unwrap_or(1);
-    let bbox = workspace::sweep(chain, &WorkspaceSpec { samples: n_max.min(1_000_000), levels: 1, ..*spec })
-        .map_err(compute_err)?
-        .bbox_free;
-    let mc_points = if n_max >= 1_000_000 { 32_000 } else { 400 };
-    let (mc, mc_se) = workspace::monte_carlo_volume(chain, &bbox, mc_points, 1e-9).map_err(compute_err)?;
+    let mc = survey(chain, spec, resolution)?;
     let mut table = Table::new(vec![
         Column::new("samples", "1", 0),
         Column::new("voxel", "m", 3),
@@ -139,18 +173,14 @@ fn volume_figure<const N: usize>(
         series,
         equal_axes: false,
     };
-    let headlines = volume_headlines(&rows, counts, (mc, mc_se, mc_points));
+    let mut headlines = volume_headlines(&rows, counts);
+    headlines.extend(monte_carlo_headlines(&mc));
+    headlines.extend(fit_headlines(&rows, counts));
     Ok(Figure { table, plot: Some(plot), headlines })
 }
 
-/// The headlines of the volume figure: the converged voxel volume, the Monte-Carlo estimate
-/// `(volume, standard error, points)` and the Richardson extrapolation.
-fn volume_headlines(
-    rows: &[workspace::ConvergenceRow],
-    counts: &[usize],
-    (mc, mc_se, mc_points): (f64, f64, usize),
-) -> Vec<Headline> {
-    let n_max = counts.last().copied().unwrap_or(1);
+/// The headlines of the volume figure: the converged voxel volume.
+fn volume_headlines(rows: &[workspace::ConvergenceRow], counts: &[usize]) -> Vec<Headline> {
     let mut headlines = Vec::new();
     match workspace::converged_volume(rows, 0.01) {
         Some((h, vf, vt, cf, ct)) => {
@@ -171,23 +201,179 @@ fn volume_headlines(
             "no voxel size converged to 1% at these sample counts: no volume is quoted",
         )),
     }
-    headlines.push(Headline::new(
+    headlines
+}
+
+/// The Monte-Carlo volumes without and with the torso at the survey's largest start count.
+fn monte_carlo_headlines(mc: &MembershipSurvey) -> Vec<Headline> {
+    let k = mc.starts();
+    let ((vf, sf), vt) = mc.volume(k);
+    let ((hf, _), ht) = mc.volume(k / 2);
+    let note = |se: f64, half: f64, v: f64| {
+        format!(
+            "{} Halton points of the bounding box, standard error {se:.4} m^3; each point tried from its \
+             {k} nearest joint samples (inside the joint box and on its faces) by a bounded search that \
+             rests joints on their limits; {} starts gave {half:.4} m^3 ({:+.2} standard errors); errs low \
+             only by the points all starts miss (korayem_fig4_membership)",
+            mc.points(),
+            k / 2,
+            (v - half) / se.max(1e-300),
+        )
+    };
+    let mut out = vec![Headline::new(
         "workspace volume without torso, Monte-Carlo through the IK",
-        mc,
+        vf,
         "m^3",
-        &format!("{mc_points} Halton points of the bounding box, standard error {mc_se:.4} m^3; errs low where the IK misses"),
-    ));
-    let top: Vec<&workspace::ConvergenceRow> = rows.iter().filter(|r| r.samples == n_max).collect();
-    if let [coarse, fine, ..] = top.as_slice() {
-        headlines.push(Headline::new(
-            "workspace volume without torso, Richardson h -> 0 from the two coarsest voxels",
-            2.0 * fine.volume_free_m3 - coarse.volume_free_m3,
+        &note(sf, hf, vf),
+    )];
+    if let (Some((vt, st)), Some((htv, _))) = (vt, ht) {
+        out.push(Headline::new(
+            "workspace volume with torso, Monte-Carlo through the IK",
+            vt,
             "m^3",
-            &format!(
-                "2 V({}) - V({}) at {n_max} samples, assuming an O(h) boundary layer",
-                fine.voxel_m, coarse.voxel_m
-            ),
+            &note(st, htv, vt),
         ));
     }
-    headlines
+    out
+}
+
+/// `V0` of `V(h) = V0 + a h + b h²` through the three coarsest voxel sizes at `n` samples
+/// (Lagrange interpolation at h = 0), without and with the torso.
+fn quadratic_fit(rows: &[workspace::ConvergenceRow], n: usize) -> Option<(f64, f64)> {
+    let at: Vec<&workspace::ConvergenceRow> = rows.iter().filter(|r| r.samples == n).take(3).collect();
+    let [a, b, c] = at.as_slice() else { return None };
+    let h = [a.voxel_m, b.voxel_m, c.voxel_m];
+    let w = |i: usize| (0..3).filter(|&j| j != i).map(|j| h[j] / (h[j] - h[i])).product::<f64>();
+    let fit = |v: [f64; 3]| (0..3).map(|i| w(i) * v[i]).sum::<f64>();
+    let v0 = fit([a.volume_free_m3, b.volume_free_m3, c.volume_free_m3]);
+    let v0t = fit([a.volume_torso_m3, b.volume_torso_m3, c.volume_torso_m3]);
+    (v0.is_finite() && v0t.is_finite()).then_some((v0, v0t))
+}
+
+/// The voxel extrapolation to h -> 0 (fitting the h and h² terms) at the largest sample count,
+/// with its change from half the samples: the fit is a cross-check of the Monte-Carlo volume
+/// only where that change is small.
+fn fit_headlines(rows: &[workspace::ConvergenceRow], counts: &[usize]) -> Vec<Headline> {
+    let n = counts.last().copied().unwrap_or(1);
+    let (Some((v0, v0t)), Some((p0, p0t))) = (quadratic_fit(rows, n), quadratic_fit(rows, n / 2)) else {
+        return Vec::new();
+    };
+    let sizes: Vec<String> =
+        rows.iter().filter(|r| r.samples == n).take(3).map(|r| format!("{}", r.voxel_m)).collect();
+    let note = |v: f64, p: f64, name: &str| {
+        let change = (v - p).abs() / v.abs().max(1e-300);
+        let verdict = if change < 0.01 {
+            "converged in the sample count to 1%: a cross-check of the Monte-Carlo volume".to_string()
+        } else {
+            format!(
+                "NOT converged in the sample count ({:.1}% from {} samples: the finest voxels are still \
+                 being filled, which lowers V at the finest h and drags V0 down), so it is no cross-check \
+                 of the Monte-Carlo volume {name}",
+                100.0 * change,
+                n / 2
+            )
+        };
+        format!("V0 + a h + b h^2 through h = {} m at {n} samples; {verdict}", sizes.join(", "))
+    };
+    vec![
+        Headline::new(
+            "workspace volume without torso, voxel fit h -> 0 (h and h^2 terms)",
+            v0,
+            "m^3",
+            &note(v0, p0, "without the torso"),
+        ),
+        Headline::new(
+            "workspace volume with torso, voxel fit h -> 0 (h and h^2 terms)",
+            v0t,
+            "m^3",
+            &note(v0t, p0t, "with the torso"),
+        ),
+    ]
+}
+
+pub(super) fn run_membership(ctx: &FigureContext) -> Result<Figure, FigureError> {
+    let d = design(ctx)?;
+    with_chain!(d, |chain| membership_figure(
+        &chain,
+        &workspace_spec(ctx, d.torso, 1, 0.04, 1),
+        ctx.resolution
+    ))
+}
+
+/// The miss rate of the Monte-Carlo membership against the number of starts per point.
+fn membership_figure<const N: usize>(
+    chain: &SerialChain<N>,
+    spec: &WorkspaceSpec,
+    resolution: Resolution,
+) -> Result<Figure, FigureError> {
+    let mc = survey(chain, spec, resolution)?;
+    let mut table = Table::new(vec![
+        Column::new("starts", "1", 0),
+        Column::new("found_free", "1", 0),
+        Column::new("missed_free", "1", 4),
+        Column::new("volume_free", "m^3", 4),
+        Column::new("se_free", "m^3", 4),
+        Column::new("found_torso", "1", 0),
+        Column::new("missed_torso", "1", 4),
+        Column::new("volume_torso", "m^3", 4),
+        Column::new("se_torso", "m^3", 4),
+    ]);
+    let ks: Vec<usize> = (0..).map(|e| 1usize << e).take_while(|&k| k <= mc.starts()).collect();
+    for &k in &ks {
+        let (found, found_t) = mc.found(k);
+        let (missed, missed_t) = mc.missed_fraction(k);
+        let ((v, se), vt) = mc.volume(k);
+        let (vt, st) = vt.unwrap_or((0.0, 0.0));
+        table.push(vec![
+            k.into(),
+            found.into(),
+            missed.into(),
+            v.into(),
+            se.into(),
+            found_t.unwrap_or(0).into(),
+            missed_t.unwrap_or(0.0).into(),
+            vt.into(),
+            st.into(),
+        ])?;
+    }
+    let plot = Plot {
+        title: "Monte-Carlo workspace volume against IK starts per point".into(),
+        x_label: "starts per point".into(),
+        y_label: "volume (m^3)".into(),
+        series: vec![
+            Series { label: "without torso".into(), x: 0, y: 3, style: SeriesStyle::Line, filter: None },
+            Series { label: "with torso".into(), x: 0, y: 7, style: SeriesStyle::Line, filter: None },
+        ],
+        equal_axes: false,
+    };
+    let k = mc.starts();
+    let ((vf, sf), vt) = mc.volume(k);
+    let ((hf, _), ht) = mc.volume(k / 2);
+    let (mf, mt) = mc.missed_fraction(k / 2);
+    let doubling = |v: f64, h: f64, se: f64, missed: f64| {
+        format!(
+            "{} -> {k} starts per point, {} points; standard error {se:.4} m^3 ({:.2} of it); {:.3}% of the \
+             points found by {k} starts were missed by {}",
+            k / 2,
+            mc.points(),
+            (v - h).abs() / se.max(1e-300),
+            100.0 * missed,
+            k / 2
+        )
+    };
+    let mut headlines = vec![Headline::new(
+        "change of the Monte-Carlo volume without torso when the starts double",
+        vf - hf,
+        "m^3",
+        &doubling(vf, hf, sf, mf),
+    )];
+    if let (Some((vt, st)), Some((htv, _)), Some(mt)) = (vt, ht, mt) {
+        headlines.push(Headline::new(
+            "change of the Monte-Carlo volume with torso when the starts double",
+            vt - htv,
+            "m^3",
+            &doubling(vt, htv, st, mt),
+        ));
+    }
+    Ok(Figure { table, plot: Some(plot), headlines })
 }
