@@ -87,19 +87,24 @@ pub(super) fn run_volume(ctx: &FigureContext) -> Result<Figure, FigureError> {
     })
 }
 
-/// The bounding box of the Monte-Carlo points: the sampled box of all wrist points (at most
-/// 10^6 samples, towards the limits) grown by 1 mm on every side, so that a box face the samples
-/// fall short of by rounding cuts nothing off (points outside the workspace count as outside).
+/// The bounding box of the Monte-Carlo points: the sampled box of all wrist points (`samples`
+/// joint samples towards the limits) grown by [`BOX_MARGIN_M`] on every side. A sampled box
+/// approaches the true one from inside (for Korayem's arm 4 * 10^6 samples reach 1.5 mm further
+/// in y than 10^6); the margin keeps the workspace inside, and its points, mostly outside the
+/// workspace, count as outside.
 fn survey_box<const N: usize>(
     chain: &SerialChain<N>,
     spec: &WorkspaceSpec,
     samples: usize,
 ) -> Result<BoundingBox, FigureError> {
-    let b = workspace::sweep(chain, &WorkspaceSpec { samples: samples.min(1_000_000), levels: 1, ..*spec })
+    let b = workspace::sweep(chain, &WorkspaceSpec { samples, levels: 1, ..*spec })
         .map_err(compute_err)?
         .bbox_free;
-    BoundingBox::new(b.min.add_scalar(-1e-3), b.max.add_scalar(1e-3)).map_err(compute_err)
+    BoundingBox::new(b.min.add_scalar(-BOX_MARGIN_M), b.max.add_scalar(BOX_MARGIN_M)).map_err(compute_err)
 }
+
+/// The margin of the Monte-Carlo box (m).
+const BOX_MARGIN_M: f64 = 0.01;
 
 /// The membership survey of a figure: `(points, starts)` by resolution, with the torso.
 fn survey<const N: usize>(
@@ -107,7 +112,7 @@ fn survey<const N: usize>(
     spec: &WorkspaceSpec,
     resolution: Resolution,
 ) -> Result<MembershipSurvey, FigureError> {
-    let (box_samples, points) = resolution.pick((100_000, MC_POINTS.0), (1_000_000, MC_POINTS.1));
+    let (box_samples, points) = resolution.pick((50_000, MC_POINTS.0), (200_000, MC_POINTS.1));
     let bbox = survey_box(chain, spec, box_samples)?;
     workspace::membership_survey(chain, &bbox, points, MC_STARTS, MC_TOL_M, Some(&spec.torso))
         .map_err(compute_err)
@@ -275,6 +280,7 @@ fn fit_headlines(rows: &[workspace::ConvergenceRow], counts: &[usize]) -> Vec<He
         };
         format!("V0 + a h + b h^2 through h = {} m at {n} samples; {verdict}", sizes.join(", "))
     };
+    let change_note = format!("V0 at {n} samples minus V0 at {} samples", n / 2);
     vec![
         Headline::new(
             "workspace volume without torso, voxel fit h -> 0 (h and h^2 terms)",
@@ -287,6 +293,18 @@ fn fit_headlines(rows: &[workspace::ConvergenceRow], counts: &[usize]) -> Vec<He
             v0t,
             "m^3",
             &note(v0t, p0t, "with the torso"),
+        ),
+        Headline::new(
+            "change of the voxel fit without torso when the samples double",
+            v0 - p0,
+            "m^3",
+            &change_note,
+        ),
+        Headline::new(
+            "change of the voxel fit with torso when the samples double",
+            v0t - p0t,
+            "m^3",
+            &change_note,
         ),
     ]
 }
@@ -376,4 +394,41 @@ fn membership_figure<const N: usize>(
         ));
     }
     Ok(Figure { table, plot: Some(plot), headlines })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_voxel_fit_is_exact_for_a_quadratic_in_h() {
+        let v = |h: f64| 0.5 + 2.0 * h + 30.0 * h * h;
+        let row = |n, h: f64| workspace::ConvergenceRow {
+            samples: n,
+            voxel_m: h,
+            volume_free_m3: v(h),
+            volume_torso_m3: 0.8 * v(h),
+        };
+        let rows: Vec<_> = [4, 8].iter().flat_map(|&n| [0.04, 0.02, 0.01].map(|h| row(n, h))).collect();
+        let (v0, v0t) = quadratic_fit(&rows, 8).unwrap();
+        assert!((v0 - 0.5).abs() < 1e-12 && (v0t - 0.4).abs() < 1e-12, "{v0} {v0t}");
+        assert!(quadratic_fit(&rows[..2], 4).is_none());
+        let heads = fit_headlines(&rows, &[4, 8]);
+        assert_eq!(heads.len(), 4);
+        assert!(heads[0].note.contains("converged in the sample count") && heads[2].value.abs() < 1e-12);
+    }
+
+    /// The survey's boxes (50 000 and 200 000 samples, grown by the margin) hold the box of
+    /// 2 * 10^6 samples.
+    #[test]
+    fn the_survey_box_holds_the_box_of_ten_times_the_samples() {
+        let arm = crate::korayem::arm();
+        let spec =
+            workspace_spec(&FigureContext::paper(Resolution::Full), crate::korayem::torso(), 1, 0.04, 1);
+        let big = workspace::sweep(&arm, &WorkspaceSpec { samples: 2_000_000, ..spec }).unwrap().bbox_free;
+        for n in [50_000, 200_000] {
+            let b = survey_box(&arm, &spec, n).unwrap();
+            assert!((0..3).all(|a| b.min[a] < big.min[a] && b.max[a] > big.max[a]), "{n}: {b:?} {big:?}");
+        }
+    }
 }
