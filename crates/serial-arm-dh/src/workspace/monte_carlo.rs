@@ -137,15 +137,20 @@ pub fn membership_survey<const N: usize>(
     bbox.validate()?;
     let body = torso.map(Torso::cylinder).transpose()?;
     let table = StartTable::new(chain, body.as_ref());
+    let found_from = |x: &Vector3<f64>, k: usize, clear_only: bool| {
+        reach(chain, x, table.joints(k), tol_m).is_some_and(|q: SVector<f64, N>| {
+            body.as_ref().is_none_or(|b| !clear_only || frames_clear(&chain.forward_unchecked(&q), b))
+        })
+    };
+    // The nearest start alone first (it finds most points inside), then the rest of the
+    // `starts` nearest (the query's order is total, so the nearest comes first again).
     let first_hit = |x: &Vector3<f64>, clear_only: bool| {
+        let nearest = table.nearest(x, 1, clear_only).indices().next();
+        if nearest.is_some_and(|k| found_from(x, k, clear_only)) {
+            return 0;
+        }
         let near = table.nearest(x, starts, clear_only);
-        near.indices()
-            .position(|k| {
-                reach(chain, x, table.joints(k), tol_m).is_some_and(|q: SVector<f64, N>| {
-                    body.as_ref().is_none_or(|b| !clear_only || frames_clear(&chain.forward_unchecked(&q), b))
-                })
-            })
-            .unwrap_or(MAX_STARTS)
+        near.indices().skip(1).position(|k| found_from(x, k, clear_only)).map_or(MAX_STARTS, |r| r + 1)
     };
     let make = || FirstHits { free: [0; MAX_STARTS + 1], torso: [0; MAX_STARTS + 1] };
     let hits = reduce(points, make, |i| {

@@ -36,12 +36,9 @@ fn active_set_step<const N: usize>(
 ) -> SVector<f64, N> {
     let mut held = [false; N];
     let mut dq = SVector::<f64, N>::zeros();
+    let mut jf = *j;
+    let mut a: Matrix3<f64> = jf * jf.transpose();
     for _ in 0..=N {
-        let mut jf = *j;
-        for (i, _) in held.iter().enumerate().filter(|(_, h)| **h) {
-            jf.column_mut(i).fill(0.0);
-        }
-        let a: Matrix3<f64> = jf * jf.transpose();
         let mu = (damping + 1e-12) * (a.trace() / 3.0).max(1e-300);
         let y = (a + Matrix3::identity() * mu).cholesky().map_or_else(Vector3::zeros, |c| c.solve(e));
         dq = jf.transpose() * y;
@@ -50,6 +47,10 @@ fn active_set_step<const N: usize>(
             if !held[i] && ((q[i] <= lo[i] && dq[i] < 0.0) || (q[i] >= hi[i] && dq[i] > 0.0)) {
                 held[i] = true;
                 changed = true;
+                // Drop the column: J_F J_Fᵀ loses its outer product.
+                let c = jf.column(i).into_owned();
+                a -= c * c.transpose();
+                jf.column_mut(i).fill(0.0);
             }
         }
         if !changed {
