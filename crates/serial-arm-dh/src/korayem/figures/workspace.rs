@@ -106,17 +106,38 @@ fn survey_box<const N: usize>(
 /// The margin of the Monte-Carlo box (m).
 const BOX_MARGIN_M: f64 = 0.01;
 
-/// The membership survey of a figure: `(points, starts)` by resolution, with the torso.
+/// The membership survey of the volume figures: `(points, starts)` by resolution, with the
+/// torso. Both `korayem_fig4_volume` and `korayem_fig4_membership` report it; it is computed once
+/// per process for a chain, torso and resolution ([`SURVEYS`]), so that running both figures
+/// costs one survey.
 fn survey<const N: usize>(
     chain: &SerialChain<N>,
     spec: &WorkspaceSpec,
     resolution: Resolution,
 ) -> Result<MembershipSurvey, FigureError> {
+    let key = (chain.to_spec(), spec.torso, resolution);
+    let cached = |surveys: &[SurveyEntry]| surveys.iter().find(|(k, _)| *k == key).map(|(_, s)| s.clone());
+    if let Some(s) = cached(&SURVEYS.lock().unwrap_or_else(std::sync::PoisonError::into_inner)) {
+        return Ok(s);
+    }
     let (box_samples, points) = resolution.pick((50_000, MC_POINTS.0), (200_000, MC_POINTS.1));
     let bbox = survey_box(chain, spec, box_samples)?;
-    workspace::membership_survey(chain, &bbox, points, MC_STARTS, MC_TOL_M, Some(&spec.torso))
-        .map_err(compute_err)
+    let s = workspace::membership_survey(chain, &bbox, points, MC_STARTS, MC_TOL_M, Some(&spec.torso))
+        .map_err(compute_err)?;
+    let mut surveys = SURVEYS.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
+    if surveys.len() >= 4 {
+        surveys.remove(0);
+    }
+    surveys.push((key, s.clone()));
+    Ok(s)
 }
+
+/// A survey with what it was computed for.
+type SurveyEntry = ((crate::chain::ChainSpec, Torso, Resolution), MembershipSurvey);
+
+/// The surveys computed in this process (the last four): a survey is a pure function of its key,
+/// so a cached one is the one that would be computed.
+static SURVEYS: std::sync::Mutex<Vec<SurveyEntry>> = std::sync::Mutex::new(Vec::new());
 
 /// Monte-Carlo points (snapshot, full).
 const MC_POINTS: (usize, usize) = (400, 32_000);
@@ -218,8 +239,8 @@ fn monte_carlo_headlines(mc: &MembershipSurvey) -> Vec<Headline> {
         format!(
             "{} Halton points of the bounding box, standard error {se:.4} m^3; each point tried from its \
              {k} nearest joint samples (inside the joint box and on its faces) by a bounded search that \
-             rests joints on their limits; {} starts gave {half:.4} m^3 ({:+.2} standard errors); errs low \
-             only by the points all starts miss (korayem_fig4_membership)",
+             rests joints on their limits; {} starts gave {half:.4} m^3 (doubling them moved it by {:+.2} \
+             standard errors); errs low only by the points all starts miss (korayem_fig4_membership)",
             mc.points(),
             k / 2,
             (v - half) / se.max(1e-300),
@@ -416,6 +437,22 @@ mod tests {
         let heads = fit_headlines(&rows, &[4, 8]);
         assert_eq!(heads.len(), 4);
         assert!(heads[0].note.contains("converged in the sample count") && heads[2].value.abs() < 1e-12);
+    }
+
+    /// The two volume figures report one survey: the Monte-Carlo headline of the volume figure
+    /// is the last row of the membership table.
+    #[test]
+    fn the_volume_figures_agree_on_the_survey() {
+        let ctx = FigureContext::paper(Resolution::Snapshot);
+        let (volume, membership) = (run_volume(&ctx).unwrap(), run_membership(&ctx).unwrap());
+        let mc = |name: &str| volume.headlines.iter().find(|h| h.name == name).unwrap().value;
+        let last = membership.table.rows.last().unwrap();
+        let num = |v: &Value| match v {
+            Value::Num(x) => *x,
+            _ => f64::NAN,
+        };
+        assert_eq!(mc("workspace volume without torso, Monte-Carlo through the IK"), num(&last[3]));
+        assert_eq!(mc("workspace volume with torso, Monte-Carlo through the IK"), num(&last[7]));
     }
 
     /// The survey's boxes (50 000 and 200 000 samples, grown by the margin) hold the box of
