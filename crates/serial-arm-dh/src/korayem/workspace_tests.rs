@@ -159,3 +159,26 @@ fn bad_specs_are_errors() {
         assert!(sweep(&arm, &spec).is_err(), "{spec:?}");
     }
 }
+
+/// An independent solver and start set (kin-core's projected LM from the base position and 32
+/// Halton samples of the joint box, `inverse::nearest_reachable`) finds no point of the box that
+/// the survey (32 starts) misses; the survey finds at least as many.
+#[test]
+fn an_independent_multistart_finds_no_point_the_survey_misses() {
+    use crate::inverse::{IkParams, nearest_reachable};
+    let arm = korayem::arm();
+    let b = sweep(&arm, &small_spec()).unwrap().bbox_free;
+    let params = IkParams { tol_m: 1e-9, restarts: 32, ..IkParams::default() };
+    let (mut survey_only, mut both) = (0, 0);
+    for i in 0..120u64 {
+        let r = |base| crate::sampling::radical_inverse(7 * i + 3, base).unwrap();
+        let x = b.min + b.extent().component_mul(&Vector3::new(r(2), r(3), r(5)));
+        let point = BoundingBox::new(x, x).unwrap();
+        let inside = membership_survey(&arm, &point, 1, 32, 1e-9, None).unwrap().found(32).0 == 1;
+        let (_, _, d) = nearest_reachable(&arm, &x, &korayem::base_position(), &params).unwrap();
+        assert!(inside || !(d <= 1e-9), "the survey misses {x:?}, which the LM reaches");
+        survey_only += usize::from(inside && !(d <= 1e-9));
+        both += usize::from(inside && d <= 1e-9);
+    }
+    assert!(both > 30, "{both} {survey_only}");
+}
