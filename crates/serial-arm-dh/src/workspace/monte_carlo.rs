@@ -123,6 +123,17 @@ fn survey_point(bbox: &BoundingBox, i: usize) -> Vector3<f64> {
 /// with the torso at `k` only if it also counts without it at `k`). The torso search can miss a
 /// point whose clearing configurations are all far, in joint space, from every clearing start
 /// near it: the search keeps no clearance constraint while it moves.
+///
+/// ```
+/// use nalgebra::Vector3;
+/// use serial_arm_dh::{korayem, workspace::{membership_survey, BoundingBox}};
+/// let arm = korayem::arm();
+/// let b = BoundingBox::new(Vector3::new(-0.41, -0.55, -0.55), Vector3::new(0.62, 0.54, 0.55)).unwrap();
+/// let s = membership_survey(&arm, &b, 300, 8, 1e-9, Some(&korayem::torso())).unwrap();
+/// let ((v, se), torso) = s.volume(8);
+/// assert!(v > 0.3 && se < 0.05 && torso.unwrap().0 < v);
+/// assert!(s.found(1).0 <= s.found(8).0 && s.missed_fraction(8).0 == 0.0);
+/// ```
 pub fn membership_survey<const N: usize>(
     chain: &SerialChain<N>,
     bbox: &BoundingBox,
