@@ -150,7 +150,7 @@ pub fn membership_survey<const N: usize>(
     let table = StartTable::new(chain, body.as_ref());
     let found_from = |x: &Vector3<f64>, k: usize, clear_only: bool| {
         reach(chain, x, table.joints(k), tol_m).is_some_and(|q: SVector<f64, N>| {
-            body.as_ref().is_none_or(|b| !clear_only || frames_clear(&chain.forward_unchecked(&q), b))
+            body.as_ref().is_none_or(|b| !clear_only || frames_clear(&chain.origins_unchecked(&q), b))
         })
     };
     // The nearest start alone first (it finds most points inside), then the rest of the

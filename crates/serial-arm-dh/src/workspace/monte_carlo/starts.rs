@@ -104,8 +104,9 @@ impl<const N: usize> StartTable<N> {
         let mut entries: Vec<Entry<N>> = qs
             .enumerate()
             .map(|(rank, q)| {
-                let f = chain.forward_unchecked(&q);
-                Entry { q, p: f.end().translation, clear: body.is_none_or(|b| frames_clear(&f, b)), rank }
+                let origins = chain.origins_unchecked(&q);
+                let p = origins.last().copied().unwrap_or_default();
+                Entry { q, p, clear: body.is_none_or(|b| frames_clear(&origins, b)), rank }
             })
             .collect();
         build(&mut entries, 0);
