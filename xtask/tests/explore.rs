@@ -167,7 +167,10 @@ designs = 0
     let i: usize = summary["front"][0].as_str().unwrap().parse().unwrap();
     let rec = journal.records.iter().find(|r| r.origin == Origin::Sample(i)).unwrap();
     let file = out.join("designs").join(format!("front_{i:05}.json"));
-    let fig =
-        headline("korayem_fig7_torques", &file, "peak |outer-shoulder torque| (joints 3-5) with rim force");
+    let fig = headline(
+        "korayem_fig7_torques",
+        &file,
+        "peak |outer-shoulder torque| (joints 3-5) with rim force, continuation branch from Table 2's base position",
+    );
     assert_eq!(Some(fig), rec.metrics[0]);
 }

@@ -5,7 +5,8 @@
 //!
 //! **General below, paper above.** The general part, usable for any DH chain without touching
 //! the paper's model, is [`chain`] (forward kinematics, Jacobians, chain files), [`trig`],
-//! [`sampling`], [`inverse`] (numerical inverse kinematics), [`dynamics`] (Lagrange, RNEA,
+//! [`sampling`], [`inverse`] (numerical inverse kinematics), [`path_search`] (the joint path
+//! through a list of points with the smallest largest step), [`dynamics`] (Lagrange, RNEA,
 //! CRBA, forward dynamics), [`urdf`] and [`workspace`] (the reachable-workspace sweep). None of
 //! them imports [`korayem`] (a test, `tests/layering.rs`, fails if one does). The paper's
 //! model, its closed-form inverse kinematics, anthropometry, propulsion path, torques and
@@ -21,6 +22,7 @@
 //! | Eq. (4-1), Table 2 | joint ranges, base position | [`korayem::model::RANGES_DEG`], [`korayem::model::limits`], [`korayem::model::base_position`] |
 //! | Figs. 3-4 | reachable workspace, torso, volume | [`workspace::sweep`], [`workspace::Torso`], [`korayem::model::torso`], [`workspace::convergence`] |
 //! | Fig. 5 | joint displacements along the propulsion arc | [`korayem::path::PropulsionPath`], [`korayem::path::JointTrajectory`] |
+//! | Fig. 5 (issue 11) | the joints at the arc's points on the smoothest IK branch | [`path_search::smoothest_path`] (general), [`korayem::branch::smoothest_knots`] |
 //! | Eq. (5-1) | dynamics of a DH chain | [`dynamics`] |
 //! | Fig. 7 | torques along the path | [`korayem::torques`], [`korayem::anthropometry`] |
 //! | — | figures for `cargo xtask figures` | [`korayem::figures::figures`] |
@@ -46,6 +48,7 @@ pub mod dynamics;
 pub mod error;
 pub mod inverse;
 pub mod korayem;
+pub mod path_search;
 pub mod sampling;
 pub mod trig;
 pub mod urdf;

@@ -315,3 +315,60 @@ fn korayem_entry_points() {
         },
     );
 }
+
+#[test]
+fn path_search_entry_points() {
+    use serial_arm_dh::korayem::branch::{digitised_points, smoothest_knots};
+    use serial_arm_dh::path_search::{
+        PathSearchParams, bottleneck_path, candidates, largest_step, smoothest_path,
+    };
+    let layers = proptest::collection::vec(proptest::collection::vec(joints(), 0..4), 0..5);
+    check("path_search::bottleneck_path + largest_step", layers, |l| match bottleneck_path(&l) {
+        Some((path, bound)) => {
+            let q: Vec<V6> = path.iter().zip(&l).map(|(&i, layer)| layer[i]).collect();
+            Outcome::ok((bound, largest_step(&q)))
+        }
+        None => Outcome::Err,
+    });
+    let arm = korayem::arm();
+    let targets = || {
+        proptest::collection::vec(
+            array::<3, _>(hostile_in(-0.6, 0.6)).prop_map(|a| Vector3::new(a[0], a[1], a[2])),
+            0..5,
+        )
+    };
+    let params = || {
+        (0usize..4, 0usize..8, hostile_in(0.0, 0.05), 0usize..4).prop_map(|(seeds, c, tol, it)| {
+            PathSearchParams {
+                seeds,
+                max_candidates: c,
+                merge_tol: tol,
+                refine_iters: it,
+                ..PathSearchParams::default()
+            }
+        })
+    };
+    // Each call solves a few inverse kinematics per target: a fifth of the cases.
+    let cases = test_support::cases() / 5;
+    test_support::check_n("path_search::smoothest_path", cases, (targets(), params()), |(t, p)| {
+        Outcome::of(
+            smoothest_path(&arm, &t, &[korayem::base_position()], &p).map(|r| (r.knots, r.largest_step)),
+        )
+    });
+    test_support::check_n("path_search::candidates", cases, (targets(), params()), |(t, p)| {
+        Outcome::of(candidates(&arm, &t, &[], &p))
+    });
+    let path =
+        (array::<3, _>(hostile_in(-0.5, 0.5)), hostile_in(0.0, 1.0), 0usize..6).prop_map(|(c, d, n)| {
+            PropulsionPath { centre_m: c, diameter_m: d, points: n, ..PropulsionPath::default() }
+        });
+    let p = PathSearchParams { seeds: 2, max_candidates: 4, refine_iters: 2, ..PathSearchParams::default() };
+    test_support::check_n("branch::smoothest_knots + digitised_points", cases, path, |path| {
+        match digitised_points(&path) {
+            Ok(_) => {
+                Outcome::of(smoothest_knots(&arm, &path, &korayem::base_position(), &p).map(|r| r.knots))
+            }
+            Err(_) => Outcome::Err,
+        }
+    });
+}

@@ -53,7 +53,9 @@ range_deg = [-120.0, 120.0]
         resolution: Resolution::Snapshot,
         design: Some(DesignFile { path: "user.toml".into(), text: text.into() }),
     };
-    for spec in figures().into_iter().filter(|s| s.id != "korayem_fig7_torques") {
+    // The torque figures take a torque design (Korayem's arm only), not a chain.
+    for spec in figures().into_iter().filter(|s| !matches!(s.id, "korayem_fig7_torques" | "korayem_time_law"))
+    {
         match (spec.run)(&ctx) {
             Ok(fig) => assert!(!fig.table.rows.is_empty(), "{}", spec.id),
             // The paper's arc need not be reachable by a user's arm: then the error says how far.

@@ -15,6 +15,15 @@
 //! sample count has a similar bias) but is no absolute volume; `korayem_fig4_volume` gives that.
 //! The path metrics are within 0.4% of 1001 time samples at the default 101.
 //!
+//! **The path metrics stay on the continuation branch** from Table 2's base position, not the
+//! smoothest branch of `korayem_fig5_joints` / `korayem_fig7_torques`
+//! ([`super::branch::smoothest_knots`]): the branch search costs some 25-60 ms per design
+//! (snapshot to full settings, measured in the test profile), ten times or more the rest of
+//! the group, and its local optimum moves by a few tenths of a degree with its settings. The
+//! figures give both branches; `korayem_fig7_torques`'s headline "peak |outer-shoulder torque|
+//! (joints 3-5) with rim force, continuation branch from Table 2's base position" is this
+//! group's `peak_shoulder_torque`.
+//!
 //! A path that leaves the reachable workspace within the joint ranges makes the design invalid
 //! with [`crate::ArmError::Unreachable`]'s message (which point, how far): the arc must be
 //! reachable for the torques to exist. The test level is the figures' snapshot resolution

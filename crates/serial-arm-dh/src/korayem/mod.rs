@@ -6,12 +6,14 @@
 //! | [`model`] | Table 1, Eqs. (3-1), (4-1), Table 2 | link lengths, the arm, joint ranges, base position, the assumed torso |
 //! | [`closed_form`] | Eqs. (3-3)-(3-11) | the geometric inverse kinematics, all branches |
 //! | [`path`] | Sec. "Simulation", Fig. 5 | the hand-rim arc, its time law and joint trajectory |
+//! | [`branch`] | Sec. "Simulation", Fig. 5 | the joints at the 14 points on the smoothest IK branch |
 //! | [`anthropometry`] | Sec. "Dynamics" | de Leva's segment parameters as link inertias |
 //! | [`torques`] | Eq. (5-1), Fig. 7 | torques along the propulsion path |
 //! | [`urdf`] | — | Korayem's arm as URDF (with a z-up world link) |
 //! | [`figures`] | Figs. 3, 4, 5, 7 | the figures for `cargo xtask figures` |
 
 pub mod anthropometry;
+pub mod branch;
 pub mod closed_form;
 pub mod figures;
 pub mod metrics;

@@ -4,8 +4,9 @@
 //! |---|---|---|
 //! | `korayem_fig3_plan` | Fig. 3 | plan-view section of the wrist workspace, without and with the torso |
 //! | `korayem_fig4_volume` | Figs. 3-4 | workspace volume against sample count and voxel size; bounding box |
-//! | `korayem_fig5_joints` | Fig. 5 | joint displacements at the 14 points of the propulsion arc |
-//! | `korayem_fig7_torques` | Fig. 7 | joint torques along the path ([`super::torques`]) |
+//! | `korayem_fig5_joints` | Fig. 5 | joint displacements at the 14 points of the propulsion arc, smoothest and continuation branches |
+//! | `korayem_fig7_torques` | Fig. 7 | joint torques along the path ([`super::torques`]), on both IK branches |
+//! | `korayem_time_law` | Fig. 7's experiment | peak torques against the push duration (the time law is assumed) |
 //!
 //! `--design FILE` takes a [`KinematicsDesign`] (TOML or JSON): any DH chain of 1 to 8 joints
 //! (`[chain]`, see [`crate::chain::ChainSpec`]), optionally the torso, the workspace settings,
@@ -75,6 +76,7 @@ pub fn figures() -> Vec<FigureSpec> {
             run: joints::run_joints,
         },
         torque_figure_spec(),
+        time_law_figure_spec(),
     ]
 }
 
@@ -132,7 +134,9 @@ pub(crate) fn design(ctx: &FigureContext) -> Result<KinematicsDesign, FigureErro
 }
 
 mod joints;
+mod time_law;
 mod torques;
 mod workspace;
 
+pub use time_law::time_law_figure_spec;
 pub use torques::{TorqueDesign, torque_figure_spec};
