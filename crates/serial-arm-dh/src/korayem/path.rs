@@ -12,8 +12,9 @@
 //! 0.71 m or more from the shoulder, beyond the arm's 0.61 m reach.
 //!
 //! **For the dynamics** ([`JointTrajectory`]): the arc is traversed with a quintic
-//! (minimum-jerk) time law `s(τ) = 10τ³ - 15τ⁴ + 6τ⁵`, `τ = t / T`, so that joint velocities and
-//! accelerations start and end at zero. Positions are the nearest-to-previous inverse
+//! (minimum-jerk) time law `s(τ) = 10τ³ - 15τ⁴ + 6τ⁵`, `τ = t / T` ([`time_law`]: an assumption,
+//! the paper gives no time law), so that joint velocities and accelerations start and end at
+//! zero. Positions are the nearest-to-previous inverse
 //! kinematics (sub-stepped); velocities and accelerations are the resolved rates of that
 //! redundant solution, `q' = J⁺ x'` and its derivative (the limit of "nearest to the previous
 //! solution" as the step shrinks), times the time law. Call [`JointTrajectory::korayem`] (the
@@ -114,7 +115,17 @@ impl PropulsionPath {
     }
 }
 
-/// The quintic time law: `(s, ṡ, s̈)` at time `t` of a push of `duration` (clamped to the push).
+/// The time law of the push: `(s, ṡ, s̈)` at time `t` of a push of `duration` (clamped to the
+/// push), the quintic rest-to-rest polynomial `s(τ) = 10τ³ - 15τ⁴ + 6τ⁵`, `τ = t / T`: the
+/// minimum-jerk profile (Flash and Hogan, 1985), which starts and ends with zero velocity and
+/// acceleration, applied to the arc parameter, so the wrist's speed along the arc follows it.
+///
+/// **Not the paper's.** Korayem gives no time law and no duration: the text says only that the
+/// inputs are "time functions θ_i(t)" and that the velocities and accelerations were computed
+/// from them, and Fig. 7 plots the hand forces "against time" (its axis is not in the text).
+/// The law and [`PropulsionPath::duration_s`] (0.5 s by default) are this crate's
+/// assumptions; the figure `korayem_time_law` shows how the peak torques depend on the duration
+/// (the inertial part scales as `1/T²`, the gravity and rim-force parts not at all).
 pub fn time_law(t: f64, duration: f64) -> (f64, f64, f64) {
     let tau = (t / duration).clamp(0.0, 1.0);
     let (t2, t3) = (tau * tau, tau * tau * tau);

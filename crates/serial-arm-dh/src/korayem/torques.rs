@@ -230,6 +230,60 @@ mod tests {
         assert!(spline_states(&knots, 0.0, 21).is_err() && spline_states(&knots, 0.5, 1).is_err());
     }
 
+    /// The frame reading (z caudal, gravity +z) is the z-mirror of a z-cranial one: mirror the
+    /// whole experiment through the plane z = 0 (the DH twists α and offsets d negated, as
+    /// `S A(θ, d, a, α) S = A(θ, -d, a, -α)` with `S = diag(1, 1, -1)`; the centres of mass and
+    /// inertias `S c`, `S I S`; the rim centre and its top at -z; gravity along -z; the lateral
+    /// rim force, a cross product, negated). The joint angles on the path and the joint torques
+    /// come out the same (to rounding), with the same joint ranges (4-1).
+    #[test]
+    fn the_z_mirror_of_the_experiment_has_the_same_joints_and_torques() {
+        use crate::chain::SerialChain;
+        use crate::korayem::anthropometry::{BodyParams, korayem_inertia};
+        use crate::korayem::path::JointTrajectory;
+        use crate::korayem::{KorayemGeometry, base_position, limits};
+        let s = nalgebra::Matrix3::from_diagonal(&Vector3::new(1.0, 1.0, -1.0));
+        let links = KorayemGeometry::default().links();
+        let mut mirrored = links;
+        for l in &mut mirrored {
+            l.params.alpha = -l.params.alpha;
+            l.params.d = -l.params.d;
+        }
+        let body = BodyParams::default();
+        let inertia = korayem_inertia(&links, &body).unwrap();
+        let mirrored_inertia =
+            inertia.map(|b| crate::dynamics::LinkInertia { com: s * b.com, inertia: s * b.inertia * s, ..b });
+        let g = super::super::anthropometry::KORAYEM_GRAVITY;
+        let chain = DynamicChain::new(links, inertia).unwrap().with_gravity(g).unwrap();
+        let chain_m = DynamicChain::new(mirrored, mirrored_inertia).unwrap().with_gravity(s * g).unwrap();
+        let path = PropulsionPath::default();
+        let c = path.centre_m;
+        let path_m = PropulsionPath { centre_m: [c[0], c[1], -c[2]], up: [0.0, 0.0, 1.0], ..path };
+        let force = HandRimForce::default();
+        let force_m = HandRimForce { peak_lateral_n: -force.peak_lateral_n, ..force };
+        let arm = SerialChain::new("korayem", links, limits()).unwrap();
+        let arm_m = SerialChain::new("korayem mirrored", mirrored, limits()).unwrap();
+        let knots = JointTrajectory::new(&arm, &path, &base_position()).unwrap().digitised();
+        let knots_m = JointTrajectory::new(&arm_m, &path_m, &base_position()).unwrap().digitised();
+        for (q, qm) in knots.iter().zip(&knots_m) {
+            assert!((q - qm).amax() < 1e-9, "{q} vs {qm}");
+        }
+        let rows =
+            propulsion_torques(&chain, &path, &spline_states(&knots, 0.5, 11).unwrap(), &force).unwrap();
+        let states_m = spline_states(&knots_m, 0.5, 11).unwrap();
+        let rows_m = propulsion_torques(&chain_m, &path_m, &states_m, &force_m).unwrap();
+        for (r, m) in rows.iter().zip(&rows_m) {
+            assert!((r.rim_force - s * m.rim_force).norm() < 1e-9);
+            assert!(
+                (r.tau_free - m.tau_free).amax() < 1e-6 * (1.0 + r.tau_free.amax()),
+                "{} {}",
+                r.tau_free,
+                m.tau_free
+            );
+            assert!((r.tau_rim - m.tau_rim).amax() < 1e-6 * (1.0 + r.tau_rim.amax()));
+        }
+    }
+
     #[test]
     fn rim_force_profile_has_the_assumed_peaks_and_directions() {
         let path = PropulsionPath::default();
