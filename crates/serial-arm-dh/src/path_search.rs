@@ -8,7 +8,7 @@
 //!
 //! `max over k, i of |q_{k+1,i} - q_{k,i}|` (rad or m),
 //!
-//! in three stages:
+//! in four stages:
 //!
 //! 1. **Candidates** ([`candidates`]): at every target, the nearest-to-seed solutions of
 //!    [`crate::inverse::solve_position`] from Halton joint samples (alternately uniform and
@@ -21,12 +21,20 @@
 //!    (exact: `b_k(j) = min_i max(b_{k-1}(i), w_ij)`), then, over the edges with `w_ij <= B*`,
 //!    the path of least sum of squared joint steps `Σ |Δq|²` (the tie-break; a lexicographic
 //!    (max, sum) recursion would not be exact, as a larger sum can win after a dominating step).
-//! 3. **Refinement** (inside [`smoothest_path`]): projected descent on the p-norm `Σ (Δq_{k,i} / m)^p` (p = 8,
-//!    32, 128, a smooth stand-in for the maximum, `m` the current largest step), each knot moved
-//!    along its gradient and put back on its target by [`crate::inverse::solve_position`] seeded
-//!    at the moved point (a projection onto the target's solution set within the limits). A
-//!    step is kept only if it lowers the p-norm; the path returned is the best by its true
-//!    largest step, so the refinement never makes the DP's answer worse.
+//! 3. **Refinement** (inside [`smoothest_path`]): projected descent on the p-norm
+//!    `Σ (Δq_{k,i} / m)^p` (p = 8, 32, 128, a smooth stand-in for the maximum, `m` the current
+//!    largest step), each knot moved along its gradient and put back on its target by
+//!    [`crate::inverse::solve_position`] seeded at the moved point (a projection onto the
+//!    target's solution set within the limits). A step is kept only if it lowers the p-norm;
+//!    the best path by its true largest step is kept, so this never makes the DP's answer worse.
+//! 4. **Smoothing**: the same projected descent on the squared second differences
+//!    `Σ |q_{k+1} - 2 q_k + q_{k-1}|²`, keeping the largest step within 5% of stage 3's (and
+//!    never above the DP's). Why: the minimax criterion leaves the knots free up to the
+//!    bottleneck, and stage 3 ends on zig-zags that a time law through the knots turns into
+//!    large accelerations (on Korayem's path the smoothing divides the peak torques several
+//!    times for a few percent more step: compare the headlines of `korayem_fig5_joints` and
+//!    `korayem_fig7_torques`); the slack is what gives the smoothing room to move, since at
+//!    the strict minimax almost every move lengthens an active step.
 //!
 //! The answer is a local optimum of a non-convex problem: smaller than any path through the
 //! candidates (stage 2 is exact over them) and than the start of stage 3, not proven global.
@@ -44,7 +52,7 @@ pub const MAX_TARGETS: usize = 2_000;
 pub const MAX_SEEDS: usize = 1_000;
 /// Most candidates kept per target (bounds the DP's `K C²` work and its memory).
 pub const MAX_CANDIDATES: usize = 1_000;
-/// Most refinement iterations per p-norm stage.
+/// Most iterations of each descent stage.
 pub const MAX_REFINE_ITERS: usize = 10_000;
 
 /// Settings of [`smoothest_path`].
@@ -56,7 +64,8 @@ pub struct PathSearchParams {
     pub max_candidates: usize,
     /// Candidates within this of each other in every joint are one (rad or m, in (0, 1]).
     pub merge_tol: f64,
-    /// Refinement iterations per p-norm stage (0 to [`MAX_REFINE_ITERS`]; 0: the DP's path).
+    /// Iterations of each descent (the three p-norm stages and the smoothing; 0 to
+    /// [`MAX_REFINE_ITERS`]; 0: the DP's path).
     pub refine_iters: usize,
     /// The inverse-kinematics settings of every solve.
     pub ik: IkParams,
@@ -96,6 +105,10 @@ pub struct JointPath<const N: usize> {
     pub knots: Vec<SVector<f64, N>>,
     /// Its largest knot-to-knot joint change (rad or m).
     pub largest_step: f64,
+    /// The smallest largest step the minimax refinement (stage 3) found; [`Self::knots`] is
+    /// its smoothed successor, whose largest step is at most 5% more (and never more than the
+    /// DP's).
+    pub minimax_step: f64,
     /// The largest step of the DP's path through the candidates, before refinement.
     pub dp_largest_step: f64,
     /// Candidates per target.
@@ -236,15 +249,94 @@ fn p_norm<const N: usize>(knots: &[SVector<f64, N>], scale: f64, p: i32) -> f64 
     knots.windows(2).map(|w| ((w[1] - w[0]) / scale).iter().map(|d| d.powi(p)).sum::<f64>()).sum()
 }
 
-/// Stage 3: the refinement of `knots` (one per target, each reaching it) described in the
-/// module docs. Returns the best path found by its largest step (`knots` itself if nothing
-/// better was found).
+/// How much the smoothing stage may let the largest step grow, relative to the minimax found
+/// (never beyond the DP's).
+const SMOOTHING_SLACK: f64 = 0.05;
+
+/// A path and its objective's value and gradient (one vector per knot).
+type Scored<const N: usize> = (Vec<SVector<f64, N>>, f64, Vec<SVector<f64, N>>);
+
+/// A path objective: its value and gradient.
+type Objective<'a, const N: usize> = &'a dyn Fn(&[SVector<f64, N>]) -> (f64, Vec<SVector<f64, N>>);
+
+/// Projected descent: each knot moved against the gradient (the largest move `alpha`), then put
+/// back on its target by the nearest-to-seed IK; a move is kept if `admissible` accepts the new
+/// path and the objective decreases (then `alpha` grows by 1.5, else it halves).
+fn descend<const N: usize>(
+    chain: &SerialChain<N>,
+    targets: &[Vector3<f64>],
+    start: Scored<N>,
+    params: &PathSearchParams,
+    objective: Objective<'_, N>,
+    admissible: &mut dyn FnMut(&[SVector<f64, N>]) -> bool,
+    alpha0: f64,
+) -> Vec<SVector<f64, N>> {
+    let (mut q, mut value, mut grad) = start;
+    let mut alpha = alpha0;
+    for _ in 0..params.refine_iters {
+        let big = grad.iter().map(|g| g.amax()).fold(0.0, f64::max);
+        if !(big > 0.0) || !(alpha > 1e-9 * alpha0) {
+            break;
+        }
+        let moved: Option<Vec<SVector<f64, N>>> = q
+            .iter()
+            .zip(&grad)
+            .zip(targets)
+            .map(|((qk, gk), x)| {
+                let seed = chain.clamp(&(qk - gk * (alpha / big)));
+                solve_position(chain, x, &seed, &params.ik)
+                    .ok()
+                    .filter(|s| s.residual_m <= params.ik.tol_m && chain.within_limits(&s.joints))
+                    .map(|s| s.joints)
+            })
+            .collect();
+        if let Some(m) = moved.filter(|m| admissible(m)) {
+            let (v, g) = objective(&m);
+            if v < value {
+                (q, value, grad) = (m, v, g);
+                alpha *= 1.5;
+                continue;
+            }
+        }
+        alpha *= 0.5;
+    }
+    q
+}
+
+/// `Σ (Δq_{k,i} / scale)^p` (p even) and its gradient.
+fn p_norm_scored<const N: usize>(q: &[SVector<f64, N>], scale: f64, p: i32) -> (f64, Vec<SVector<f64, N>>) {
+    let mut grad = vec![SVector::<f64, N>::zeros(); q.len()];
+    for k in 0..q.len().saturating_sub(1) {
+        let g = ((q[k + 1] - q[k]) / scale).map(|d| f64::from(p) * d.powi(p - 1) / scale);
+        grad[k + 1] += g;
+        grad[k] -= g;
+    }
+    (p_norm(q, scale, p), grad)
+}
+
+/// `Σ |q_{k+1} - 2 q_k + q_{k-1}|²` (the squared second differences) and its gradient.
+fn curvature_scored<const N: usize>(q: &[SVector<f64, N>]) -> (f64, Vec<SVector<f64, N>>) {
+    let mut grad = vec![SVector::<f64, N>::zeros(); q.len()];
+    let mut value = 0.0;
+    for k in 1..q.len().saturating_sub(1) {
+        let r = q[k + 1] - q[k] * 2.0 + q[k - 1];
+        value += r.norm_squared();
+        grad[k - 1] += r * 2.0;
+        grad[k] -= r * 4.0;
+        grad[k + 1] += r * 2.0;
+    }
+    (value, grad)
+}
+
+/// Stages 3 and 4: the refinement of `knots` (one per target, each reaching it) described in
+/// the module docs: the smoothed path (its largest step at most that of `knots`) and the
+/// largest step of stage 3's best path.
 fn refine<const N: usize>(
     chain: &SerialChain<N>,
     targets: &[Vector3<f64>],
     knots: &[SVector<f64, N>],
     params: &PathSearchParams,
-) -> Vec<SVector<f64, N>> {
+) -> (Vec<SVector<f64, N>>, f64) {
     let mut best = knots.to_vec();
     let mut best_step = largest_step(&best);
     let mut q = best.clone();
@@ -253,46 +345,24 @@ fn refine<const N: usize>(
         if !(scale > 0.0) {
             break;
         }
-        let mut value = p_norm(&q, scale, p);
-        let mut alpha = 0.25 * scale;
-        for _ in 0..params.refine_iters {
-            let mut grad = vec![SVector::<f64, N>::zeros(); q.len()];
-            for k in 0..q.len() - 1 {
-                let g = ((q[k + 1] - q[k]) / scale).map(|d| f64::from(p) * d.powi(p - 1) / scale);
-                grad[k + 1] += g;
-                grad[k] -= g;
+        let objective = |m: &[SVector<f64, N>]| p_norm_scored(m, scale, p);
+        let mut record = |m: &[SVector<f64, N>]| {
+            let s = largest_step(m);
+            if s < best_step {
+                (best, best_step) = (m.to_vec(), s);
             }
-            let big = grad.iter().map(|g| g.amax()).fold(0.0, f64::max);
-            if !(big > 0.0) || !(alpha > 1e-9 * scale) {
-                break;
-            }
-            let moved: Option<Vec<SVector<f64, N>>> = q
-                .iter()
-                .zip(&grad)
-                .zip(targets)
-                .map(|((qk, gk), x)| {
-                    let seed = chain.clamp(&(qk - gk * (alpha / big)));
-                    solve_position(chain, x, &seed, &params.ik)
-                        .ok()
-                        .filter(|s| s.residual_m <= params.ik.tol_m && chain.within_limits(&s.joints))
-                        .map(|s| s.joints)
-                })
-                .collect();
-            match moved {
-                Some(m) if p_norm(&m, scale, p) < value => {
-                    value = p_norm(&m, scale, p);
-                    q = m;
-                    alpha *= 1.5;
-                    let s = largest_step(&q);
-                    if s < best_step {
-                        (best, best_step) = (q.clone(), s);
-                    }
-                }
-                _ => alpha *= 0.5,
-            }
-        }
+            true
+        };
+        let (v, g) = objective(&q);
+        q = descend(chain, targets, (q, v, g), params, &objective, &mut record, 0.25 * scale);
     }
-    best
+    // Stage 4: less curvature (the accelerations of any time law through the knots) at no
+    // larger a largest step.
+    let (v, g) = curvature_scored(&best);
+    let bound = (best_step * (1.0 + SMOOTHING_SLACK)).min(largest_step(knots));
+    let mut within = |m: &[SVector<f64, N>]| largest_step(m) <= bound;
+    let alpha = 0.25 * best_step;
+    (descend(chain, targets, (best.clone(), v, g), params, &curvature_scored, &mut within, alpha), best_step)
 }
 
 /// The joint path through `targets` with the smallest largest knot-to-knot change the three
@@ -335,11 +405,12 @@ pub fn smoothest_path<const N: usize>(
     let (path, dp_largest_step) =
         bottleneck_path(&layers).ok_or(crate::ArmError::Overflow { what: "path" })?;
     let dp: Vec<SVector<f64, N>> = path.iter().zip(&layers).map(|(&i, l)| l[i]).collect();
-    let knots = refine(chain, targets, &dp, params);
+    let (knots, minimax_step) = refine(chain, targets, &dp, params);
     let largest = largest_step(&knots);
     Ok(JointPath {
         knots,
         largest_step: largest,
+        minimax_step,
         dp_largest_step,
         candidates: layers.iter().map(Vec::len).collect(),
     })

@@ -59,7 +59,8 @@ mod tests {
 
     /// The smooth path reaches every point to 1e-10 m (forward map), stays within the ranges
     /// (4-1), and its largest step is no larger than the continuation branch's, than the DP's
-    /// over its candidates, or than any of 2000 random paths through those candidates.
+    /// over its candidates, or than any of 2000 random paths through those candidates, and at
+    /// most 5% above the minimax stage's.
     #[test]
     fn the_smoothest_branch_reaches_the_arc_and_beats_the_continuation() {
         let (chain, path) = (arm(), PropulsionPath::default());
@@ -73,6 +74,7 @@ mod tests {
         let continuation = largest_step(&JointTrajectory::korayem().unwrap().digitised());
         assert!(smooth.largest_step <= continuation, "{} vs {}", smooth.largest_step, continuation);
         assert!(smooth.largest_step <= smooth.dp_largest_step);
+        assert!(smooth.largest_step <= 1.05 * smooth.minimax_step);
         let layers = candidates(&chain, &points, &[base_position()], &params).unwrap();
         let mut rng = 0x2545_f491_4f6c_dd1du64;
         for _ in 0..2000 {

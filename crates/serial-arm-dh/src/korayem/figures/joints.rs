@@ -98,6 +98,12 @@ fn joints_figure<const N: usize>(
             "the minimax path over the IK branches and the redundancy (serial_arm_dh::path_search)",
         ),
         Headline::new(
+            "largest joint change between points, minimax before smoothing",
+            shown_step(smooth.minimax_step),
+            unit,
+            "stage 3 of the search; the smoothing may add up to 5% for less curvature",
+        ),
+        Headline::new(
             &format!("largest joint change between points, {alternative}"),
             shown_step(step),
             unit,
