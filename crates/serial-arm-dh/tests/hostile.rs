@@ -355,6 +355,18 @@ fn path_search_entry_points() {
             smoothest_path(&arm, &t, &[korayem::base_position()], &p).map(|r| (r.knots, r.largest_step)),
         )
     });
+    // Reachable targets (the wrist at joint samples within the ranges), so most calls are `Ok`.
+    let reachable = proptest::collection::vec(joints(), 2..5).prop_map(move |qs| {
+        qs.iter().map(|q| korayem::arm().end_position_unchecked(&korayem::arm().clamp(q))).collect::<Vec<_>>()
+    });
+    test_support::check_n(
+        "path_search::smoothest_path (reachable)",
+        cases,
+        (reachable, params()),
+        |(t, p)| {
+            Outcome::of(smoothest_path(&arm, &t, &[], &p).map(|r| (r.knots, r.largest_step, r.minimax_step)))
+        },
+    );
     test_support::check_n("path_search::candidates", cases, (targets(), params()), |(t, p)| {
         Outcome::of(candidates(&arm, &t, &[], &p))
     });
