@@ -78,3 +78,19 @@ range_deg = [-120.0, 120.0]
     let err = (figures()[0].run)(&bad).unwrap_err().to_string();
     assert!(err.contains("bad.toml"), "{err}");
 }
+
+/// The headlines of the path figures (both IK branches), three decimals.
+#[test]
+fn path_figure_headlines() {
+    use workspace_sweep::figure::format_fixed;
+    let ids = ["korayem_fig5_joints", "korayem_fig7_torques", "korayem_time_law"];
+    for spec in figures().into_iter().filter(|s| ids.contains(&s.id)) {
+        let fig = (spec.run)(&FigureContext::paper(Resolution::Snapshot)).unwrap();
+        let text: String = fig
+            .headlines
+            .iter()
+            .map(|h| format!("{} = {} {}\n", h.name, format_fixed(h.value, 3), h.unit))
+            .collect();
+        insta::assert_snapshot!(format!("{}_headlines", spec.id), text);
+    }
+}

@@ -1,7 +1,9 @@
 //! Korayem's wheelchair-propulsion simulation (Sec. "Simulation", Fig. 5): the wrist follows 14
 //! points on a 75° arc (from -15° to 60°) of the hand rim, a circle of diameter 0.50 m centred
 //! at (0.14, -0.04, 0.45) m in the base frame; the joint displacements come from the inverse
-//! kinematics and are continuous from point to point.
+//! kinematics and are continuous from point to point. [`JointTrajectory`] follows one IK branch
+//! by continuation from a seed; the figures take the smoothest branch instead
+//! ([`super::branch`]) and show this one beside it.
 //!
 //! **Reading of the arc** (the paper says only "according to the vertical axis on the ring"; the
 //! evidence is in the errata): the rim lies in the wheel's plane, the sagittal y-z plane through
