@@ -17,9 +17,10 @@
 //!
 //! **The path metrics stay on the continuation branch** from Table 2's base position, not the
 //! smoothest branch of `korayem_fig5_joints` / `korayem_fig7_torques`
-//! ([`super::branch::smoothest_knots`]): the branch search costs some 25-60 ms per design
-//! (snapshot to full settings, measured in the test profile), ten times or more the rest of
-//! the group, and its local optimum moves by a few tenths of a degree with its settings. The
+//! ([`super::branch::smoothest_knots`]): the branch search solves hundreds of inverse
+//! kinematics per point (its candidates, forwards and backwards, and every descent step)
+//! against the continuation's sixteen, so it would cost the group many times over, more than
+//! the workspace group too; and its local optimum moves a little with its settings. The
 //! figures give both branches; `korayem_fig7_torques`'s headline "peak |outer-shoulder torque|
 //! (joints 3-5) with rim force, continuation branch from Table 2's base position" is this
 //! group's `peak_shoulder_torque`.
