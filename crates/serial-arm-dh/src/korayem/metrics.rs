@@ -15,6 +15,16 @@
 //! sample count has a similar bias) but is no absolute volume; `korayem_fig4_volume` gives that.
 //! The path metrics are within 0.4% of 1001 time samples at the default 101.
 //!
+//! **The path metrics stay on the continuation branch** from Table 2's base position, not the
+//! smoothest branch of `korayem_fig5_joints` / `korayem_fig7_torques`
+//! ([`super::branch::smoothest_knots`]): the branch search solves hundreds of inverse
+//! kinematics per point (its candidates, forwards and backwards, and every descent step)
+//! against the continuation's sixteen, so it would cost the group many times over, more than
+//! the workspace group too; and its local optimum moves a little with its settings. The
+//! figures give both branches; `korayem_fig7_torques`'s headline "peak |outer-shoulder torque|
+//! (joints 3-5) with rim force, continuation branch from Table 2's base position" is this
+//! group's `peak_shoulder_torque`.
+//!
 //! A path that leaves the reachable workspace within the joint ranges makes the design invalid
 //! with [`crate::ArmError::Unreachable`]'s message (which point, how far): the arc must be
 //! reachable for the torques to exist. The test level is the figures' snapshot resolution
