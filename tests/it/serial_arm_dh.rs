@@ -62,7 +62,7 @@ fn closed_form_and_numerical_ik_agree_through_the_public_api() {
 #[test]
 fn the_kinematic_figures_are_registered() {
     let ids: Vec<&str> = serial_arm_dh::korayem::figures::figures().iter().map(|f| f.id).collect();
-    for id in ["korayem_fig3_plan", "korayem_fig4_volume", "korayem_fig5_joints"] {
+    for id in ["korayem_fig3_plan", "korayem_fig4_volume", "korayem_fig4_membership", "korayem_fig5_joints"] {
         assert!(ids.contains(&id), "{id} missing from {ids:?}");
     }
 }

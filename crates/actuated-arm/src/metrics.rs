@@ -234,13 +234,7 @@ mod tests {
 
     fn all(res: MetricResolution) -> Vec<(&'static str, f64)> {
         let spec = mechanism();
-        let v = (spec.paper_design)();
-        spec.groups
-            .iter()
-            .flat_map(|g| {
-                g.metrics.iter().map(|m| m.name).zip((g.eval)(&v, res).unwrap()).collect::<Vec<_>>()
-            })
-            .collect()
+        spec.evaluate(&(spec.paper_design)(), res).unwrap()
     }
 
     #[test]

@@ -25,7 +25,7 @@ pub trait LeastSquares<const M: usize, const N: usize> {
 }
 
 /// Lower and upper bounds of the unknowns (use `±f64::INFINITY` for a free unknown). Private
-/// fields: built by [`Bounds::new`] (no NaN, `lower <= upper`), so that [`Bounds::clamp`]
+/// fields: built by [`Bounds::new`] (no NaN, `lower <= upper`), so that [`Bounds::project`]
 /// never meets crossed bounds.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Bounds<const N: usize> {

@@ -14,6 +14,15 @@ fn figure_tables() {
     }
 }
 
+/// The headlines of every figure (the torque figure's included), beside the tables.
+#[test]
+fn figure_headlines() {
+    for spec in figures() {
+        let fig = (spec.run)(&FigureContext::paper(Resolution::Snapshot)).unwrap();
+        insta::assert_snapshot!(format!("{}_headlines", spec.id), fig.headlines_text());
+    }
+}
+
 #[test]
 fn kinematic_figures_run_on_a_users_chain() {
     // A 4-joint arm in modified DH with a prismatic joint, as a user's TOML design.
@@ -77,20 +86,4 @@ range_deg = [-120.0, 120.0]
     };
     let err = (figures()[0].run)(&bad).unwrap_err().to_string();
     assert!(err.contains("bad.toml"), "{err}");
-}
-
-/// The headlines of the path figures (both IK branches), three decimals.
-#[test]
-fn path_figure_headlines() {
-    use workspace_sweep::figure::format_fixed;
-    let ids = ["korayem_fig5_joints", "korayem_fig7_torques", "korayem_time_law"];
-    for spec in figures().into_iter().filter(|s| ids.contains(&s.id)) {
-        let fig = (spec.run)(&FigureContext::paper(Resolution::Snapshot)).unwrap();
-        let text: String = fig
-            .headlines
-            .iter()
-            .map(|h| format!("{} = {} {}\n", h.name, format_fixed(h.value, 3), h.unit))
-            .collect();
-        insta::assert_snapshot!(format!("{}_headlines", spec.id), text);
-    }
 }

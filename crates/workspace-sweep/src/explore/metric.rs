@@ -105,6 +105,21 @@ pub struct MechanismSpec {
 }
 
 impl MechanismSpec {
+    /// Every metric of `design` at `resolution`, `(name, value)` in registry order: each group
+    /// evaluated once.
+    pub fn evaluate(
+        &self,
+        design: &serde_json::Value,
+        resolution: MetricResolution,
+    ) -> Result<Vec<(&'static str, f64)>, DesignError> {
+        let mut out = Vec::new();
+        for g in &self.groups {
+            let values = (g.eval)(design, resolution)?;
+            out.extend(g.metrics.iter().map(|m| m.name).zip(values));
+        }
+        Ok(out)
+    }
+
     /// Every metric with its group index and its index inside the group, in registry order.
     pub fn metrics(&self) -> impl Iterator<Item = (usize, usize, &MetricSpec)> {
         self.groups
