@@ -187,13 +187,19 @@ impl OccupancyGrid {
             return;
         }
         self.settle();
-        later.settle();
         if self.bits.is_empty() {
+            later.settle();
             self.bits = later.bits;
-        } else {
-            for (a, b) in self.bits.iter_mut().zip(&later.bits) {
-                *a |= b;
-            }
+            return;
+        }
+        // Set `later`'s buffered cells straight into our bits: a chunk of a sweep holds a few
+        // thousand cells, so allocating and OR-ing a whole bit array for it would cost more
+        // than the cells themselves (and run on the one thread that merges).
+        for &i in &later.pending {
+            self.bits[i as usize / 64] |= 1 << (i % 64);
+        }
+        for (a, b) in self.bits.iter_mut().zip(&later.bits) {
+            *a |= b;
         }
     }
 }
