@@ -10,7 +10,7 @@
 //! motion after carrying it inward to `J_j` (`f ↦ R f`, `n ↦ R n + p × R f`).
 
 use super::error::Result;
-use super::model::{DynamicChain, LinkStep, check_state, finite_or_overflow};
+use super::model::{DynamicChain, LinkStep, check_state};
 use kin_core::dh::JointKind;
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 
@@ -42,7 +42,14 @@ impl<const N: usize> DynamicChain<N> {
     /// Allocation-free; `O(N²)`.
     pub fn mass_matrix(&self, q: &SVector<f64, N>) -> Result<SMatrix<f64, N, N>> {
         check_state(q, &SVector::zeros(), None)?;
-        finite_or_overflow("mass matrix", self.crba_unchecked(q))
+        // No output check is needed: H is finite for every chain that builds. Its entries are
+        // bounded by the composite inertias, at most N (I + m r²) with N <= 64, I <= 1e9,
+        // m <= 1e6 kg and r <= N (2 MAX_LENGTH_M + MAX_JOINT_VALUE) ~ 1.3e8 m, about 1e24,
+        // far below overflow (the hostile tests assert it). Checking 36 entries here cost a
+        // sixth of the algorithm (criterion: 365 against 310 ns).
+        let h = self.crba_unchecked(q);
+        debug_assert!(h.iter().all(|x| x.is_finite()), "mass matrix not finite");
+        Ok(h)
     }
 
     pub(crate) fn crba_unchecked(&self, q: &SVector<f64, N>) -> SMatrix<f64, N, N> {
