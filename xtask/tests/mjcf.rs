@@ -349,7 +349,8 @@ fn korayem_sites_are_our_forward_kinematics() {
             assert!(site.rotation.angle_to(&expected.rotation) < 1e-14);
         }
     }
-    // The inertias add up to the arm's mass (the placeholders of the massless links aside).
+    // The inertias add up to the arm's mass (the 1e-14 kg that MuJoCo needs on each of our massless
+    // links, `MUJOCO_MIN_LINK_MASS`, lies within the tolerance).
     let chain = serial_arm_dh::korayem::anthropometry::korayem_dynamic_chain(&Default::default()).unwrap();
     let mass: f64 =
         root.all().into_iter().filter(|n| n.name == "inertial").map(|n| n.nums("mass").unwrap()[0]).sum();

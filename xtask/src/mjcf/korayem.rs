@@ -13,7 +13,7 @@
 //! `mj_inverse` is RNEA and MuJoCo's `qM` is the CRBA mass matrix, with the joint limits' constraints
 //! disabled for the comparison (`sim/check_korayem.py` sets `mjDSBL_CONSTRAINT`). MuJoCo refuses
 //! moving bodies without mass, and links 1-4 are massless in our model (de Leva's segments sit
-//! on links 5 and 6): they get [`PLACEHOLDER_MASS`] kg and kg m², which changes the mass matrix
+//! on links 5 and 6): they get [`MUJOCO_MIN_LINK_MASS`] kg and kg m², which changes the mass matrix
 //! by at most ~1e-14 and the torques by ~1e-13 N m, far below the checks' tolerances.
 //!
 //! Only this file calls `serial_arm_dh` (see [`Arm`]).
@@ -31,7 +31,7 @@ use super::{Export, arr, body_at, capsule, design_or, header, quat};
 
 /// Mass (kg) and principal moments (kg m²) given to the links our model has massless: the least
 /// MuJoCo accepts is 1e-15 (`mjMINVAL`).
-pub const PLACEHOLDER_MASS: f64 = 1e-14;
+pub const MUJOCO_MIN_LINK_MASS: f64 = 1e-14;
 
 /// Seed of the random states.
 pub const SEED: u64 = 14;
@@ -120,8 +120,8 @@ fn link_body(arm: &Arm, k: usize, j: &[Isometry3<f64>; 6], post: &[Isometry3<f64
     } else {
         Element::new("inertial")
             .nums("pos", &[0.0; 3])
-            .num("mass", PLACEHOLDER_MASS)
-            .nums("diaginertia", &[PLACEHOLDER_MASS; 3])
+            .num("mass", MUJOCO_MIN_LINK_MASS)
+            .nums("diaginertia", &[MUJOCO_MIN_LINK_MASS; 3])
             .comment("massless in our model; MuJoCo needs some mass on a moving body")
     });
     let (lo, hi) = arm.limits[k];
