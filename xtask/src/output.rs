@@ -63,10 +63,11 @@ fn cleanup_all() {
     }
 }
 
-/// Registers `path` for deletion on SIGINT and creates it with `create`, both under the
-/// registry's lock: the handler (which takes the lock after announcing [`EXITING`]) either sees
-/// the path after it exists or no creation starts, so nothing is created after its cleanup.
-fn register_and_create<T>(path: &Path, create: impl FnOnce() -> Result<T>) -> Result<T> {
+/// Runs `f`, a change to the files inside registered staging paths, under the registry's lock:
+/// the handler (which takes the lock after announcing [`EXITING`]) waits for a change under way
+/// and no change starts after its cleanup began, so `remove_dir_all` never races a file being
+/// created in the folder it deletes (which would leave the folder behind).
+fn guarded<T>(f: impl FnOnce(&mut Vec<PathBuf>) -> Result<T>) -> Result<T> {
     let mut registry = STAGING.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
     if STATE.load(Ordering::SeqCst) == EXITING {
         drop(registry);
@@ -75,8 +76,16 @@ fn register_and_create<T>(path: &Path, create: impl FnOnce() -> Result<T>) -> Re
             std::thread::park();
         }
     }
-    registry.push(path.to_path_buf());
-    create()
+    f(&mut registry)
+}
+
+/// Registers `path` for deletion on SIGINT and creates it with `create`, both under the
+/// registry's lock (see [`guarded`]), so nothing is created after the handler's cleanup.
+fn register_and_create<T>(path: &Path, create: impl FnOnce() -> Result<T>) -> Result<T> {
+    guarded(|registry| {
+        registry.push(path.to_path_buf());
+        create()
+    })
 }
 
 fn unregister(path: &Path) {
@@ -127,30 +136,26 @@ impl StagedDir {
         remove_stale(target);
         let me = Self { target: target.to_path_buf(), staging, written: Vec::new(), committed: false };
         register_and_create(&me.staging, || {
-            std::fs::create_dir(&me.staging).map_err(XtaskError::io("cannot create", &me.staging))
-        })?;
-        if target.is_dir() {
-            for entry in std::fs::read_dir(target).map_err(XtaskError::io("cannot read", target))? {
-                let entry = entry.map_err(XtaskError::io("cannot read", target))?;
-                if entry.file_type().map(|t| t.is_file()).unwrap_or(false) {
-                    let to = me.staging.join(entry.file_name());
-                    std::fs::copy(entry.path(), &to).map_err(XtaskError::io("cannot copy to", &to))?;
+            std::fs::create_dir(&me.staging).map_err(XtaskError::io("cannot create", &me.staging))?;
+            if target.is_dir() {
+                for entry in std::fs::read_dir(target).map_err(XtaskError::io("cannot read", target))? {
+                    let entry = entry.map_err(XtaskError::io("cannot read", target))?;
+                    if entry.file_type().map(|t| t.is_file()).unwrap_or(false) {
+                        let to = me.staging.join(entry.file_name());
+                        std::fs::copy(entry.path(), &to).map_err(XtaskError::io("cannot copy to", &to))?;
+                    }
                 }
             }
-        }
+            Ok(())
+        })?;
         Ok(me)
     }
 
-    /// The path of `name` inside the staging folder (for writers that take a path).
-    pub fn path(&mut self, name: &str) -> PathBuf {
-        self.written.push(name.to_string());
-        self.staging.join(name)
-    }
-
-    /// Writes `name` into the staging folder.
+    /// Writes `name` into the staging folder (under the SIGINT guard, see [`guarded`]).
     pub fn write(&mut self, name: &str, bytes: &[u8]) -> Result<()> {
-        let path = self.path(name);
-        std::fs::write(&path, bytes).map_err(XtaskError::io("cannot write", &path))
+        self.written.push(name.to_string());
+        let path = self.staging.join(name);
+        guarded(|_| std::fs::write(&path, bytes).map_err(XtaskError::io("cannot write", &path)))
     }
 
     /// The current text of `name` (the target's copy, or what this run wrote), if any.

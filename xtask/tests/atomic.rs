@@ -94,10 +94,10 @@ fn delays(n: usize, max_ms: u64) -> Vec<u64> {
         .collect()
 }
 
-fn kill_at_random_points(signal: nix::sys::signal::Signal, tag: &str) {
+fn kill_at_random_points(signal: nix::sys::signal::Signal, tag: &str, runs: usize, max_ms: u64) {
     let (out, old, new) = setup(tag);
     let (mut saw_old, mut saw_new) = (0, 0);
-    for ms in delays(12, 1500) {
+    for ms in delays(runs, max_ms) {
         let mut child = figures_cmd(&out).spawn().unwrap();
         std::thread::sleep(Duration::from_millis(ms));
         let pid = nix::unistd::Pid::from_raw(child.id() as i32);
@@ -125,12 +125,19 @@ fn kill_at_random_points(signal: nix::sys::signal::Signal, tag: &str) {
 
 #[test]
 fn sigint_at_random_points_leaves_old_or_new_set_and_no_staging() {
-    kill_at_random_points(nix::sys::signal::Signal::SIGINT, "int");
+    kill_at_random_points(nix::sys::signal::Signal::SIGINT, "int", 12, 1500);
+}
+
+/// The first ~150 ms, where the staging folder is created and filled with a copy of the old set
+/// (a SIGINT there once left the staging folder behind: its deletion raced the copy).
+#[test]
+fn sigint_while_staging_is_set_up_leaves_no_staging() {
+    kill_at_random_points(nix::sys::signal::Signal::SIGINT, "int-early", 40, 150);
 }
 
 #[test]
 fn sigkill_at_random_points_leaves_old_or_new_set() {
-    kill_at_random_points(nix::sys::signal::Signal::SIGKILL, "kill");
+    kill_at_random_points(nix::sys::signal::Signal::SIGKILL, "kill", 12, 1500);
 }
 
 #[test]
