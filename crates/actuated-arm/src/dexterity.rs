@@ -290,7 +290,16 @@ impl Reachable<'_> {
     }
 
     fn any_twist(&self, azimuth: f64, tilt: f64, twist_steps: usize) -> bool {
-        (0..twist_steps).any(|k| {
+        self.reaching_twist(azimuth, tilt, twist_steps, 0).is_some()
+    }
+
+    /// The index `k` of a twist `-π + 2π k / twist_steps` that reaches (azimuth, tilt), trying
+    /// `first` first and then the others in turn; `None` if none does. Whether some twist
+    /// reaches a direction does not depend on the order, so a march along a ray that starts
+    /// each tilt from the twist that reached the previous one gives the same answers for about
+    /// one evaluation per tilt instead of up to `twist_steps`.
+    fn reaching_twist(&self, azimuth: f64, tilt: f64, twist_steps: usize, first: usize) -> Option<usize> {
+        (first..twist_steps).chain(0..first.min(twist_steps)).find(|&k| {
             let tw = -PI + 2.0 * PI * k as f64 / twist_steps as f64;
             self.contains(&swing_twist_unchecked(azimuth, tilt, tw))
         })
@@ -376,9 +385,18 @@ pub fn section(
     Ok(azimuths
         .par_iter()
         .map(|&az| {
-            let inside = |t: f64| match twist {
+            // The twist that reached the last tilt is tried first at the next (see
+            // `reaching_twist`: the same answers, far fewer evaluations).
+            let mut warm = 0;
+            let mut inside = |t: f64| match twist {
                 Some(tw) => reach.contains(&swing_twist_unchecked(az, t, tw)),
-                None => reach.any_twist(az, t, res.twist_steps.max(1)),
+                None => match reach.reaching_twist(az, t, res.twist_steps.max(1), warm) {
+                    Some(k) => {
+                        warm = k;
+                        true
+                    }
+                    None => false,
+                },
             };
             if !inside(0.0) {
                 return SectionRay { azimuth: az, boundary_tilt: 0.0 };
