@@ -101,6 +101,71 @@ pub fn sin_cos_array<const N: usize>(x: &[f64; N]) -> ([f64; N], [f64; N]) {
     (s, c)
 }
 
+/// FreeBSD msun `e_acos.c`: the rational approximation `R(z) = z P(z) / Q(z)` of
+/// `(asin √z − √z) / √z` on [0, 1/4].
+const PS0: f64 = 1.666_666_666_666_666_574_15e-01;
+const PS1: f64 = -3.255_658_186_224_009_154_05e-01;
+const PS2: f64 = 2.012_125_321_348_629_258_81e-01;
+const PS3: f64 = -4.005_553_450_067_941_140_27e-02;
+const PS4: f64 = 7.915_349_942_898_145_321_76e-04;
+const PS5: f64 = 3.479_331_075_960_211_675_70e-05;
+const QS1: f64 = -2.403_394_911_734_414_218_78e+00;
+const QS2: f64 = 2.020_945_760_233_505_694_71e+00;
+const QS3: f64 = -6.882_839_716_054_532_930_30e-01;
+const QS4: f64 = 7.703_815_055_590_193_527_91e-02;
+/// π/2 split in two (FreeBSD `pio2_hi`, `pio2_lo`).
+const PIO2_HI: f64 = 1.570_796_326_794_896_558_00e+00;
+const PIO2_LO: f64 = 6.123_233_995_736_766_035_87e-17;
+
+#[inline(always)]
+fn acos_rational(z: f64) -> f64 {
+    let p = z * (PS0 + z * (PS1 + z * (PS2 + z * (PS3 + z * (PS4 + z * PS5)))));
+    let q = 1.0 + z * (QS1 + z * (QS2 + z * (QS3 + z * QS4)));
+    p / q
+}
+
+/// `acos x` for `x` in [-1, 1], inlined (libm's is an out-of-line call that dominated the
+/// parallel-shoulder inverse kinematics): the three ranges of FreeBSD msun `e_acos.c`,
+/// |x| < 1/2 by `π/2 − (x + x R(x²))`, and beyond by `2 asin √((1 ∓ x)/2)` with the same
+/// rational kernel. Within 1 ulp of libm (tested over millions of arguments); NaN for NaN and
+/// for |x| > 1, as libm.
+///
+/// ```
+/// let x = 0.3_f64;
+/// assert!((kin_core::trig::acos(x) - x.acos()).abs() <= f64::EPSILON);
+/// assert_eq!(kin_core::trig::acos(1.0), 0.0);
+/// ```
+#[inline]
+pub fn acos(x: f64) -> f64 {
+    let ax = x.abs();
+    if ax < 0.5 {
+        // The rational term is below 2^-57 of π/2 for |x| <= 2^-57, so no special case is needed.
+        let r = acos_rational(x * x);
+        PIO2_HI - (x - (PIO2_LO - x * r))
+    } else if x < 0.0 {
+        if ax >= 1.0 {
+            return if ax == 1.0 { 2.0 * PIO2_HI + 2.0 * PIO2_LO } else { f64::NAN };
+        }
+        let z = (1.0 + x) * 0.5;
+        let s = z.sqrt();
+        let w = acos_rational(z) * s - PIO2_LO;
+        2.0 * PIO2_HI - 2.0 * (s + w)
+    } else if ax < 1.0 {
+        let z = (1.0 - x) * 0.5;
+        let s = z.sqrt();
+        // s split into a 21-bit head and a tail, so that 2 (head + tail) is accurate.
+        let df = f64::from_bits(s.to_bits() & 0xffff_ffff_0000_0000);
+        let c = (z - df * df) / (s + df);
+        let w = acos_rational(z) * s + c;
+        2.0 * (df + w)
+    } else if x == 1.0 {
+        0.0
+    } else {
+        // x > 1 or NaN.
+        f64::NAN
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -114,6 +179,52 @@ mod tests {
             [m, m.next_up(), m.next_down(), m + 1e-9, m - 1e-9]
         });
         sweep.chain(near).chain([1e4 + 0.3, -9.9e4, 1.5e5, 1e300, -0.0, 5e-300])
+    }
+
+    /// Units in the last place between two finite floats of the same sign.
+    fn ulps(a: f64, b: f64) -> u64 {
+        (a.to_bits() as i64 - b.to_bits() as i64).unsigned_abs()
+    }
+
+    #[test]
+    fn acos_within_one_ulp_of_libm() {
+        let n = 2_000_000;
+        let mut worst = 0;
+        for i in 0..=n {
+            // Uniform in [-1, 1], plus the neighbourhoods of 0, ±1/2 and ±1 at fine spacing.
+            let u = -1.0 + 2.0 * i as f64 / n as f64;
+            for x in [
+                u,
+                0.5 + u * 1e-6,
+                -0.5 + u * 1e-6,
+                1.0 - (u + 1.0) * 1e-9,
+                -1.0 + (u + 1.0) * 1e-9,
+                u * 1e-12,
+            ] {
+                let x = x.clamp(-1.0, 1.0);
+                let (a, b) = (acos(x), x.acos());
+                worst = worst.max(ulps(a, b));
+                assert!(ulps(a, b) <= 1, "acos({x:e}) = {a:e}, libm {b:e}");
+            }
+        }
+        assert!(worst <= 1);
+        // The ends and the out-of-domain arguments, as libm.
+        assert_eq!(acos(1.0), 0.0);
+        assert_eq!(acos(-1.0), core::f64::consts::PI);
+        assert_eq!(acos(0.0), core::f64::consts::FRAC_PI_2);
+        for bad in [1.0 + f64::EPSILON, -1.0 - f64::EPSILON, 2.0, f64::INFINITY, f64::NEG_INFINITY, f64::NAN]
+        {
+            assert!(acos(bad).is_nan() && bad.acos().is_nan(), "acos({bad})");
+        }
+    }
+
+    #[test]
+    fn acos_inverts_cos() {
+        // An independent check of the kernel's constants: cos(acos x) = x to rounding.
+        for i in 0..=100_000 {
+            let x = -1.0 + 2.0 * i as f64 / 100_000.0;
+            assert!((acos(x).cos() - x).abs() < 4e-16, "cos(acos({x}))");
+        }
     }
 
     #[test]

@@ -131,7 +131,7 @@ impl Mechanism {
         let m = rotation.matrix();
         // Eq. (14): cos φ = c_F c_A is R's (2, 2) entry. acos loses digits of φ near 0, where
         // Eq. (13) is flat (dl0/dφ = 0), so l0 keeps full precision.
-        let phi = m[(2, 2)].clamp(-1.0, 1.0).acos();
+        let phi = kin_core::trig::acos(m[(2, 2)].clamp(-1.0, 1.0));
         let l0 = self.central_length_unchecked(phi);
         let c = Vector3::new(0.0, 0.0, l0);
         let (b, p) = (self.base_points(), self.platform_points());
