@@ -114,7 +114,7 @@ const QS2: f64 = 2.020_945_760_233_505_694_71e+00;
 const QS3: f64 = -6.882_839_716_054_532_930_30e-01;
 const QS4: f64 = 7.703_815_055_590_193_527_91e-02;
 /// π/2 split in two (FreeBSD `pio2_hi`, `pio2_lo`).
-const PIO2_HI: f64 = 1.570_796_326_794_896_558_00e+00;
+const PIO2_HI: f64 = core::f64::consts::FRAC_PI_2; // 1.57079632679489655800e+00, FreeBSD `pio2_hi`
 const PIO2_LO: f64 = 6.123_233_995_736_766_035_87e-17;
 
 #[inline(always)]
