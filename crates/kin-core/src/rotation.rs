@@ -269,12 +269,40 @@ pub fn rotation_of(q: &nalgebra::UnitQuaternion<f64>) -> Rotation3<f64> {
 /// The angle (rad, in [0, π]) of the relative rotation `aᵀ b`: the geodesic distance on SO(3).
 #[inline]
 pub fn rotation_distance(a: &Rotation3<f64>, b: &Rotation3<f64>) -> f64 {
-    let m = a.matrix().transpose() * b.matrix();
+    rotation_angle(&Rotation3::from_matrix_unchecked(a.matrix().transpose() * b.matrix()))
+}
+
+/// The angle (rad, in [0, π]) of a rotation: its distance from the identity.
+#[inline]
+pub fn rotation_angle(r: &Rotation3<f64>) -> f64 {
+    let (c, s) = angle_cos_sin(r);
     // atan2 of |sin| and cos is accurate at both ends, unlike acos((tr - 1) / 2).
+    s.atan2(c)
+}
+
+/// `(cos θ, sin θ)` of the angle θ of `r`: `(tr − 1) / 2` and half the norm of the skew part.
+#[inline]
+fn angle_cos_sin(r: &Rotation3<f64>) -> (f64, f64) {
+    let m = r.matrix();
     let c = (m.trace() - 1.0) * 0.5;
     let v = nalgebra::Vector3::new(m[(2, 1)] - m[(1, 2)], m[(0, 2)] - m[(2, 0)], m[(1, 0)] - m[(0, 1)]);
-    let s = 0.5 * v.norm();
-    s.atan2(c)
+    (c, 0.5 * v.norm())
+}
+
+/// Whether the angle θ of `r` is at most α, for α in (0, π) given as `(sin α, cos α)`:
+/// `sin(α − θ) = sin α cos θ − cos α sin θ ≥ 0`, a sign instead of [`rotation_angle`]'s
+/// arctangent. It agrees with `rotation_angle(r) <= α` except where θ is within rounding of
+/// α; where samples can lie exactly on the boundary (a grid), compare [`rotation_angle`].
+///
+/// ```
+/// use kin_core::rotation::{rot_x, within_angle};
+/// let alpha = 0.5_f64.sin_cos();
+/// assert!(within_angle(&rot_x(0.49), alpha) && !within_angle(&rot_x(0.51), alpha));
+/// ```
+#[inline]
+pub fn within_angle(r: &Rotation3<f64>, (sin_alpha, cos_alpha): (f64, f64)) -> bool {
+    let (c, s) = angle_cos_sin(r);
+    sin_alpha * c - cos_alpha * s >= 0.0
 }
 
 #[cfg(test)]
@@ -284,6 +312,31 @@ mod tests {
     use approx::assert_relative_eq;
     use core::f64::consts::FRAC_PI_2;
     use proptest::prelude::*;
+
+    #[test]
+    fn within_angle_agrees_with_the_angle_and_distance_with_angle() {
+        let id = Rotation3::identity();
+        for i in 0..20_000u64 {
+            let r = crate::so3::random_rotation(7, i).to_rotation_matrix();
+            let angle = rotation_angle(&r);
+            assert_eq!(angle.to_bits(), rotation_distance(&id, &r).to_bits());
+            let (a, b) = (rot_x(0.3) * r, rot_z(-1.2) * r);
+            assert_relative_eq!(
+                rotation_distance(&a, &b),
+                rotation_angle(&(a.inverse() * b)),
+                epsilon = 1e-14
+            );
+            for alpha in [0.1, 0.5, 1.0, FRAC_PI_2, 2.0, 3.0] {
+                if (angle - alpha).abs() > 1e-12 {
+                    assert_eq!(
+                        within_angle(&r, alpha.sin_cos()),
+                        angle <= alpha,
+                        "angle {angle}, alpha {alpha}"
+                    );
+                }
+            }
+        }
+    }
 
     #[test]
     fn derivatives_match_finite_differences() {

@@ -189,21 +189,101 @@ impl So3Grid {
         self.len() == 0
     }
 
-    /// The ZYZ angles (α, β, γ) of sample `index` (in row-major order α, β, γ).
-    pub fn angles(&self, index: usize) -> (f64, f64, f64) {
+    /// The cell indices (i, j, k) in α, β, γ of sample `index` (row-major order α, β, γ).
+    #[inline]
+    fn cell(&self, index: usize) -> (usize, usize, usize) {
         let k = index % self.n_gamma;
         let j = (index / self.n_gamma) % self.n_beta;
         let i = index / (self.n_gamma * self.n_beta);
-        let alpha = TAU * (i as f64 + 0.5) / self.n_alpha as f64;
-        let cos_beta = 1.0 - 2.0 * (j as f64 + 0.5) / self.n_beta as f64;
-        let gamma = TAU * (k as f64 + 0.5) / self.n_gamma as f64;
-        (alpha, cos_beta.acos(), gamma)
+        (i, j, k)
+    }
+
+    /// α of cell `i` (rad).
+    #[inline]
+    fn alpha(&self, i: usize) -> f64 {
+        TAU * (i as f64 + 0.5) / self.n_alpha as f64
+    }
+
+    /// β of cell `j` (rad): the cells are equal in cos β.
+    #[inline]
+    fn beta(&self, j: usize) -> f64 {
+        (1.0 - 2.0 * (j as f64 + 0.5) / self.n_beta as f64).acos()
+    }
+
+    /// γ of cell `k` (rad).
+    #[inline]
+    fn gamma(&self, k: usize) -> f64 {
+        TAU * (k as f64 + 0.5) / self.n_gamma as f64
+    }
+
+    /// The ZYZ angles (α, β, γ) of sample `index` (in row-major order α, β, γ).
+    pub fn angles(&self, index: usize) -> (f64, f64, f64) {
+        let (i, j, k) = self.cell(index);
+        (self.alpha(i), self.beta(j), self.gamma(k))
     }
 
     /// Sample `index` with its weight `1 / len`.
     pub fn sample(&self, index: usize) -> WeightedRotation {
         let (a, b, g) = self.angles(index);
         WeightedRotation { rotation: rot_z(a) * rot_y(b) * rot_z(g), weight: 1.0 / self.len() as f64 }
+    }
+
+    /// The grid with its elementary rotations tabulated, for sweeps over many of its samples.
+    ///
+    /// Errors if `n_alpha + n_beta + n_gamma` exceeds [`MAX_TABLE_ROTATIONS`].
+    pub fn table(&self) -> Result<So3GridTable> {
+        let total = self.n_alpha.saturating_add(self.n_beta).saturating_add(self.n_gamma);
+        crate::input::count("n_alpha + n_beta + n_gamma of a tabulated grid", total, 3, MAX_TABLE_ROTATIONS)?;
+        Ok(So3GridTable {
+            grid: *self,
+            alpha: (0..self.n_alpha).map(|i| rot_z(self.alpha(i))).collect(),
+            beta: (0..self.n_beta).map(|j| rot_y(self.beta(j))).collect(),
+            gamma: (0..self.n_gamma).map(|k| rot_z(self.gamma(k))).collect(),
+        })
+    }
+}
+
+/// The largest `n_alpha + n_beta + n_gamma` of [`So3Grid::table`] (the table holds that many
+/// 3 x 3 matrices: 72 bytes each).
+pub const MAX_TABLE_ROTATIONS: usize = 1 << 22;
+
+/// An [`So3Grid`] with `Rz(α_i)`, `Ry(β_j)` and `Rz(γ_k)` of every cell computed once
+/// ([`So3Grid::table`]): [`So3GridTable::sample`] is bit for bit [`So3Grid::sample`], for two
+/// matrix products instead of three sines, three cosines, an arccosine and two products.
+///
+/// ```
+/// use kin_core::so3::So3Grid;
+/// let grid = So3Grid::new(8, 4, 6)?;
+/// let table = grid.table()?;
+/// assert!((0..grid.len()).all(|i| table.sample(i) == grid.sample(i)));
+/// # Ok::<(), kin_core::KinError>(())
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct So3GridTable {
+    grid: So3Grid,
+    alpha: Vec<Rotation3<f64>>,
+    beta: Vec<Rotation3<f64>>,
+    gamma: Vec<Rotation3<f64>>,
+}
+
+impl So3GridTable {
+    /// The grid tabulated.
+    pub fn grid(&self) -> &So3Grid {
+        &self.grid
+    }
+
+    /// Sample `index` with its weight `1 / len`: for `index < len`, bit for bit
+    /// [`So3Grid::sample`]; beyond, the index wraps modulo `len` (where the grid's own `sample`
+    /// turns α past 2π: the same rotation up to rounding).
+    #[inline]
+    pub fn sample(&self, index: usize) -> WeightedRotation {
+        let (i, j, k) = self.grid.cell(index);
+        // `cell` keeps j < n_beta and k < n_gamma, and i < n_alpha for index < len.
+        let i = if i < self.grid.n_alpha { i } else { i % self.grid.n_alpha };
+        WeightedRotation {
+            rotation: self.alpha[i] * self.beta[j] * self.gamma[k],
+            weight: 1.0 / self.grid.len() as f64,
+        }
     }
 }
 
@@ -233,6 +313,24 @@ mod tests {
             let r = g.sample(i).rotation;
             assert!((r.matrix().determinant() - 1.0).abs() < 1e-12);
         }
+    }
+
+    #[test]
+    fn tabulated_grid_is_bit_identical_and_wraps() {
+        for (a, b, g) in [(1, 1, 1), (8, 4, 6), (7, 5, 3), (64, 32, 64)] {
+            let grid = So3Grid::new(a, b, g).unwrap();
+            let t = grid.table().unwrap();
+            for i in 0..grid.len() {
+                assert_eq!(t.sample(i), grid.sample(i), "grid {a}x{b}x{g}, sample {i}");
+            }
+            let len = grid.len();
+            assert_eq!(t.sample(len + 3), t.sample(3));
+            assert!(
+                (t.sample(len + 3).rotation.matrix() - grid.sample(len + 3).rotation.matrix()).norm() < 1e-13
+            );
+        }
+        let huge = So3Grid::new(1 << 22, 1, 2).unwrap();
+        assert!(huge.table().is_err());
     }
 
     #[test]

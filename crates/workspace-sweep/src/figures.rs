@@ -5,9 +5,8 @@
 //! equal-measure grid of `kin_core::so3` and the seeded random stream converging to it, which is
 //! what makes the dexterity fractions of Suh et al.'s Algorithm 1 trustworthy.
 
-use kin_core::rotation::rotation_distance;
+use kin_core::rotation::{rotation_angle, within_angle};
 use kin_core::so3::{So3Grid, fraction_within_angle, random_rotation, super_fibonacci};
-use nalgebra::Rotation3;
 
 use crate::figure::{
     Column, Figure, FigureContext, FigureError, FigureSpec, Headline, Plot, Series, SeriesStyle, Table, Value,
@@ -52,25 +51,33 @@ fn coverage(n: usize, sampler: Sampler) -> Result<(usize, [f64; 5]), FigureError
         Sampler::Grid => grid.len(),
         _ => n,
     };
-    let id = Rotation3::identity();
     let alphas = ALPHAS_DEG.map(f64::to_radians);
+    let sin_cos_alphas = alphas.map(f64::sin_cos);
+    let table = match sampler {
+        Sampler::Grid => Some(grid.table().map_err(|e| FigureError::Compute(e.to_string()))?),
+        _ => None,
+    };
     let cov: [Coverage; 5] = reduce(
         len,
         || [Coverage::default(); 5],
         |i| {
-            let (r, w) = match sampler {
-                Sampler::Random => (random_rotation(2026, i as u64).to_rotation_matrix(), 1.0 / len as f64),
-                Sampler::Grid => {
-                    let s = grid.sample(i);
-                    (s.rotation, s.weight)
+            // The grid's samples can lie exactly on an angle α (the cells are symmetric), so it
+            // compares the angle itself; the other two samplers compare a sign (`within_angle`).
+            match (sampler, &table) {
+                (Sampler::Grid, Some(t)) => {
+                    let s = t.sample(i);
+                    let angle = rotation_angle(&s.rotation);
+                    alphas.map(|a| (angle <= a, s.weight))
                 }
-                Sampler::Fibonacci => {
+                (Sampler::Fibonacci, _) => {
                     let s = super_fibonacci(i, len);
-                    (s.rotation, s.weight)
+                    sin_cos_alphas.map(|a| (within_angle(&s.rotation, a), s.weight))
                 }
-            };
-            let angle = rotation_distance(&id, &r);
-            alphas.map(|a| (angle <= a, w))
+                _ => {
+                    let r = random_rotation(2026, i as u64).to_rotation_matrix();
+                    sin_cos_alphas.map(|a| (within_angle(&r, a), 1.0 / len as f64))
+                }
+            }
         },
     );
     Ok((len, cov.map(|c| c.fraction())))
