@@ -5,6 +5,7 @@
 //! derivative, which adds the motion of C through the control law l0(φ(φ_F, φ_A)) of Eqs. (13)-(14).
 //! The two agree in the φ_R column (l0 does not depend on φ_R) and at φ = 0 (dl0/dφ = 0 there).
 
+use kin_core::trig::sin_cos;
 use nalgebra::{Matrix3, Vector3};
 use serde::{Deserialize, Serialize};
 
@@ -52,14 +53,14 @@ impl Conditioning {
     }
 }
 
-/// `sin(k φ) / sin φ`, continuous at φ = 0 (where it is k).
+/// `sin(k φ) / sin φ` given `sin φ`, continuous at φ = 0 (where it is k).
 #[inline]
-fn sin_ratio(k: f64, phi: f64) -> f64 {
+fn sin_ratio(k: f64, phi: f64, sin_phi: f64) -> f64 {
     if phi.abs() < 1e-4 {
         // Taylor: k (1 + (1 - k²) φ² / 6) + O(φ⁴), below 1e-16 relative for |φ| < 1e-4.
         k * (1.0 + (1.0 - k * k) * phi * phi / 6.0)
     } else {
-        (k * phi).sin() / phi.sin()
+        sin_cos(k * phi).0 / sin_phi
     }
 }
 
@@ -75,8 +76,8 @@ pub fn euler_rate_matrix(angles: &PlatformAngles) -> Result<Matrix3<f64>> {
 
 #[inline]
 fn euler_rate_matrix_unchecked(angles: &PlatformAngles) -> Matrix3<f64> {
-    let (sf, cf) = angles.phi_f.sin_cos();
-    let (sa, ca) = angles.phi_a.sin_cos();
+    let (sf, cf) = sin_cos(angles.phi_f);
+    let (sa, ca) = sin_cos(angles.phi_a);
     Matrix3::new(1.0, 0.0, sa, 0.0, cf, -sf * ca, 0.0, sf, cf * ca)
 }
 
@@ -88,8 +89,8 @@ impl Mechanism {
     #[inline]
     pub fn central_gradient(&self, angles: &PlatformAngles) -> Result<Vector3<f64>> {
         angles.check()?;
-        let (sf, cf) = angles.phi_f.sin_cos();
-        let (sa, ca) = angles.phi_a.sin_cos();
+        let (sf, cf) = sin_cos(angles.phi_f);
+        let (sa, ca) = sin_cos(angles.phi_a);
         Ok(self.central_gradient_parts(sf * ca, cf * sa, sa.hypot(sf * ca), cf * ca))
     }
 
@@ -99,7 +100,7 @@ impl Mechanism {
         let phi = sin_phi.atan2(cos_phi);
         let k = core::f64::consts::FRAC_PI_2 / self.phi_max();
         // dl0/dφ = -(l0max - l0min) k sin(kφ), and dφ/dφ_F = s_F c_A / sin φ, dφ/dφ_A = c_F s_A / sin φ.
-        let g = -(self.l0_max() - self.l0_min()) * k * sin_ratio(k, phi);
+        let g = -(self.l0_max() - self.l0_min()) * k * sin_ratio(k, phi, sin_phi);
         Vector3::new(g * sf_ca, g * cf_sa, 0.0)
     }
 
@@ -113,7 +114,7 @@ impl Mechanism {
     /// the cost.
     #[inline]
     pub(crate) fn jacobian_of(&self, angles: &PlatformAngles, legs: &Legs, form: CentralLeg) -> Matrix3<f64> {
-        let (sf, cf) = angles.phi_f.sin_cos();
+        let (sf, cf) = sin_cos(angles.phi_f);
         let r = legs.rotation.matrix();
         // Columns of Eq. (19)'s matrix: e_x, T_F e_y = (0, c_F, s_F), T_F T_A e_z = R e_z.
         let axes = [Vector3::x(), Vector3::new(0.0, cf, sf), r.column(2).into_owned()];
@@ -142,7 +143,7 @@ impl Mechanism {
     ) -> Matrix3<f64> {
         let r = legs.rotation.matrix();
         // R e_z = (s_A, -s_F c_A, c_F c_A); c_F s_A = c_F R_02.
-        let cf = angles.phi_f.cos();
+        let cf = sin_cos(angles.phi_f).1;
         let dl0 =
             self.central_gradient_parts(-r[(1, 2)], cf * r[(0, 2)], r[(0, 2)].hypot(r[(1, 2)]), r[(2, 2)]);
         let uz = Vector3::from_fn(|i, _| legs.vectors[i].z / legs.lengths[i]);

@@ -207,7 +207,8 @@ mod tests {
         let s = m.survey(&grid(MetricResolution::Test));
         let v = survey(&design_to_value(&Design::default()), MetricResolution::Test).unwrap();
         assert_eq!(v[2], s.min_norms.delta_r);
-        assert_eq!(v[3], m.l0_min());
+        // The workspace's edge pose has φ = φ_max to within an ulp of the inclination's arccosine.
+        approx::assert_relative_eq!(v[3], m.l0_min(), max_relative = 4.0 * f64::EPSILON);
         assert_eq!(v.len(), SURVEY.len());
         let bad = serde_json::json!({"d_over_h": 1.5});
         assert!(survey(&bad, MetricResolution::Test).unwrap_err().to_string().contains("d_over_h"));

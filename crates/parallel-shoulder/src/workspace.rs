@@ -33,8 +33,8 @@ pub fn tilt_to_angles(inclination: f64, azimuth: f64, phi_r: f64) -> Result<Plat
 /// [`tilt_to_angles`] for checked input.
 #[inline]
 pub(crate) fn tilt_to_angles_unchecked(inclination: f64, azimuth: f64, phi_r: f64) -> PlatformAngles {
-    let (si, ci) = inclination.sin_cos();
-    let (sz, cz) = azimuth.sin_cos();
+    let (si, ci) = kin_core::trig::sin_cos(inclination);
+    let (sz, cz) = kin_core::trig::sin_cos(azimuth);
     PlatformAngles::new((-si * sz).atan2(ci), (si * cz).clamp(-1.0, 1.0).asin(), phi_r)
 }
 
