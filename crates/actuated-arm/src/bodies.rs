@@ -18,7 +18,7 @@
 
 use nalgebra::{Rotation3, Vector3};
 
-use collision::disc::{Disc, segment_disc};
+use collision::disc::{Disc, segment_disc, segment_disc_lower_bound};
 use collision::{point_segment, segment_segment};
 
 use crate::design::{BodyDesign, ShoulderDesign};
@@ -98,6 +98,10 @@ fn disc(centre: Vector3<f64>, normal: Vector3<f64>, radius: f64) -> Result<Disc>
     })
 }
 
+/// The margin (mm) by which a disc pair's lower bound must exceed the best clearance before its
+/// exact distance is skipped: far above the rounding of either (about 1e-13 mm here).
+const DISC_BOUND_MARGIN_MM: f64 = 1e-9;
+
 impl ShoulderBodies {
     /// The bodies of a design (both parts validated first).
     pub fn new(shoulder: &ShoulderDesign, sizes: &BodyDesign) -> Result<Self> {
@@ -126,14 +130,24 @@ impl ShoulderBodies {
     }
 
     /// [`Self::clearance`] without the check, for sweeps over generated rotations.
+    ///
+    /// The pairs that need no iteration come first; the disc pairs after them, pruned by a lower
+    /// bound against the best so far (the same result as computing all of them, tested).
     pub(crate) fn clearance_unchecked(&self, r: &Rotation3<f64>) -> Clearance {
+        self.clearance_pruned(r, true)
+    }
+
+    /// The clearance, with the disc pairs pruned by their lower bounds or (`prune = false`, the
+    /// reference of the tests) all computed.
+    #[inline]
+    fn clearance_pruned(&self, r: &Rotation3<f64>, prune: bool) -> Clearance {
         let s = &self.sizes;
         let ra = 0.5 * s.actuator_diameter_mm;
         let half_plate = 0.5 * s.plate_thickness_mm;
         let mut best = Clearance { clearance_mm: f64::INFINITY, pair: BodyPair::UpperArmBase };
-        let mut offer = |c: f64, pair: BodyPair| {
+        let offer = |best: &mut Clearance, c: f64, pair: BodyPair| {
             if c < best.clearance_mm {
-                best = Clearance { clearance_mm: c, pair };
+                *best = Clearance { clearance_mm: c, pair };
             }
         };
         // Actuator capsule segments, shortened by the rod-ends.
@@ -152,21 +166,51 @@ impl ShoulderBodies {
         for i in 0..3 {
             let (a0, a1) = (&seg[i].0, &seg[i].1);
             for (j, sj) in seg.iter().enumerate().skip(i + 1) {
-                offer(segment_segment(a0, a1, &sj.0, &sj.1).distance - 2.0 * ra, BodyPair::Actuators(i, j));
+                offer(
+                    &mut best,
+                    segment_segment(a0, a1, &sj.0, &sj.1).distance - 2.0 * ra,
+                    BodyPair::Actuators(i, j),
+                );
             }
-            offer(point_segment(&origin, a0, a1).distance - ra - 0.5 * s.ball_diameter_mm, BodyPair::Ball(i));
-            let rp = 0.5 * s.post_diameter_mm;
-            offer(segment_segment(a0, a1, &origin, &bc).distance - ra - rp, BodyPair::BasePost(i));
-            offer(segment_segment(a0, a1, &origin, &pc).distance - ra - rp, BodyPair::PlatformPost(i));
             offer(
+                &mut best,
+                point_segment(&origin, a0, a1).distance - ra - 0.5 * s.ball_diameter_mm,
+                BodyPair::Ball(i),
+            );
+            let rp = 0.5 * s.post_diameter_mm;
+            offer(&mut best, segment_segment(a0, a1, &origin, &bc).distance - ra - rp, BodyPair::BasePost(i));
+            offer(
+                &mut best,
+                segment_segment(a0, a1, &origin, &pc).distance - ra - rp,
+                BodyPair::PlatformPost(i),
+            );
+            offer(
+                &mut best,
                 segment_segment(a0, a1, &pc, &arm_top).distance - ra - 0.5 * s.upper_arm_diameter_mm,
                 BodyPair::UpperArm(i),
             );
-            offer(segment_disc(a0, a1, &pdisc) - ra - half_plate, BodyPair::Platform(i));
-            offer(segment_disc(a0, a1, &self.base_disc) - ra - half_plate, BodyPair::Base(i));
         }
-        offer(
-            segment_disc(&pc, &arm_top, &self.base_disc) - 0.5 * s.upper_arm_diameter_mm - half_plate,
+        // The disc distances are iterative (collision::disc): each is computed only when its
+        // lower bound does not already exceed the best clearance found, which leaves the result
+        // unchanged (the exact value is at least the bound; the margin covers rounding).
+        let offer_disc =
+            |best: &mut Clearance, (a, b): (&Vector3<f64>, &Vector3<f64>), disc: &Disc, radii: f64, pair| {
+                if !prune
+                    || segment_disc_lower_bound(a, b, disc) - radii
+                        <= best.clearance_mm + DISC_BOUND_MARGIN_MM
+                {
+                    offer(best, segment_disc(a, b, disc) - radii, pair);
+                }
+            };
+        for (i, (a0, a1)) in seg.iter().enumerate() {
+            offer_disc(&mut best, (a0, a1), &pdisc, ra + half_plate, BodyPair::Platform(i));
+            offer_disc(&mut best, (a0, a1), &self.base_disc, ra + half_plate, BodyPair::Base(i));
+        }
+        offer_disc(
+            &mut best,
+            (&pc, &arm_top),
+            &self.base_disc,
+            0.5 * s.upper_arm_diameter_mm + half_plate,
             BodyPair::UpperArmBase,
         );
         best
@@ -177,6 +221,22 @@ impl ShoulderBodies {
 mod tests {
     use super::*;
     use crate::design::Design;
+
+    #[test]
+    fn pruning_the_disc_pairs_changes_nothing() {
+        let d = Design::default();
+        let b = ShoulderBodies::new(&d.shoulder, &d.bodies).unwrap();
+        let (mut free, mut hit) = (0, 0);
+        for i in 0..20_000 {
+            let r = kin_core::so3::super_fibonacci(i, 20_000).rotation;
+            let (fast, full) = (b.clearance_pruned(&r, true), b.clearance_pruned(&r, false));
+            assert_eq!(fast, full, "rotation {i}");
+            free += usize::from(fast.clearance_mm > 0.0);
+            hit += usize::from(fast.clearance_mm < 0.0);
+        }
+        // Both kinds of rotation are in the set.
+        assert!(free > 1000 && hit > 1000, "{free} free, {hit} colliding");
+    }
 
     #[test]
     fn the_home_pose_is_free_and_a_large_tilt_collides() {

@@ -131,6 +131,30 @@ pub fn segment_disc(a: &Vector3<f64>, b: &Vector3<f64>, d: &Disc) -> f64 {
     ends.min(line.distance(line.stationary_point(g0, g1)))
 }
 
+/// A lower bound of [`segment_disc`] for a fraction of its cost (no iteration): the distance
+/// is at least the segment's least height over the plane (0 if it crosses the plane) and at
+/// least its least in-plane distance from the centre beyond the radius, since
+/// `sqrt(h(t)² + (ρ(t) − r)₊²)` exceeds both at every `t`. For branch-and-bound: a caller
+/// looking for the smallest of several distances skips the exact one when this bound already
+/// exceeds the best found. Unchecked like [`segment_disc`].
+///
+/// ```
+/// use collision::disc::{Disc, segment_disc, segment_disc_lower_bound};
+/// use nalgebra::Vector3;
+/// let d = Disc::new(Vector3::zeros(), Vector3::z(), 1.0).unwrap();
+/// let (a, b) = (Vector3::new(2.0, -1.0, 0.5), Vector3::new(2.0, 1.0, 1.5));
+/// assert!(segment_disc_lower_bound(&a, &b, &d) <= segment_disc(&a, &b, &d));
+/// ```
+#[inline]
+pub fn segment_disc_lower_bound(a: &Vector3<f64>, b: &Vector3<f64>, d: &Disc) -> f64 {
+    let (ha, hb) = ((a - d.centre).dot(&d.normal), (b - d.centre).dot(&d.normal));
+    let height = if ha * hb <= 0.0 { 0.0 } else { ha.abs().min(hb.abs()) };
+    let line = DiscLine::new(a, b, d, ha, hb);
+    // ρ(t)² = a + 2 b t + c t² is least at t = -b / c, clamped to [0, 1].
+    let t = if line.c > 0.0 { (-line.b / line.c).clamp(0.0, 1.0) } else { 0.0 };
+    height.max(line.at(t).1 - line.radius)
+}
+
 /// The segment `a + t (b - a)`, `t` in [0, 1], in the disc's frame: height `h(t) = h0 + t h1`
 /// over the plane and in-plane distance from the centre `ρ(t) = sqrt(A + 2 B t + C t²)`, so
 /// that the distance is `f(t) = sqrt(h² + max(0, ρ - r)²)` from a handful of scalars.
@@ -274,6 +298,23 @@ mod tests {
             if f(x1) < f(x2) { hi = x2 } else { lo = x1 }
         }
         f(0.0).min(f(1.0)).min(f(0.5 * (lo + hi)))
+    }
+
+    #[test]
+    fn lower_bound_never_exceeds_the_distance() {
+        let r = |i: u32, k: f64| (f64::from(i) * k).sin() * 2.0;
+        let mut tight = 0;
+        for i in 0..20_000 {
+            let n = Vector3::new(r(i, 0.3), r(i, 1.7), r(i, 2.9) + 0.01);
+            let d = Disc::new(Vector3::new(r(i, 0.11), 0.0, r(i, 0.5)), n, r(i, 0.23).abs()).unwrap();
+            let a = Vector3::new(r(i, 1.1), r(i, 2.3), r(i, 0.7));
+            let b = Vector3::new(r(i, 3.7), r(i, 0.37), r(i, 5.1));
+            let (lb, exact) = (segment_disc_lower_bound(&a, &b, &d), segment_disc(&a, &b, &d));
+            assert!(lb <= exact + 1e-12, "{i}: bound {lb} > distance {exact}");
+            tight += usize::from(lb > 0.5 * exact);
+        }
+        // Not vacuous: the bound is within a factor two of the distance for most segments.
+        assert!(tight > 10_000, "{tight}");
     }
 
     #[test]
