@@ -26,8 +26,7 @@ impl Mechanism {
     /// [`Mechanism::central_length`] for an inclination known to be in range.
     #[inline]
     pub(crate) fn central_length_unchecked(&self, phi: f64) -> f64 {
-        self.l0_min()
-            + (self.l0_max() - self.l0_min()) * kin_core::trig::sin_cos(FRAC_PI_2 * phi / self.phi_max()).1
+        self.l0_min() + (self.l0_max() - self.l0_min()) * kin_core::trig::sin_cos(self.law_rate() * phi).1
     }
 
     /// The inverse of Eq. (13) on [0, φ_max]: the inclination φ (rad) that the control law pairs

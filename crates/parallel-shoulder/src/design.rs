@@ -147,6 +147,8 @@ pub struct Mechanism {
     l0_max: f64,
     base: [Vector3<f64>; 3],
     platform: [Vector3<f64>; 3],
+    /// k = π / (2 φ_max), the rate of Eq. (13)'s cosine (once, not a division per pose).
+    law_rate: f64,
 }
 
 /// The three attachment directions of Eqs. (8)-(10) (Fig. 5): at 90°, 210° and 330° about z.
@@ -183,7 +185,15 @@ impl Mechanism {
         let dirs = attachment_directions();
         let base = dirs.map(|u| u * r_b);
         let platform = dirs.map(|u| u * r_p + Vector3::new(0.0, 0.0, a));
-        Ok(Self { design, a, l0_min, l0_max, base, platform })
+        Ok(Self {
+            design,
+            a,
+            l0_min,
+            l0_max,
+            base,
+            platform,
+            law_rate: core::f64::consts::FRAC_PI_2 / phi_max,
+        })
     }
 
     /// The design this mechanism was built from.
@@ -220,6 +230,12 @@ impl Mechanism {
     #[inline]
     pub fn phi_max(&self) -> f64 {
         self.design.phi_max_rad
+    }
+
+    /// k = π / (2 φ_max) of Eq. (13): `l0 = l0min + (l0max − l0min) cos(k φ)`.
+    #[inline]
+    pub(crate) fn law_rate(&self) -> f64 {
+        self.law_rate
     }
 
     /// The starting angle φ_R0 (rad).

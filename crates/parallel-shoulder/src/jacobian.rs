@@ -98,7 +98,7 @@ impl Mechanism {
     #[inline]
     fn central_gradient_parts(&self, sf_ca: f64, cf_sa: f64, sin_phi: f64, cos_phi: f64) -> Vector3<f64> {
         let phi = sin_phi.atan2(cos_phi);
-        let k = core::f64::consts::FRAC_PI_2 / self.phi_max();
+        let k = self.law_rate();
         // dl0/dφ = -(l0max - l0min) k sin(kφ), and dφ/dφ_F = s_F c_A / sin φ, dφ/dφ_A = c_F s_A / sin φ.
         let g = -(self.l0_max() - self.l0_min()) * k * sin_ratio(k, phi, sin_phi);
         Vector3::new(g * sf_ca, g * cf_sa, 0.0)
