@@ -210,12 +210,28 @@ impl Reduce<Sample> for Workspace {
         let _ = index;
         let (p, clear) = item;
         let point = Point3::from(*p);
-        // The two ladders have the same sizes and extent: one cell index serves both.
-        for (free, torso) in self.free.iter_mut().zip(&mut self.with_torso) {
-            if let Some(c) = free.cell(&point) {
-                free.insert_cell(c);
+        // The two ladders have the same sizes and extent: one cell index serves both. The
+        // ladder halves from level to level (`empty_workspace`), so the finest cell's
+        // coordinates, halved, give every coarser cell (`OccupancyGrid::halved_cell`: the same
+        // index as `cell`, without its divisions).
+        let mut finer: Option<(usize, [usize; 3])> = None;
+        for k in (0..self.free.len()).rev() {
+            let derived = finer.and_then(|(f, c)| self.free[k].halved_cell(&self.free[f], c));
+            let cell = match derived {
+                Some((index, coords)) => {
+                    finer = Some((k, coords));
+                    Some(index)
+                }
+                None => {
+                    let coords = self.free[k].cell_coords(&point);
+                    finer = coords.map(|c| (k, c));
+                    coords.map(|c| self.free[k].index_of(c))
+                }
+            };
+            if let Some(c) = cell {
+                self.free[k].insert_cell(c);
                 if *clear {
-                    torso.insert_cell(c);
+                    self.with_torso[k].insert_cell(c);
                 }
             }
         }

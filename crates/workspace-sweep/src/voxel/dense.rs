@@ -81,18 +81,48 @@ impl OccupancyGrid {
     /// (all points, and those clear of a body) computes it once ([`OccupancyGrid::insert_cell`]).
     #[inline]
     pub fn cell(&self, p: &Point3<f64>) -> Option<u32> {
-        let mut idx = 0usize;
-        for k in (0..3).rev() {
+        self.cell_coords(p).map(|c| self.index_of(c))
+    }
+
+    /// The cell coordinates (x, y, z) of `p`, if `p` lies inside the grid; NaN fails the range
+    /// test.
+    #[inline]
+    pub fn cell_coords(&self, p: &Point3<f64>) -> Option<[usize; 3]> {
+        let mut out = [0; 3];
+        for (k, o) in out.iter_mut().enumerate() {
             let c = (p[k] + self.half) / self.size;
             // For c >= 0 the truncating cast is the floor (no libm call), and floor(c) < n
             // exactly when c < n, as n is an integer.
             if !(c >= 0.0 && c < self.n as f64) {
                 return None;
             }
-            // n <= 512, so idx < 512^3 < 2^32: no overflow.
-            idx = idx * self.n + c as usize;
+            *o = c as usize;
         }
-        Some(idx as u32)
+        Some(out)
+    }
+
+    /// The index of the cell at coordinates `c` (each below [`Self::cells_per_axis`], as
+    /// [`Self::cell_coords`] gives them).
+    #[inline]
+    pub fn index_of(&self, [x, y, z]: [usize; 3]) -> u32 {
+        // n <= 512, so the index < 512^3 < 2^32: no overflow.
+        ((z * self.n + y) * self.n + x) as u32
+    }
+
+    /// The cell of this grid holding the points of cell `fine` of `finer`, when this grid halves
+    /// `finer` (the same extent, twice the voxel side): the fine coordinates halved. It is
+    /// the index [`Self::cell`] gives for every point of the fine cell, bit for bit: with
+    /// `x = p + half`, `x / (2 s)` rounds to exactly half of `x / s` (scaling by two is exact),
+    /// `floor(y / 2) = floor(floor(y) / 2)` for `y >= 0`, and a fine cell inside its grid
+    /// halves to a cell inside this one. `None` if this grid does not halve `finer`.
+    #[inline]
+    pub fn halved_cell(&self, finer: &OccupancyGrid, fine: [usize; 3]) -> Option<(u32, [usize; 3])> {
+        let halves = self.half == finer.half && self.size == 2.0 * finer.size;
+        if !halves {
+            return None;
+        }
+        let c = fine.map(|v| v / 2);
+        Some((self.index_of(c), c))
     }
 
     /// Marks cell `cell` ([`OccupancyGrid::cell`]); an index outside the grid is ignored.
@@ -217,6 +247,40 @@ impl Reduce<Option<Point3<f64>>> for OccupancyGrid {
 
 #[cfg(test)]
 mod tests {
+
+    #[test]
+    fn halved_cells_are_the_cells_of_the_coarser_grid() {
+        let fine = OccupancyGrid::new(0.01, 1.23).unwrap();
+        let mid = OccupancyGrid::new(0.02, 1.23).unwrap();
+        let coarse = OccupancyGrid::new(0.04, 1.23).unwrap();
+        let other = OccupancyGrid::new(0.04, 1.5).unwrap();
+        let mut x = 0x2545_f491_4f6c_dd1du64;
+        let mut next = || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            (x >> 11) as f64 / (1u64 << 53) as f64 * 2.6 - 1.3
+        };
+        let mut inside = 0;
+        for i in 0..200_000 {
+            // Random points, and points on the fine cells' faces (where rounding would show).
+            let p = if i % 2 == 0 {
+                Point3::new(next(), next(), next())
+            } else {
+                Point3::new(-1.23 + 0.01 * (i % 246) as f64, -1.23 + 0.01 * ((i / 7) % 246) as f64, next())
+            };
+            let Some(c) = fine.cell_coords(&p) else { continue };
+            inside += 1;
+            let (m, mc) = mid.halved_cell(&fine, c).unwrap();
+            assert_eq!(Some(m), mid.cell(&p), "{p:?}");
+            let (k, _) = coarse.halved_cell(&mid, mc).unwrap();
+            assert_eq!(Some(k), coarse.cell(&p), "{p:?}");
+            assert_eq!(fine.index_of(c), fine.cell(&p).unwrap());
+        }
+        assert!(inside > 150_000);
+        assert!(other.halved_cell(&mid, [0, 0, 0]).is_none());
+        assert!(coarse.halved_cell(&fine, [0, 0, 0]).is_none());
+    }
     use super::*;
     use crate::sweep::reduce;
 
