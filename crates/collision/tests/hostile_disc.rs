@@ -1,7 +1,7 @@
 //! Hostile inputs for the public entry points of `collision::disc`: no panic, no non-finite
 //! `Ok`, no call over a second.
 
-use collision::disc::{Disc, try_point_disc, try_segment_disc};
+use collision::disc::{Disc, segment_disc_lower_bound, try_point_disc, try_segment_disc};
 use nalgebra::Vector3;
 use proptest::prelude::*;
 use test_support::{Outcome, array, check, hostile_f64, hostile_in};
@@ -22,4 +22,12 @@ fn disc_distances() {
     });
     check("try_point_disc", (v3(), disc()), |(p, d)| Outcome::of(try_point_disc(&p, &d)));
     check("try_segment_disc", (v3(), v3(), disc()), |(a, b, d)| Outcome::of(try_segment_disc(&a, &b, &d)));
+    // Unchecked like `segment_disc`: total for finite input (a non-finite input is refused).
+    check("segment_disc_lower_bound", (v3(), v3(), disc()), |(a, b, d)| {
+        if a.iter().chain(b.iter()).all(|v| v.is_finite()) {
+            Outcome::ok(segment_disc_lower_bound(&a, &b, &d))
+        } else {
+            Outcome::Err
+        }
+    });
 }

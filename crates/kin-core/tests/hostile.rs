@@ -51,6 +51,17 @@ fn rotations() {
             [e.z, e.y, e.x]
         })
     });
+    check("rotation_angle", array::<3, _>(hostile_in(-10.0, 10.0)), |[a, b, c]| {
+        total(&[a, b, c], || rotation::rotation_angle(&rotation::zyx(a, b, c)))
+    });
+    check("within_angle", array::<4, _>(hostile_in(-10.0, 10.0)), |[a, b, c, al]| {
+        total(&[a, b, c, al], || {
+            f64::from(u8::from(rotation::within_angle(&rotation::zyx(a, b, c), al.sin_cos())))
+        })
+    });
+    check("trig::acos", hostile_in(-1.0, 1.0), |x| {
+        if x.abs() <= 1.0 { Outcome::ok(kin_core::trig::acos(x)) } else { Outcome::Err }
+    });
     check("rotation_distance", array::<6, _>(hostile_in(-10.0, 10.0)), |v| {
         total(&v, || {
             rotation::rotation_distance(&rotation::zyx(v[0], v[1], v[2]), &rotation::zyx(v[3], v[4], v[5]))
@@ -78,6 +89,17 @@ fn so3_sampling() {
     check("So3Grid::with_about", any::<usize>(), |n| Outcome::of(So3Grid::with_about(n).map(|g| g.len())));
     let g = So3Grid::new(6, 3, 6).unwrap();
     check("So3Grid::sample", any::<usize>(), |i| Outcome::ok((g.sample(i).rotation, g.sample(i).weight)));
+    check("So3Grid::table", (any::<usize>(), any::<usize>(), any::<usize>()), |(a, b, c)| {
+        Outcome::of(
+            So3Grid::new(a % 5000 + 1, b % 5000 + 1, c % 5000 + 1)
+                .and_then(|g| g.table())
+                .map(|t| t.grid().len()),
+        )
+    });
+    let t = g.table().unwrap();
+    check("So3GridTable::sample", any::<usize>(), |i| {
+        Outcome::ok((t.sample(i).rotation, t.sample(i).weight))
+    });
     check("random_rotation", (any::<u64>(), any::<u64>()), |(s, i)| Outcome::ok(so3::random_rotation(s, i)));
     check("super_fibonacci", (any::<usize>(), any::<usize>()), |(i, n)| {
         let w = so3::super_fibonacci(i, n);

@@ -235,6 +235,24 @@ fn workspace_entry_points() {
             Err(_) => Outcome::Err,
         },
     );
+    check(
+        "OccupancyGrid::cell_coords + index_of + halved_cell",
+        (
+            hostile_f64(),
+            hostile_f64(),
+            array::<3, _>(hostile_f64()),
+            [any::<usize>(), any::<usize>(), any::<usize>()],
+        ),
+        |(h, half, p, c)| match (OccupancyGrid::new(h, half), OccupancyGrid::new(2.0 * h, half)) {
+            (Ok(fine), Ok(coarse)) => {
+                let coords = fine.cell_coords(&nalgebra::Point3::from(p));
+                let derived = coords.and_then(|k| coarse.halved_cell(&fine, k)).map(|(i, _)| i);
+                let any = fine.index_of(c).map_or(0, |_| 1) + coarse.halved_cell(&fine, c).map_or(0, |_| 1);
+                Outcome::ok([f64::from(derived.unwrap_or(0)), f64::from(any)])
+            }
+            _ => Outcome::Err,
+        },
+    );
 }
 
 #[test]

@@ -225,7 +225,7 @@ impl Reduce<Sample> for Workspace {
                 None => {
                     let coords = self.free[k].cell_coords(&point);
                     finer = coords.map(|c| (k, c));
-                    coords.map(|c| self.free[k].index_of(c))
+                    coords.and_then(|c| self.free[k].index_of(c))
                 }
             };
             if let Some(c) = cell {

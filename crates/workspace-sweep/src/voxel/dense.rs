@@ -81,7 +81,7 @@ impl OccupancyGrid {
     /// (all points, and those clear of a body) computes it once ([`OccupancyGrid::insert_cell`]).
     #[inline]
     pub fn cell(&self, p: &Point3<f64>) -> Option<u32> {
-        self.cell_coords(p).map(|c| self.index_of(c))
+        self.cell_coords(p).and_then(|c| self.index_of(c))
     }
 
     /// The cell coordinates (x, y, z) of `p`, if `p` lies inside the grid; NaN fails the range
@@ -101,12 +101,13 @@ impl OccupancyGrid {
         Some(out)
     }
 
-    /// The index of the cell at coordinates `c` (each below [`Self::cells_per_axis`], as
+    /// The index of the cell at coordinates `c`, if each is below [`Self::cells_per_axis`] (as
     /// [`Self::cell_coords`] gives them).
     #[inline]
-    pub fn index_of(&self, [x, y, z]: [usize; 3]) -> u32 {
+    pub fn index_of(&self, [x, y, z]: [usize; 3]) -> Option<u32> {
+        let n = self.n;
         // n <= 512, so the index < 512^3 < 2^32: no overflow.
-        ((z * self.n + y) * self.n + x) as u32
+        (x < n && y < n && z < n).then(|| ((z * n + y) * n + x) as u32)
     }
 
     /// The cell of this grid holding the points of cell `fine` of `finer`, when this grid halves
@@ -114,7 +115,8 @@ impl OccupancyGrid {
     /// the index [`Self::cell`] gives for every point of the fine cell, bit for bit: with
     /// `x = p + half`, `x / (2 s)` rounds to exactly half of `x / s` (scaling by two is exact),
     /// `floor(y / 2) = floor(floor(y) / 2)` for `y >= 0`, and a fine cell inside its grid
-    /// halves to a cell inside this one. `None` if this grid does not halve `finer`.
+    /// halves to a cell inside this one. `None` if this grid does not halve `finer` or the
+    /// halved coordinates lie outside it.
     #[inline]
     pub fn halved_cell(&self, finer: &OccupancyGrid, fine: [usize; 3]) -> Option<(u32, [usize; 3])> {
         let halves = self.half == finer.half && self.size == 2.0 * finer.size;
@@ -122,7 +124,7 @@ impl OccupancyGrid {
             return None;
         }
         let c = fine.map(|v| v / 2);
-        Some((self.index_of(c), c))
+        Some((self.index_of(c)?, c))
     }
 
     /// Marks cell `cell` ([`OccupancyGrid::cell`]); an index outside the grid is ignored.
@@ -275,11 +277,14 @@ mod tests {
             assert_eq!(Some(m), mid.cell(&p), "{p:?}");
             let (k, _) = coarse.halved_cell(&mid, mc).unwrap();
             assert_eq!(Some(k), coarse.cell(&p), "{p:?}");
-            assert_eq!(fine.index_of(c), fine.cell(&p).unwrap());
+            assert_eq!(fine.index_of(c), fine.cell(&p));
         }
         assert!(inside > 150_000);
         assert!(other.halved_cell(&mid, [0, 0, 0]).is_none());
         assert!(coarse.halved_cell(&fine, [0, 0, 0]).is_none());
+        assert!(
+            mid.halved_cell(&fine, [usize::MAX; 3]).is_none() && fine.index_of([usize::MAX, 0, 0]).is_none()
+        );
     }
     use super::*;
     use crate::sweep::reduce;
