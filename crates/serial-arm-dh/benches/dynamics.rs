@@ -1,43 +1,95 @@
 //! Dynamics benchmarks for the 6-DOF Korayem arm (goals of issue 5: recursive Newton-Euler
-//! under 400 ns, mass matrix under 250 ns; Pinocchio takes about 850 ns and 460 ns).
+//! under 400 ns, mass matrix under 250 ns; Pinocchio takes about 850 ns and 460 ns; the
+//! composite-rigid-body mass matrix at most 0.8x the recursive Newton-Euler in the same run).
+//!
+//! Inputs vary across iterations: every benchmark but the fixed-input calibration cycles through
+//! the same table of 256 states (positions from Halton samples of the joint ranges, rates and
+//! accelerations from a fixed-seed SplitMix64), behind `black_box`, and returns its result to
+//! criterion (which `black_box`es it). `libm_six_sin_cos` and `libm_six_sin_cos_cycled` let a
+//! reader rescale for the machine's load.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use nalgebra::SVector;
+use serial_arm_dh::korayem;
+use serial_arm_dh::sampling::halton_joints_towards_limits;
 use std::hint::black_box;
 
+type V6 = SVector<f64, 6>;
+
 fn arm() -> serial_arm_dh::dynamics::DynamicChain<6> {
-    serial_arm_dh::korayem::anthropometry::korayem_dynamic_chain(
-        &serial_arm_dh::korayem::anthropometry::BodyParams::default(),
-    )
-    .unwrap_or_else(|e| panic!("Korayem arm: {e}"))
+    korayem::anthropometry::korayem_dynamic_chain(&korayem::anthropometry::BodyParams::default())
+        .unwrap_or_else(|e| panic!("Korayem arm: {e}"))
+}
+
+/// One benchmark input: a state, an acceleration and the torques that produce it.
+struct State {
+    q: V6,
+    qd: V6,
+    qdd: V6,
+    tau: V6,
+}
+
+/// SplitMix64 (Steele, Lea and Flood 2014): a deterministic stream of uniform numbers in
+/// `[-scale, scale)`.
+fn uniform(seed: &mut u64, scale: f64) -> f64 {
+    *seed = seed.wrapping_add(0x9e37_79b9_7f4a_7c15);
+    let mut z = *seed;
+    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+    z ^= z >> 31;
+    scale * ((z >> 11) as f64 / (1u64 << 52) as f64 - 1.0)
+}
+
+/// 256 states, cycled through by the benchmarks.
+fn table(arm: &serial_arm_dh::dynamics::DynamicChain<6>) -> Vec<State> {
+    let limits = korayem::limits();
+    let mut seed = 0x5eed_u64;
+    (0..256u64)
+        .map(|i| {
+            let q = halton_joints_towards_limits(&limits, i * 37 + 11).unwrap_or_else(|e| panic!("{e}"));
+            let qd = V6::from_fn(|_, _| uniform(&mut seed, 2.0));
+            let qdd = V6::from_fn(|_, _| uniform(&mut seed, 5.0));
+            let tau = arm.inverse_dynamics(&q, &qd, &qdd, None).unwrap_or_else(|e| panic!("{e}"));
+            State { q, qd, qdd, tau }
+        })
+        .collect()
 }
 
 fn bench(c: &mut Criterion) {
     let arm = arm();
-    let q = SVector::<f64, 6>::from_column_slice(&[0.1, -0.2, -0.5, -1.4, 1.7, 0.9]);
-    let qd = SVector::<f64, 6>::from_column_slice(&[0.5, -0.3, 0.8, 1.1, -0.7, 1.3]);
-    let qdd = SVector::<f64, 6>::from_column_slice(&[2.0, 1.0, -3.0, 0.5, 4.0, -1.0]);
-    let tau = arm.inverse_dynamics(&q, &qd, &qdd, None).unwrap_or_else(|e| panic!("{e}"));
-    // Calibration of the machine's load: six libm sine/cosine pairs (issue 5 quotes ~97 ns).
-    c.bench_function("libm_six_sin_cos", |b| {
+    let states = table(&arm);
+    let mut k = 0usize;
+    let mut next = || {
+        k = (k + 1) & 255;
+        black_box(&states[k])
+    };
+    // Calibration of the machine's load: six libm sine/cosine pairs (issue 5 quotes ~97 ns), on
+    // one fixed input and on the cycled table.
+    let q0 = states[0].q;
+    let six_sin_cos = |x: &V6| {
+        let mut acc = 0.0;
+        for i in 0..6 {
+            let (s, co) = x[i].sin_cos();
+            acc += s * co;
+        }
+        acc
+    };
+    c.bench_function("libm_six_sin_cos", |b| b.iter(|| six_sin_cos(black_box(&q0))));
+    c.bench_function("libm_six_sin_cos_cycled", |b| b.iter(|| six_sin_cos(&next().q)));
+    c.bench_function("rnea_korayem", |b| {
         b.iter(|| {
-            let x = black_box(&q);
-            let mut acc = 0.0;
-            for i in 0..6 {
-                let (s, co) = x[i].sin_cos();
-                acc += s * co;
-            }
-            acc
+            let s = next();
+            arm.inverse_dynamics(&s.q, &s.qd, &s.qdd, None)
         })
     });
-    c.bench_function("rnea_korayem", |b| {
-        b.iter(|| arm.inverse_dynamics(black_box(&q), black_box(&qd), black_box(&qdd), None))
-    });
-    c.bench_function("crba_mass_matrix_korayem", |b| b.iter(|| arm.mass_matrix(black_box(&q))));
+    c.bench_function("crba_mass_matrix_korayem", |b| b.iter(|| arm.mass_matrix(&next().q)));
     c.bench_function("forward_dynamics_korayem", |b| {
-        b.iter(|| arm.forward_dynamics(black_box(&q), black_box(&qd), black_box(&tau), None))
+        b.iter(|| {
+            let s = next();
+            arm.forward_dynamics(&s.q, &s.qd, &s.tau, None)
+        })
     });
-    c.bench_function("lagrange_terms_korayem", |b| b.iter(|| arm.lagrange_terms(black_box(&q))));
+    c.bench_function("lagrange_terms_korayem", |b| b.iter(|| arm.lagrange_terms(&next().q)));
 }
 
 criterion_group!(benches, bench);

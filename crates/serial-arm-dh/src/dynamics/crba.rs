@@ -1,40 +1,252 @@
 //! The composite-rigid-body algorithm for the joint-space mass matrix `H(q)` (Walker and Orin
-//! 1982; Featherstone, *Rigid Body Dynamics Algorithms*, 2008, Table 6.2), in joint frames.
+//! 1982; Featherstone, *Rigid Body Dynamics Algorithms*, 2008, Table 6.2), in joint frames,
+//! with the elementary rotations of DH chains (Featherstone 2008, Sec. 6.2 and its remarks on
+//! DH efficiency).
 //!
-//! A composite body is kept as mass `m`, first moment `h = m c` and inertia `I_O` about the
-//! frame origin. Moving it to the parent frame by `x ↦ R x + p` (with `h' = R h`):
-//! `m' = m`, `h'' = R h + m p`, `I_O'' = R I_O Rᵀ − (p h'ᵀ + h' pᵀ − 2 (p·h') 1) − m (p pᵀ − |p|² 1)`
-//! (the parallel-axis theorem written for the first moment). The spatial force of the
-//! composite body `i` moving with joint `i`'s unit motion is `n = I_O e_z`, `f = e_z × h`
-//! (revolute) or `n = h × e_z`, `f = m e_z` (prismatic); `H_ij` is its projection on joint `j`'s
-//! motion after carrying it inward to `J_j` (`f ↦ R f`, `n ↦ R n + p × R f`).
+//! Every step `J_{i-1} -> J_i` is `x ↦ Rx(β) (Rz(θ) x + t)` with `t = (a_f, 0, d)`: the joint
+//! screw `Rz(θ) Tz(d)` and the constant `Tx(a_f) Rx(β)` of [`super::model`] (its module doc),
+//! since `p = p_f + Rx(β) (0, 0, d) = Rx(β) t`. So each step is a rotation about z, a
+//! translation in the x-z plane and a rotation about x, applied factor by factor.
+//!
+//! A composite body is kept as mass `m`, first moment `h = m c` and the six entries of its
+//! symmetric inertia `I_O` about the frame origin. A rotation `R` maps `h ↦ R h`,
+//! `I_O ↦ R I_O Rᵀ`; about a coordinate axis that turns two components of `h`, the off-plane
+//! pair of `I_O` (like a vector) and its in-plane 2x2 block (by `cos²`, `sin²` and `cos sin`
+//! of the angle). A translation `x ↦ x + t` maps `h ↦ h + m t`,
+//! `I_O ↦ I_O + 2 (t·h) 1 − (t hᵀ + h tᵀ) + m (|t|² 1 − t tᵀ)` (the parallel-axis theorem
+//! written for the first moment), which for `t = (a, 0, d)` touches each entry once.
+//!
+//! The spatial force of composite body `i` moving with joint `i`'s unit motion is
+//! `n = I_O e_z`, `f = e_z × h` (revolute) or `n = h × e_z`, `f = m e_z` (prismatic); `H_ij`
+//! is its projection on joint `j`'s motion after carrying it inward to `J_j` (`f ↦ R f`,
+//! `n ↦ R n + p × R f`, again factor by factor: `n ↦ Rx(β) (Rz(θ) n + t × Rz(θ) f)`). For the
+//! innermost [`DOT_LEVELS`] joints the carries stop at `J_L` (`L = DOT_LEVELS`) and the
+//! projection is a dot product with joint `j`'s motion seen from `J_L` ([`Axis`]), computed
+//! once per evaluation: the Jacobian-column form of `H_ij = S_jᵀ I_i S_i`.
+//!
+//! For six joints that is four full composite moves of about 85 operations and a partial one,
+//! six force carries of 32 and nine dot products of 11. The composite moves form a chain, one
+//! link after the other, so the dependency depth of a move matters as much as its operation
+//! count (see [`rotate_block`]).
 
 use super::error::Result;
-use super::model::{DynamicChain, LinkStep, check_state};
+use super::model::{Body, DynamicChain, check_state};
 use kin_core::dh::JointKind;
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 
-/// The composite inertia about the parent origin, `R I_O Rᵀ − (p h'ᵀ + h' pᵀ − 2 (p·h') 1) −
-/// m (p pᵀ − |p|² 1)` with `h' = R h` (module doc), written out for the six distinct entries of
-/// the symmetric result (nalgebra's generic products compute all nine, several times).
-#[inline(always)]
-fn moved_inertia(
-    r: &Matrix3<f64>,
-    io: &Matrix3<f64>,
-    rh: &Vector3<f64>,
-    p: &Vector3<f64>,
-    m: f64,
-) -> Matrix3<f64> {
-    let a = r * io; // A = R I_O
-    let diag = 2.0 * p.dot(rh) + m * p.norm_squared();
-    let e = |u: usize, v: usize| {
-        a[(u, 0)] * r[(v, 0)] + a[(u, 1)] * r[(v, 1)] + a[(u, 2)] * r[(v, 2)]
-            - (p[u] * rh[v] + rh[u] * p[v])
-            - m * p[u] * p[v]
-    };
-    let (xy, xz, yz) = (e(0, 1), e(0, 2), e(1, 2));
-    Matrix3::new(e(0, 0) + diag, xy, xz, xy, e(1, 1) + diag, yz, xz, yz, e(2, 2) + diag)
+/// A symmetric 3x3 matrix (a composite inertia) by its six distinct entries.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Sym3 {
+    xx: f64,
+    yy: f64,
+    zz: f64,
+    xy: f64,
+    xz: f64,
+    yz: f64,
 }
+
+impl Sym3 {
+    /// The upper triangle of `m` (symmetric).
+    #[inline(always)]
+    fn from_matrix(m: &Matrix3<f64>) -> Self {
+        Self { xx: m[(0, 0)], yy: m[(1, 1)], zz: m[(2, 2)], xy: m[(0, 1)], xz: m[(0, 2)], yz: m[(1, 2)] }
+    }
+
+    #[cfg(test)]
+    fn to_matrix(self) -> Matrix3<f64> {
+        Matrix3::new(self.xx, self.xy, self.xz, self.xy, self.yy, self.yz, self.xz, self.yz, self.zz)
+    }
+
+    #[inline(always)]
+    fn add(&mut self, o: &Self) {
+        self.xx += o.xx;
+        self.yy += o.yy;
+        self.zz += o.zz;
+        self.xy += o.xy;
+        self.xz += o.xz;
+        self.yz += o.yz;
+    }
+}
+
+/// A plane rotation by an angle `φ`: `cos φ`, `sin φ` and the products that rotate a
+/// symmetric matrix (module doc).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct PlaneRotation {
+    c: f64,
+    s: f64,
+    /// `cos² φ`, `sin² φ`, `cos φ sin φ`, `sin 2φ = 2 cos φ sin φ`, `cos 2φ = cos² φ − sin² φ`.
+    cc: f64,
+    ss: f64,
+    cs: f64,
+    s2: f64,
+    c2: f64,
+}
+
+impl PlaneRotation {
+    /// The rotation with these cosine and sine.
+    #[inline(always)]
+    pub(crate) fn new(c: f64, s: f64) -> Self {
+        let (cc, ss, cs) = (c * c, s * s, c * s);
+        Self { c, s, cc, ss, cs, s2: 2.0 * cs, c2: cc - ss }
+    }
+
+    /// `(cos φ, sin φ)`.
+    #[cfg(test)]
+    pub(crate) fn cos_sin(&self) -> (f64, f64) {
+        (self.c, self.s)
+    }
+}
+
+/// `Rz(φ) v`, with `Rz` as [`kin_core::rotation::rot_z`] defines it (tested against it).
+#[inline(always)]
+fn rz_vec(r: &PlaneRotation, v: &Vector3<f64>) -> Vector3<f64> {
+    Vector3::new(r.c * v.x - r.s * v.y, r.s * v.x + r.c * v.y, v.z)
+}
+
+/// `Rx(φ) v`, with `Rx` as [`kin_core::rotation::rot_x`] defines it (tested against it).
+#[inline(always)]
+fn rx_vec(r: &PlaneRotation, v: &Vector3<f64>) -> Vector3<f64> {
+    Vector3::new(v.x, r.c * v.y - r.s * v.z, r.s * v.y + r.c * v.z)
+}
+
+/// `Rz(φ)ᵀ v` (tested against kin-core's `rot_z`).
+#[inline(always)]
+fn rz_t_vec(r: &PlaneRotation, v: &Vector3<f64>) -> Vector3<f64> {
+    Vector3::new(r.c * v.x + r.s * v.y, r.c * v.y - r.s * v.x, v.z)
+}
+
+/// `Rx(φ)ᵀ v` (tested against kin-core's `rot_x`).
+#[inline(always)]
+fn rx_t_vec(r: &PlaneRotation, v: &Vector3<f64>) -> Vector3<f64> {
+    Vector3::new(v.x, r.c * v.y + r.s * v.z, r.c * v.z - r.s * v.y)
+}
+
+/// The in-plane block `[[uu, uv], [uv, vv]]` of a symmetric matrix under the plane rotation
+/// `P = [[c, -s], [s, c]]`, `P B Pᵀ`, returned as `(uu', vv', uv')`, product by product. The
+/// composite inertias pass through two such blocks per link, one link after the other, so the
+/// depth of the dependent operations (a product and two sums here) counts as much as their
+/// number: the mean-and-deviator form (the deviator `((uu − vv)/2, uv)` turns by twice the
+/// angle) takes eleven operations instead of fourteen but one sum more in depth, and measured
+/// 4% slower over the whole algorithm.
+#[inline(always)]
+fn rotate_block(r: &PlaneRotation, uu: f64, vv: f64, uv: f64) -> (f64, f64, f64) {
+    ((r.cc * uu + r.ss * vv) - r.s2 * uv, (r.ss * uu + r.cc * vv) + r.s2 * uv, r.cs * (uu - vv) + r.c2 * uv)
+}
+
+/// `Rz(φ) I Rzᵀ` (module doc).
+#[inline(always)]
+fn rz_sym(r: &PlaneRotation, i: &Sym3) -> Sym3 {
+    let (xx, yy, xy) = rotate_block(r, i.xx, i.yy, i.xy);
+    Sym3 { xx, yy, zz: i.zz, xy, xz: r.c * i.xz - r.s * i.yz, yz: r.s * i.xz + r.c * i.yz }
+}
+
+/// `Rx(φ) I Rxᵀ` (module doc).
+#[inline(always)]
+fn rx_sym(r: &PlaneRotation, i: &Sym3) -> Sym3 {
+    let (yy, zz, yz) = rotate_block(r, i.yy, i.zz, i.yz);
+    Sym3 { xx: i.xx, yy, zz, xy: r.c * i.xy - r.s * i.xz, xz: r.s * i.xy + r.c * i.xz, yz }
+}
+
+/// The step `J_{i-1} -> J_i` at the current joint value in elementary form,
+/// `x ↦ Rx(β) (Rz(θ) x + (a, 0, d))` (module doc): the joint's rotation and offset, and the
+/// link's constant `Rx(β)` and `a` (borrowed from its [`Body`]).
+#[derive(Debug, Clone, Copy)]
+struct ElementaryStep<'a> {
+    z: PlaneRotation,
+    d: f64,
+    x: &'a PlaneRotation,
+    a: f64,
+}
+
+impl<'a> ElementaryStep<'a> {
+    #[inline(always)]
+    fn new(b: &'a Body, q: f64, (s, c): (f64, f64)) -> Self {
+        Self { z: PlaneRotation::new(c, s), d: b.offset(q), x: &b.rx_beta, a: b.a_f }
+    }
+
+    /// A composite body `(m, h, I_O)` of `J_i` moved to `J_{i-1}`: `(R h + m p, I_O'')` of the
+    /// module doc, by `Rz(θ)`, the translation `t = (a, 0, d)` and `Rx(β)` in turn. With
+    /// `h₁ = Rz h` and `h₂ = h₁ + m t`, the parallel-axis terms `2 (t·h₁) 1 − (t h₁ᵀ + h₁ tᵀ) +
+    /// m (|t|² 1 − t tᵀ)` are `d (h₁ + h₂)_z`, `a (h₁ + h₂)_x` and their sum on the diagonal
+    /// (x, z, y), `−a h₁_y`, `−(a h₂_z + d h₁_x)` and `−d h₁_y` off it (xy, xz, yz).
+    #[inline(always)]
+    fn move_composite(&self, m: f64, h: &Vector3<f64>, io: &Sym3) -> (Vector3<f64>, Sym3) {
+        let (a, d) = (self.a, self.d);
+        let h1 = rz_vec(&self.z, h);
+        let i1 = rz_sym(&self.z, io);
+        let h2 = Vector3::new(h1.x + m * a, h1.y, h1.z + m * d);
+        let (dxx, dzz) = (d * (h1.z + h2.z), a * (h1.x + h2.x));
+        let i2 = Sym3 {
+            xx: i1.xx + dxx,
+            yy: i1.yy + (dxx + dzz),
+            zz: i1.zz + dzz,
+            xy: i1.xy - a * h1.y,
+            xz: i1.xz - (a * h2.z + d * h1.x),
+            yz: i1.yz - d * h1.y,
+        };
+        (rx_vec(self.x, &h2), rx_sym(self.x, &i2))
+    }
+
+    /// A spatial force `(f, n)` (moment about the origin) of `J_i` carried to `J_{i-1}`:
+    /// `f ↦ R f`, `n ↦ R n + p × R f` as `Rx(β) Rz(θ) f` and `Rx(β) (Rz(θ) n + t × Rz(θ) f)`.
+    #[inline(always)]
+    fn carry(&self, f: &Vector3<f64>, n: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
+        let (a, d) = (self.a, self.d);
+        let f1 = rz_vec(&self.z, f);
+        let n0 = rz_vec(&self.z, n);
+        // t × f1 with t = (a, 0, d).
+        let n1 = Vector3::new(n0.x - d * f1.y, n0.y + d * f1.x - a * f1.z, n0.z + a * f1.y);
+        (rx_vec(self.x, &f1), rx_vec(self.x, &n1))
+    }
+}
+
+/// A joint's unit motion as a linear form on spatial forces given in some joint frame:
+/// `H = u·n + w·f` for a force `(f, n)` (moment about that frame's origin).
+type Axis = (Vector3<f64>, Vector3<f64>);
+
+impl ElementaryStep<'_> {
+    /// The parent joint's (`b`, of `J_{i-1}`) unit motion seen from `J_i`: carrying `(f, n)` to
+    /// `J_{i-1}` and taking `n_z` (revolute) or `f_z` (prismatic) is
+    /// `ẑ·(R n + p × R f) = (Rᵀ ẑ)·n + (Rᵀ (ẑ × p))·f`, or `(Rᵀ ẑ)·f`. With `R = Rx(β) Rz(θ)`,
+    /// `p = Rx(β) t`: `Rᵀ ẑ = Rz(θ)ᵀ (0, sin β, cos β)`, `Rᵀ (ẑ × p) = Rz(θ)ᵀ (sin β d, cos β a,
+    /// −sin β a)`.
+    #[inline(always)]
+    fn parent_axis(&self, b: &Body) -> Axis {
+        let (z, x) = (&self.z, self.x);
+        let axis = rz_t_vec(z, &Vector3::new(0.0, x.s, x.c));
+        match b.joint {
+            JointKind::Revolute => {
+                (axis, rz_t_vec(z, &Vector3::new(x.s * self.d, x.c * self.a, -x.s * self.a)))
+            }
+            JointKind::Prismatic => (Vector3::zeros(), axis),
+        }
+    }
+
+    /// An axis `(u, w)` of `J_{i-1}` seen from `J_i`: with `f ↦ R f`, `n ↦ R n + p × R f`,
+    /// `u·n + w·f` becomes `(Rᵀ u)·n + (Rᵀ (w + u × p))·f`; `u × p = Rx(β) ((Rx(β)ᵀ u) × t)`.
+    #[inline(always)]
+    fn carry_axis(&self, (u, w): &Axis) -> Axis {
+        let (a, d) = (self.a, self.d);
+        let (u1, w1) = (rx_t_vec(self.x, u), rx_t_vec(self.x, w));
+        // + u1 × t with t = (a, 0, d).
+        let w2 = Vector3::new(w1.x + d * u1.y, w1.y + a * u1.z - d * u1.x, w1.z - a * u1.y);
+        (rz_t_vec(&self.z, &u1), rz_t_vec(&self.z, &w2))
+    }
+}
+
+/// `(f, n)` projected on joint `b`'s unit motion: `n_z` (revolute) or `f_z` (prismatic).
+#[inline(always)]
+fn project(b: &Body, f: &Vector3<f64>, n: &Vector3<f64>) -> f64 {
+    match b.joint {
+        JointKind::Revolute => n.z,
+        JointKind::Prismatic => f.z,
+    }
+}
+
+/// How many of the innermost joints take their entries by [`Axis`] dot products instead of
+/// force carries (module doc). For six joints, by operation count: 387 with one, 347 with two,
+/// 369 with three (the axes seen from `J_L` cost a carry each to set up); two measured fastest.
+const DOT_LEVELS: usize = 2;
 
 impl<const N: usize> DynamicChain<N> {
     /// The joint-space mass matrix `H(q)` of Korayem Eq. (5-1) by the composite-rigid-body
@@ -47,60 +259,179 @@ impl<const N: usize> DynamicChain<N> {
         // m <= 1e6 kg and r <= N (2 MAX_LENGTH_M + MAX_JOINT_VALUE) ~ 1.3e8 m, about 1e24,
         // far below overflow (the hostile tests assert it). Checking 36 entries here cost a
         // sixth of the algorithm (criterion: 365 against 310 ns).
-        let h = self.crba_unchecked(q);
-        debug_assert!(h.iter().all(|x| x.is_finite()), "mass matrix not finite");
-        Ok(h)
+        //
+        // H is written in place, in the returned value: built in a local and moved into `Ok`,
+        // its 288 bytes (N = 6) took a copy that waits on the stores before it (criterion:
+        // about 20 ns).
+        let mut h = Ok(SMatrix::zeros());
+        if let Ok(m) = &mut h {
+            self.crba_into(q, m);
+            debug_assert!(m.iter().all(|x| x.is_finite()), "mass matrix not finite");
+        }
+        h
     }
 
+    /// `H(q)` on checked input ([`Self::crba_into`] into a new matrix).
     pub(crate) fn crba_unchecked(&self, q: &SVector<f64, N>) -> SMatrix<f64, N, N> {
-        let steps = self.steps(q);
-        let mut mass: [f64; N] = core::array::from_fn(|i| self.bodies[i].mass);
-        let mut h: [Vector3<f64>; N] = core::array::from_fn(|i| self.bodies[i].first_moment);
-        let mut io: [Matrix3<f64>; N] = core::array::from_fn(|i| self.bodies[i].inertia_origin);
-        for i in (1..N).rev() {
-            let LinkStep { r, p } = steps[i];
-            let m = mass[i];
-            let rh = r * h[i];
-            let moved = moved_inertia(&r, &io[i], &rh, &p, m);
-            mass[i - 1] += m;
-            h[i - 1] += rh + p * m;
-            io[i - 1] += moved;
+        let mut h = SMatrix::zeros();
+        self.crba_into(q, &mut h);
+        h
+    }
+
+    /// Featherstone's Table 6.2 on a serial chain, writing every entry of `out`: for
+    /// `i = N−1 … 1`, composite body `i` is complete once its child has been added; it gives
+    /// `H_ii` and the force `(f, n)` carried inward for `H_ij, j < i`, and is then moved into
+    /// its parent. Composite body 0 gives only `H_00`, so the last move computes only that
+    /// entry.
+    fn crba_into(&self, q: &SVector<f64, N>, out: &mut SMatrix<f64, N, N>) {
+        if N == 0 {
+            return;
         }
-        let ez = Vector3::z();
-        let mut out = SMatrix::<f64, N, N>::zeros();
-        for i in 0..N {
+        let angles: [f64; N] = core::array::from_fn(|i| self.bodies[i].angle(q[i]));
+        let (s, c) = crate::trig::sin_cos_array(&angles);
+        let steps: [ElementaryStep; N] =
+            core::array::from_fn(|i| ElementaryStep::new(&self.bodies[i], q[i], (s[i], c[i])));
+        // Composite body i: mass, first moment, inertia about the origin of J_i.
+        let last = &self.bodies[N - 1];
+        let (mut m, mut h, mut io) = (last.mass, last.first_moment, Sym3::from_matrix(&last.inertia_origin));
+        // axes[k][j]: joint j's unit motion seen from J_k, for j < k <= levels, each from the
+        // one seen from J_{k-1}.
+        let levels = DOT_LEVELS.min(N - 1);
+        // (Filled from literal zeros: `Vector3::zeros()` goes through an iterator that writes
+        // each vector in two stores of different widths, and the copies of it into the array
+        // then stall on store forwarding.)
+        let zero = Vector3::new(0.0, 0.0, 0.0);
+        let mut axes = [[(zero, zero); DOT_LEVELS]; DOT_LEVELS + 1];
+        for k in 1..=levels {
+            let seen_from_previous = axes[k - 1];
+            for (j, axis) in axes[k].iter_mut().enumerate().take(k) {
+                *axis = if j + 1 < k {
+                    steps[k].carry_axis(&seen_from_previous[j])
+                } else {
+                    steps[k].parent_axis(&self.bodies[j])
+                };
+            }
+        }
+        for i in (1..N).rev() {
+            // H_ii and the force F_i = (f, n) of joint i's unit motion.
             let (mut f, mut n) = match self.bodies[i].joint {
-                JointKind::Revolute => (ez.cross(&h[i]), io[i].column(2).into_owned()),
-                JointKind::Prismatic => (ez * mass[i], h[i].cross(&ez)),
+                JointKind::Revolute => (Vector3::new(-h.y, h.x, 0.0), Vector3::new(io.xz, io.yz, io.zz)),
+                JointKind::Prismatic => (Vector3::new(0.0, 0.0, m), Vector3::new(h.y, -h.x, 0.0)),
             };
-            let project = |j: usize, f: &Vector3<f64>, n: &Vector3<f64>| match self.bodies[j].joint {
-                JointKind::Revolute => n.z,
-                JointKind::Prismatic => f.z,
-            };
-            out[(i, i)] = project(i, &f, &n);
-            for j in (1..i).rev() {
-                let LinkStep { r, p } = steps[j + 1];
-                f = r * f;
-                n = r * n + p.cross(&f);
-                let v = project(j, &f, &n);
+            out[(i, i)] = project(&self.bodies[i], &f, &n);
+            // F_i carried inward down to J_stop, projected on each joint it reaches; then on
+            // the joints below J_stop by their axes seen from there.
+            let stop = levels.min(i);
+            for j in (stop..i).rev() {
+                (f, n) = steps[j + 1].carry(&f, &n);
+                let v = project(&self.bodies[j], &f, &n);
                 out[(i, j)] = v;
                 out[(j, i)] = v;
             }
-            if i > 0 {
-                // Into J_0 only the projected component is needed: the z rows of the same
-                // products (f_z, or n_z = (R n)_z + (p × R f)_z).
-                let LinkStep { r, p } = steps[1];
-                let v = match self.bodies[0].joint {
+            for (j, (u, w)) in axes[stop].iter().enumerate().take(stop) {
+                let v = u.dot(&n) + w.dot(&f);
+                out[(i, j)] = v;
+                out[(j, i)] = v;
+            }
+            // Composite body i into its parent.
+            let parent = &self.bodies[i - 1];
+            if i > 1 {
+                let (h_moved, mut i_moved) = steps[i].move_composite(m, &h, &io);
+                i_moved.add(&Sym3::from_matrix(&parent.inertia_origin));
+                (m, h, io) = (m + parent.mass, h_moved + parent.first_moment, i_moved);
+            } else {
+                // H_00 is the z-z inertia (revolute) or the mass (prismatic) of composite body
+                // 0; the other entries of the move are not computed.
+                out[(0, 0)] = match parent.joint {
                     JointKind::Revolute => {
-                        let (fx, fy) = (r.row(0).dot(&f.transpose()), r.row(1).dot(&f.transpose()));
-                        r.row(2).dot(&n.transpose()) + p.x * fy - p.y * fx
+                        parent.inertia_origin[(2, 2)] + steps[1].move_composite(m, &h, &io).1.zz
                     }
-                    JointKind::Prismatic => r.row(2).dot(&f.transpose()),
+                    JointKind::Prismatic => parent.mass + m,
                 };
-                out[(i, 0)] = v;
-                out[(0, i)] = v;
             }
         }
-        out
+        if N == 1 {
+            let b = &self.bodies[0];
+            out[(0, 0)] = match b.joint {
+                JointKind::Revolute => b.inertia_origin[(2, 2)],
+                JointKind::Prismatic => b.mass,
+            };
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use kin_core::rotation::{rot_x, rot_z};
+
+    fn sym(seed: u64) -> Sym3 {
+        let r = kin_core::so3::random_rotation(seed, 3).to_rotation_matrix().into_inner();
+        let d = Matrix3::from_diagonal(&Vector3::new(0.7, 1.3, 2.9));
+        let mut m = r * d * r.transpose();
+        m[(1, 0)] = m[(0, 1)];
+        m[(2, 0)] = m[(0, 2)];
+        m[(2, 1)] = m[(1, 2)];
+        Sym3::from_matrix(&m)
+    }
+
+    fn rotation(phi: f64) -> PlaneRotation {
+        let (s, c) = phi.sin_cos();
+        PlaneRotation::new(c, s)
+    }
+
+    /// The elementary rotations against kin-core's `rot_z` and `rot_x`.
+    #[test]
+    fn elementary_rotations_match_kin_core() {
+        let v = Vector3::new(0.3, -1.2, 0.8);
+        for (k, phi) in [0.0, 0.7, -2.1, 3.0, 1e-9].into_iter().enumerate() {
+            let r = rotation(phi);
+            let (rz, rx) = (rot_z(phi).into_inner(), rot_x(phi).into_inner());
+            assert!((rz_vec(&r, &v) - rz * v).amax() < 1e-15);
+            assert!((rx_vec(&r, &v) - rx * v).amax() < 1e-15);
+            assert!((rz_t_vec(&r, &v) - rz.transpose() * v).amax() < 1e-15);
+            assert!((rx_t_vec(&r, &v) - rx.transpose() * v).amax() < 1e-15);
+            let i = sym(k as u64);
+            let m = i.to_matrix();
+            assert!((rz_sym(&r, &i).to_matrix() - rz * m * rz.transpose()).amax() < 1e-14);
+            assert!((rx_sym(&r, &i).to_matrix() - rx * m * rx.transpose()).amax() < 1e-14);
+        }
+    }
+
+    /// A step's composite move and force carry against the full-matrix forms of the module
+    /// doc, with `R = Rx(β) Rz(θ)` and `p = p_f + Rx(β) (0, 0, d)` from kin-core's rotations.
+    #[test]
+    fn elementary_step_matches_full_matrices() {
+        let (beta, theta, a, d, m) = (1.1, -0.6, 0.27, -0.13, 1.7);
+        let step = ElementaryStep { z: rotation(theta), x: &rotation(beta), a, d };
+        let r = rot_x(beta).into_inner() * rot_z(theta).into_inner();
+        let p = Vector3::new(a, 0.0, 0.0) + rot_x(beta).into_inner() * Vector3::new(0.0, 0.0, d);
+        let h = Vector3::new(0.05, -0.11, 0.2);
+        let io = sym(9);
+        let (h2, i2) = step.move_composite(m, &h, &io);
+        let rh = r * h;
+        let expected_i = r * io.to_matrix() * r.transpose() + Matrix3::identity() * (2.0 * p.dot(&rh))
+            - (p * rh.transpose() + rh * p.transpose())
+            + (Matrix3::identity() * p.norm_squared() - p * p.transpose()) * m;
+        assert!((h2 - (rh + p * m)).amax() < 1e-15);
+        assert!((i2.to_matrix() - expected_i).amax() < 1e-14, "{} vs {expected_i}", i2.to_matrix());
+        let (f, n) = (Vector3::new(0.4, 1.5, -0.9), Vector3::new(-0.2, 0.6, 1.1));
+        let (f2, n2) = step.carry(&f, &n);
+        assert!((f2 - r * f).amax() < 1e-15);
+        assert!((n2 - (r * n + p.cross(&(r * f)))).amax() < 1e-15);
+        // The axes: projecting a force of J_i through them equals carrying it to J_{i-1} and
+        // projecting it there (the parent joint revolute or prismatic), and an axis carried
+        // outward once more equals carrying the force one step further in.
+        let chain = crate::dynamics::model::tests::test_chain(true);
+        let outer = ElementaryStep { z: rotation(0.4), x: &rotation(-0.8), a: 0.11, d: 0.07 };
+        let dot = |(u, w): &Axis, f: &Vector3<f64>, n: &Vector3<f64>| u.dot(n) + w.dot(f);
+        for parent in [&chain.bodies[0], &chain.bodies[3]] {
+            let axis = step.parent_axis(parent);
+            assert!((dot(&axis, &f, &n) - project(parent, &f2, &n2)).abs() < 1e-15);
+            let (f_in, n_in) = outer.carry(&f, &n);
+            let carried = outer.carry_axis(&axis);
+            assert!((dot(&carried, &f, &n) - dot(&axis, &f_in, &n_in)).abs() < 1e-15);
+        }
+        assert_eq!(chain.bodies[3].joint, JointKind::Prismatic);
     }
 }

@@ -11,7 +11,15 @@
 //! `X_i = post_{i-1} · pre_i` followed by the joint screw, whatever the convention of either
 //! link. Both constant parts come from [`kin_core::dh::DhParams::transform`] (with θ = d = 0),
 //! so no DH convention is re-derived here.
+//!
+//! Each constant part is `Tx(a) Rx(α)` (standard `post`) or `Rx(α) Tx(a)` (modified `pre`),
+//! the same isometry since `Rx` fixes the x axis; and `Tx`, `Rx` commute. So every
+//! `X_i = post_{i-1} · pre_i` is `Tx(a_f) Rx(β)` with `a_f` and `β` the sums of the `a` and `α`
+//! of its (at most two) parts: `R_f = Rx(β)`, `p_f = (a_f, 0, 0)`. The composite-rigid-body
+//! algorithm uses that form (its elementary rotations are cheap); it is read off `R_f, p_f` at
+//! construction and checked there (debug assertion) and in the tests.
 
+use super::crba::PlaneRotation;
 use super::error::{DynamicsError, Result};
 use super::inertia::LinkInertia;
 use kin_core::dh::{DhConvention, DhLink, DhParams, JointKind};
@@ -45,6 +53,23 @@ pub(crate) struct Body {
     pub(crate) inertia_com: Matrix3<f64>,
     /// Inertia about the origin of `J_i` (kg m²).
     pub(crate) inertia_origin: Matrix3<f64>,
+    /// `R_f = Rx(β)` and `p_f = (a_f, 0, 0)` (module doc): the rotation by β.
+    pub(crate) rx_beta: PlaneRotation,
+    /// `a_f`, the x component of `p_f` (its others are zero).
+    pub(crate) a_f: f64,
+}
+
+/// `(β, a_f)` of a constant transform `R_f = Rx(β)`, `p_f = (a_f, 0, 0)` (module doc), read off
+/// its matrix (`cos β = R_f[1][1]`, `sin β = R_f[2][1]`) and vector.
+fn x_axis_form(rf: &Matrix3<f64>, pf: &Vector3<f64>) -> (PlaneRotation, f64) {
+    let (c, s) = (rf[(1, 1)], rf[(2, 1)]);
+    debug_assert!(
+        (rf - kin_core::rotation::rot_x(s.atan2(c)).into_inner()).amax() < 1e-15
+            && pf.y.abs() < 1e-15 * (1.0 + pf.x.abs())
+            && pf.z.abs() < 1e-15 * (1.0 + pf.x.abs()),
+        "a DH joint-frame step is not Tx(a) Rx(beta): {rf} {pf}"
+    );
+    (PlaneRotation::new(c, s), pf.x)
 }
 
 /// The rotation and translation of `J_{i-1} -> J_i` at joint value `q`: `R = R_f Rz(θ)`,
@@ -71,10 +96,19 @@ pub(crate) fn mul_rot_z(r: &Matrix3<f64>, c: f64, s: f64) -> Matrix3<f64> {
 impl Body {
     /// The joint angle θ at joint value `q`.
     #[inline(always)]
-    fn angle(&self, q: f64) -> f64 {
+    pub(crate) fn angle(&self, q: f64) -> f64 {
         match self.joint {
             JointKind::Revolute => self.theta0 + q,
             JointKind::Prismatic => self.theta0,
+        }
+    }
+
+    /// The joint offset d at joint value `q`.
+    #[inline(always)]
+    pub(crate) fn offset(&self, q: f64) -> f64 {
+        match self.joint {
+            JointKind::Revolute => self.d0,
+            JointKind::Prismatic => self.d0 + q,
         }
     }
 
@@ -82,11 +116,7 @@ impl Body {
     /// ([`Body::angle`]).
     #[inline(always)]
     fn step_with(&self, q: f64, (s, c): (f64, f64)) -> LinkStep {
-        let d = match self.joint {
-            JointKind::Revolute => self.d0,
-            JointKind::Prismatic => self.d0 + q,
-        };
-        LinkStep { r: mul_rot_z(&self.rf, c, s), p: self.pf + self.rf.column(2) * d }
+        LinkStep { r: mul_rot_z(&self.rf, c, s), p: self.pf + self.rf.column(2) * self.offset(q) }
     }
 
     /// The step `J_{i-1} -> J_i` at joint value `q`.
@@ -170,6 +200,8 @@ impl<const N: usize> DynamicChain<N> {
             first_moment: Vector3::zeros(),
             inertia_com: Matrix3::zeros(),
             inertia_origin: Matrix3::zeros(),
+            rx_beta: PlaneRotation::new(1.0, 0.0),
+            a_f: 0.0,
         }; N];
         let mut prev_post = Isometry3::identity();
         for (i, (l, b)) in links.iter().zip(&inertia).enumerate() {
@@ -177,9 +209,11 @@ impl<const N: usize> DynamicChain<N> {
             let x = prev_post * pre;
             let post_r = post.rotation.to_rotation_matrix().into_inner();
             let in_joint = b.transformed(&post_r, &post.translation.vector);
+            let (rf, pf) = (x.rotation.to_rotation_matrix().into_inner(), x.translation.vector);
+            let (rx_beta, a_f) = x_axis_form(&rf, &pf);
             bodies[i] = Body {
-                rf: x.rotation.to_rotation_matrix().into_inner(),
-                pf: x.translation.vector,
+                rf,
+                pf,
                 theta0: l.params.theta,
                 d0: l.params.d,
                 joint: l.joint,
@@ -189,6 +223,8 @@ impl<const N: usize> DynamicChain<N> {
                 first_moment: in_joint.com * in_joint.mass,
                 inertia_com: in_joint.inertia,
                 inertia_origin: in_joint.inertia_about_origin(),
+                rx_beta,
+                a_f,
             };
             prev_post = post;
         }
@@ -336,6 +372,41 @@ pub(crate) mod tests {
         let r = kin_core::so3::random_rotation(1, 2).to_rotation_matrix().into_inner();
         let (s, c) = 0.7f64.sin_cos();
         assert!((mul_rot_z(&r, c, s) - r * rot_z(0.7).into_inner()).norm() < 1e-15);
+    }
+
+    /// Every constant step is `R_f = Rx(β)`, `p_f = (a_f, 0, 0)` (module doc), with `β` and
+    /// `a_f` summed from the DH parameters here, independently of the construction: all
+    /// standard, all modified, and mixed (with a prismatic joint).
+    #[test]
+    fn constant_steps_are_x_axis_screws() {
+        let mut all_modified = test_chain(false);
+        for l in &mut all_modified.links {
+            l.convention = DhConvention::Modified;
+        }
+        let all_modified = DynamicChain::new(all_modified.links, all_modified.inertia).unwrap();
+        for chain in [test_chain(false), test_chain(true), all_modified] {
+            check_x_axis_screws(&chain);
+        }
+    }
+
+    fn check_x_axis_screws<const N: usize>(chain: &DynamicChain<N>) {
+        use kin_core::rotation::rot_x;
+        for (i, b) in chain.bodies.iter().enumerate() {
+            let (mut beta, mut a) = (0.0, 0.0);
+            if i > 0 && chain.links[i - 1].convention == DhConvention::Standard {
+                beta += chain.links[i - 1].params.alpha;
+                a += chain.links[i - 1].params.a;
+            }
+            if chain.links[i].convention == DhConvention::Modified {
+                beta += chain.links[i].params.alpha;
+                a += chain.links[i].params.a;
+            }
+            assert!((b.rf - rot_x(beta).into_inner()).amax() < 1e-15, "link {i}: {}", b.rf);
+            assert!((b.pf - Vector3::new(a, 0.0, 0.0)).amax() < 1e-15, "link {i}: {}", b.pf);
+            let (c, s) = b.rx_beta.cos_sin();
+            assert!((c - beta.cos()).abs() < 1e-15 && (s - beta.sin()).abs() < 1e-15, "link {i}");
+            assert_eq!(b.a_f, b.pf.x);
+        }
     }
 
     #[test]

@@ -23,6 +23,28 @@ fn wrench() -> impl Strategy<Value = Wrench> {
         .prop_map(|(f, m)| Wrench { force: Vector3::from(f), moment: Vector3::from(m) })
 }
 
+/// A random DH link: parameters of either sign, either convention, either joint kind.
+fn link() -> impl Strategy<Value = kin_core::dh::DhLink> {
+    use kin_core::dh::{DhConvention, DhLink, DhParams, JointKind};
+    (-0.5..0.5f64, -3.2..3.2f64, -0.5..0.5f64, -3.2..3.2f64, any::<bool>(), prop::bool::weighted(0.3))
+        .prop_map(|(a, alpha, d, theta, modified, prismatic)| DhLink {
+            params: DhParams::new(a, alpha, d, theta),
+            joint: if prismatic { JointKind::Prismatic } else { JointKind::Revolute },
+            convention: if modified { DhConvention::Modified } else { DhConvention::Standard },
+        })
+}
+
+/// `max |H_crba − H_rnea| / max |H_rnea|`, with `H_rnea`'s columns `rnea(q, 0, e_j)` without
+/// gravity.
+fn crba_against_rnea<const N: usize>(c: &DynamicChain<N>, q: &SVector<f64, N>) -> f64 {
+    let h = c.mass_matrix(q).unwrap();
+    let by_columns = SMatrix::<f64, N, N>::from_fn(|i, j| {
+        let e = SVector::<f64, N>::from_fn(|k, _| if k == j { 1.0 } else { 0.0 });
+        c.rnea_unchecked(q, &SVector::zeros(), &e, None, false)[i]
+    });
+    (h - by_columns).amax() / by_columns.amax()
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(64))]
 
@@ -52,6 +74,35 @@ proptest! {
             prop_assert!((h - h.transpose()).amax() == 0.0);
             prop_assert!(h.symmetric_eigenvalues().min() > 0.0);
         }
+    }
+
+    /// CRBA's H against an independent computation, its columns by recursive Newton-Euler
+    /// (`H e_j` is the inverse dynamics at zero rate and gravity with `q̈ = e_j`), to 1e-12
+    /// relative: on random 6-, 3-, 2- and 1-joint chains of random DH parameters, each link
+    /// standard or modified and revolute or prismatic at random.
+    #[test]
+    fn crba_equals_newton_euler_columns(
+        (q, _qd, _qdd) in state(),
+        links in prop::array::uniform6(link()),
+        l3 in prop::array::uniform3(link()),
+        l2 in prop::array::uniform2(link()),
+        l1 in link(),
+    ) {
+        let inertia = test_chain(false).inertia;
+        let c = DynamicChain::new(links, inertia).unwrap();
+        let err = crba_against_rnea(&c, &q);
+        prop_assert!(err < 1e-12, "{err:e} relative, {links:?}");
+        // Short chains: three joints (the dot-product levels reach every joint below the
+        // outermost), two and one (fewer levels than `DOT_LEVELS`).
+        let c3 = DynamicChain::new(l3, [inertia[0], inertia[1], inertia[2]]).unwrap();
+        let err = crba_against_rnea(&c3, &q.fixed_rows::<3>(0).into_owned());
+        prop_assert!(err < 1e-12, "{err:e} relative, {l3:?}");
+        let c2 = DynamicChain::new(l2, [inertia[0], inertia[1]]).unwrap();
+        let err = crba_against_rnea(&c2, &q.fixed_rows::<2>(0).into_owned());
+        prop_assert!(err < 1e-12, "{err:e} relative, {l2:?}");
+        let c1 = DynamicChain::new([l1], [inertia[0]]).unwrap();
+        let err = crba_against_rnea(&c1, &q.fixed_rows::<1>(0).into_owned());
+        prop_assert!(err < 1e-12, "{err:e} relative, {l1:?}");
     }
 
     /// `Ḣ − 2C` is skew-symmetric, and `C q̇` equals Eq. (5-1)'s `Σ h_ijk θ̇_j θ̇_k`.
