@@ -151,7 +151,7 @@ impl StagedDir {
         Ok(me)
     }
 
-    /// Writes `name` into the staging folder (under the SIGINT guard, see [`guarded`]).
+    /// Writes `name` into the staging folder (under the lock the SIGINT handler takes).
     pub fn write(&mut self, name: &str, bytes: &[u8]) -> Result<()> {
         self.written.push(name.to_string());
         let path = self.staging.join(name);
