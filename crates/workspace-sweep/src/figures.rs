@@ -53,27 +53,25 @@ fn coverage(n: usize, sampler: Sampler) -> Result<(usize, [f64; 5]), FigureError
     };
     let alphas = ALPHAS_DEG.map(f64::to_radians);
     let sin_cos_alphas = alphas.map(f64::sin_cos);
-    let table = match sampler {
-        Sampler::Grid => Some(grid.table().map_err(|e| FigureError::Compute(e.to_string()))?),
-        _ => None,
-    };
+    // The grid's elementary rotations, once (a few hundred matrices; unused by the streams).
+    let table = grid.table().map_err(|e| FigureError::Compute(e.to_string()))?;
     let cov: [Coverage; 5] = reduce(
         len,
         || [Coverage::default(); 5],
         |i| {
             // The grid's samples can lie exactly on an angle α (the cells are symmetric), so it
             // compares the angle itself; the other two samplers compare a sign (`within_angle`).
-            match (sampler, &table) {
-                (Sampler::Grid, Some(t)) => {
-                    let s = t.sample(i);
+            match sampler {
+                Sampler::Grid => {
+                    let s = table.sample(i);
                     let angle = rotation_angle(&s.rotation);
                     alphas.map(|a| (angle <= a, s.weight))
                 }
-                (Sampler::Fibonacci, _) => {
+                Sampler::Fibonacci => {
                     let s = super_fibonacci(i, len);
                     sin_cos_alphas.map(|a| (within_angle(&s.rotation, a), s.weight))
                 }
-                _ => {
+                Sampler::Random => {
                     let r = random_rotation(2026, i as u64).to_rotation_matrix();
                     sin_cos_alphas.map(|a| (within_angle(&r, a), 1.0 / len as f64))
                 }
