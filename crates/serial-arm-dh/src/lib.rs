@@ -20,7 +20,7 @@
 //! | Eqs. (3-3)-(3-11) | geometric inverse kinematics, all branches | [`korayem::closed_form::closed_form`] (steps `theta6_eq_3_4`, `theta1_eq_3_5`, `theta2_eq_3_6` inside) |
 //! | Sec. "Simulation" | wrist-position IK of the redundant arm | [`inverse::solve_position`] (nearest a seed), [`inverse::solve_pose`] |
 //! | Eq. (4-1), Table 2 | joint ranges, base position | [`korayem::model::RANGES_DEG`], [`korayem::model::limits`], [`korayem::model::base_position`] |
-//! | Figs. 3-4 | reachable workspace, torso, volume | [`workspace::sweep`], [`workspace::Torso`], [`korayem::model::torso`], [`workspace::convergence`], [`workspace::membership_survey`] (the volume through the IK) |
+//! | Figs. 3-4 | reachable workspace, torso, volume | [`workspace::sweep`], [`workspace::Torso`], [`korayem::model::torso`], [`workspace::convergence`], [`workspace::membership_survey`] (the volume through the IK), [`workspace::close`] (the voxels the samples missed) |
 //! | Fig. 5 | joint displacements along the propulsion arc | [`korayem::path::PropulsionPath`], [`korayem::path::JointTrajectory`] |
 //! | Fig. 5 (issue 11) | the joints at the arc's points on the smoothest IK branch | [`path_search::smoothest_path`] (general), [`korayem::branch::smoothest_knots`] |
 //! | Eq. (5-1) | dynamics of a DH chain | [`dynamics`] |

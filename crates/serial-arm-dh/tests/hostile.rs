@@ -16,7 +16,7 @@ use serial_arm_dh::korayem::torques::{HandRimForce, JointSpline, propulsion_torq
 use serial_arm_dh::korayem::{self, KorayemGeometry};
 use serial_arm_dh::sampling::{halton_joints, halton_joints_towards_limits, radical_inverse};
 use serial_arm_dh::workspace::{
-    BoundingBox, Torso, WorkspaceSpec, clears_torso, membership_survey, monte_carlo_volume, sweep,
+    BoundingBox, Torso, WorkspaceSpec, clears_torso, close, membership_survey, monte_carlo_volume, sweep,
 };
 use serial_arm_dh::{trig, urdf};
 use test_support::{Outcome, array, check, hostile_f64, hostile_in};
@@ -207,6 +207,16 @@ fn workspace_entry_points() {
         Outcome::of(
             sweep(&arm, &s).map(|w| (w.free.iter().map(|g| g.volume()).collect::<Vec<_>>(), w.samples)),
         )
+    });
+    let spec = (0usize..300, hostile_in(0.1, 0.3), 0usize..3, torso(), 0usize..3, 0usize..70);
+    check("workspace::close", spec, |(n, h, levels, torso, level, starts)| {
+        let s = WorkspaceSpec { samples: n, coarsest_voxel_m: h, levels, torso, section_z_m: 0.0 };
+        match sweep(&arm, &s) {
+            Ok(w) => Outcome::of(
+                close(&arm, &w, level, &torso, starts).map(|c| [c.free.volume(), c.with_torso.volume()]),
+            ),
+            Err(_) => Outcome::Err,
+        }
     });
     let corner = || array::<3, _>(hostile_in(-0.7, 0.7)).prop_map(Vector3::from);
     check("monte_carlo_volume", (corner(), corner(), 0usize..20, hostile_in(0.0, 1e-6)), |(a, b, n, tol)| {

@@ -5,14 +5,18 @@
 //!
 //! | group | metrics | machinery | resolution (test / default / full) |
 //! |---|---|---|---|
-//! | `workspace` | `workspace_volume`, `workspace_volume_torso`: the wrist's reachable volume at a [`VOXEL_M`] voxel, without and with the torso | [`crate::workspace::sweep`] (Halton joint samples) | 5 000 / [`DEFAULT_WORKSPACE_SAMPLES`] / 1 000 000 samples |
+//! | `workspace` | `workspace_volume`, `workspace_volume_torso`: the wrist's reachable volume at a [`VOXEL_M`] voxel, without and with the torso | [`crate::workspace::sweep`] (Halton joint samples), then [`crate::workspace::close`] (the voxels the samples missed, searched from the nearest starts) | 2 000 samples, 4 starts / [`DEFAULT_WORKSPACE_SAMPLES`], [`DEFAULT_CLOSURE_STARTS`] / 1 000 000, 32 |
 //! | `path` | `path_max_joint_step` (largest change of one joint between consecutive digitised points of the arc); `peak_shoulder_torque`, `rms_shoulder_torque` (joints 3-5, with the rim force), `peak_elbow_torque` (joint 6) | [`JointTrajectory::new`] (IK continuation within the ranges of Eq. 4-1), [`spline_states`], [`propulsion_torques`] (Eq. 5-1 by Newton-Euler) | 11 / [`DEFAULT_TIME_SAMPLES`] / 1001 time samples |
 //!
-//! **The volume is not within 1% of its full resolution**, and cannot be at this cost: the
-//! count of voxels the wrist touches keeps growing with the samples (boundary voxels are hit
-//! rarely: 0.700, 0.769, 0.817, 0.827 m³ at 2e4, 1e5, 1e6, 4e6 samples for the paper's arm), so
-//! at 20 000 samples it is about 14% (18% with the torso) below the 10^6-sample count. It ranks designs (the same
-//! sample count has a similar bias) but is no absolute volume; `korayem_fig4_volume` gives that.
+//! **The volume is the closed voxel count.** The samples alone miss the boundary voxels the
+//! wrist only grazes, so their count keeps growing with the samples, and at any affordable count
+//! it lies well below the converged one. The closure adds the voxels that the samples missed,
+//! each certified by a configuration whose end point lies in it. What it still misses, it misses
+//! by its starts, not by the samples: with 16 starts per voxel the count barely moves between
+//! 5 000 and 10^6 samples. Test `default_resolution_is_within_one_percent` holds every metric of
+//! the group, the volumes included, within 1% of the full resolution. It is a coarse-voxel
+//! volume (it counts the whole of every boundary voxel the wrist meets), so it ranks designs;
+//! `korayem_fig4_volume` gives the absolute volume.
 //! The path metrics are within 0.4% of 1001 time samples at the default 101.
 //!
 //! **The path metrics stay on the continuation branch** from Table 2's base position, not the
@@ -39,12 +43,14 @@ use super::figures::TorqueDesign;
 use super::path::JointTrajectory;
 use super::torques::{PropulsionSample, propulsion_torques, spline_states};
 use super::{arm_with, base_position, torso};
-use crate::workspace::{WorkspaceSpec, sweep};
+use crate::workspace::{WorkspaceSpec, close, sweep};
 
-/// The voxel side (m) of the volume metrics: the coarsest of `korayem_fig4_volume`'s ladder.
+/// The voxel side (m) of the volume metrics: twice the coarsest of `korayem_fig4_volume`'s ladder.
 pub const VOXEL_M: f64 = 0.08;
 /// Joint samples of the default volume.
-pub const DEFAULT_WORKSPACE_SAMPLES: usize = 20_000;
+pub const DEFAULT_WORKSPACE_SAMPLES: usize = 5_000;
+/// Starts per candidate voxel of the default volume's closure.
+pub const DEFAULT_CLOSURE_STARTS: usize = 16;
 /// Time samples of the default torques.
 pub const DEFAULT_TIME_SAMPLES: usize = 101;
 
@@ -72,14 +78,15 @@ fn workspace_values(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<
     let d = valid(v)?;
     let arm = arm_with(&d.geometry)?;
     let spec = WorkspaceSpec {
-        samples: res.pick(5_000, DEFAULT_WORKSPACE_SAMPLES, 1_000_000),
+        samples: res.pick(2_000, DEFAULT_WORKSPACE_SAMPLES, 1_000_000),
         coarsest_voxel_m: VOXEL_M,
         levels: 1,
         torso: torso(),
         section_z_m: 0.0,
     };
     let w = sweep(&arm, &spec)?;
-    Ok(vec![w.free[0].volume(), w.with_torso[0].volume()])
+    let c = close(&arm, &w, 0, &spec.torso, res.pick(4, DEFAULT_CLOSURE_STARTS, 32))?;
+    Ok(vec![c.free.volume(), c.with_torso.volume()])
 }
 
 /// The `path` group.
@@ -114,13 +121,17 @@ pub fn mechanism() -> MechanismSpec {
         groups: vec![
             MetricGroup {
                 name: "workspace",
-                resolution: "5 000 / 20 000 / 1 000 000 Halton joint samples, 0.08 m voxels",
+                resolution: "(2 000, 4) / (5 000, 16) / (1 000 000, 32) (Halton joint samples, closure starts per voxel), 0.08 m voxels",
                 metrics: vec![
-                    metric("workspace_volume", "m^3", "wrist workspace volume at 0.08 m voxels, no torso"),
+                    metric(
+                        "workspace_volume",
+                        "m^3",
+                        "wrist workspace volume at 0.08 m voxels (sampled, then closed), no torso",
+                    ),
                     metric(
                         "workspace_volume_torso",
                         "m^3",
-                        "wrist workspace volume at 0.08 m voxels, arm clear of the torso",
+                        "wrist workspace volume at 0.08 m voxels (sampled, then closed), arm clear of the torso",
                     ),
                 ],
                 eval: workspace,
@@ -183,9 +194,7 @@ mod tests {
         for ((name, f), (_, d)) in full.iter().zip(&default) {
             println!("| {name} | {d:.6} | {f:.6} | {:+.3}% |", 100.0 * (d - f) / f.abs().max(1e-300));
         }
-        // The voxel volumes are excluded (see the module docs: they grow with the samples).
-        for ((name, f), (_, d)) in full.iter().zip(&default).filter(|((n, _), _)| !n.starts_with("workspace"))
-        {
+        for ((name, f), (_, d)) in full.iter().zip(&default) {
             assert!((d - f).abs() <= 0.01 * f.abs(), "{name}: default {d} vs full {f}");
         }
     }

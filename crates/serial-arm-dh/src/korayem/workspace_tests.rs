@@ -5,6 +5,7 @@ use crate::workspace::*;
 use collision::Shape;
 use collision::query::distance;
 use nalgebra::{Isometry3, Vector3};
+use workspace_sweep::voxel::OccupancyGrid;
 
 #[test]
 fn exact_segment_test_agrees_with_the_collision_crate() {
@@ -181,4 +182,37 @@ fn an_independent_multistart_finds_no_point_the_survey_misses() {
         both += usize::from(inside && d <= 1e-9);
     }
     assert!(both > 30, "{both} {survey_only}");
+}
+
+fn closure_spec(samples: usize, voxel: f64) -> WorkspaceSpec {
+    WorkspaceSpec { samples, coarsest_voxel_m: voxel, levels: 1, torso: korayem::torso(), section_z_m: 0.0 }
+}
+
+/// The closure of a small sweep holds all but a few of the voxels of a sweep fifty times
+/// larger (which it never saw), and more voxels than that sweep: the samples alone miss
+/// boundary voxels that the closure finds. Every voxel it adds is certified, so the larger
+/// sweep's samples land in most of them (not all: some are slivers too thin for 200 000
+/// samples).
+#[test]
+fn the_closure_of_few_samples_covers_many_samples() {
+    let arm = korayem::arm();
+    let t = korayem::torso();
+    let small = sweep(&arm, &closure_spec(4_000, 0.1)).unwrap();
+    let big = sweep(&arm, &closure_spec(200_000, 0.1)).unwrap();
+    let c = close(&arm, &small, 0, &t, 16).unwrap();
+    let missing = |closed: &OccupancyGrid, sampled: &OccupancyGrid| {
+        sampled.occupied_cells().into_iter().filter(|&k| !closed.is_occupied(k)).count()
+    };
+    for (closed, s, b) in
+        [(&c.free, &small.free[0], &big.free[0]), (&c.with_torso, &small.with_torso[0], &big.with_torso[0])]
+    {
+        assert!(s.len() < b.len() && b.len() < closed.len(), "{} < {} < {}", s.len(), b.len(), closed.len());
+        assert!(missing(closed, b) * 100 <= b.len(), "{} of {} missing", missing(closed, b), b.len());
+        let added: Vec<u32> = closed.occupied_cells().into_iter().filter(|&k| !s.is_occupied(k)).collect();
+        let unsampled = added.iter().filter(|&&k| !b.is_occupied(k)).count();
+        assert!(unsampled * 3 <= added.len(), "{unsampled} of {} added voxels not sampled", added.len());
+    }
+    assert!(c.with_torso.occupied_cells().iter().all(|&k| c.free.is_occupied(k)));
+    assert_eq!(c.free_tested_added.1, c.free.len() - small.free[0].len());
+    assert_eq!(c.torso_tested_added.1, c.with_torso.len() - small.with_torso[0].len());
 }

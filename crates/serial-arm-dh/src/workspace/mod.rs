@@ -20,7 +20,26 @@ use crate::chain::SerialChain;
 use crate::error::{ArmError, MAX_LENGTH_M, Result, check_positive};
 use crate::sampling::halton_joints_towards_limits_unchecked;
 
+mod closure;
 mod monte_carlo;
+
+/// The workspace modules' test fixture: the mixed test chain with every joint limited to
+/// [-1, 1.5] rad (or m), and a torso beside its base.
+#[cfg(test)]
+pub(crate) fn test_chain_and_torso() -> (SerialChain<6>, Torso) {
+    let limits = [crate::chain::JointLimits::new(-1.0, 1.5).unwrap(); 6];
+    let chain = crate::chain::tests::mixed_chain().with_limits(limits).unwrap();
+    let torso = Torso {
+        centre_x_m: 0.35,
+        centre_y_m: 0.0,
+        semi_axis_x_m: 0.1,
+        semi_axis_y_m: 0.2,
+        z_min_m: -0.3,
+        z_max_m: 0.1,
+    };
+    (chain, torso)
+}
+pub use closure::{ClosedWorkspace, MAX_CLOSURE_SEARCHES, close};
 pub use monte_carlo::{DEFAULT_STARTS, MembershipSurvey, membership_survey, monte_carlo_volume};
 
 /// Most joint samples of one sweep.

@@ -16,8 +16,8 @@ use super::{BoundingBox, Torso, frames_clear};
 use membership::reach;
 use starts::{MAX_STARTS, StartTable};
 
-mod membership;
-mod starts;
+pub(super) mod membership;
+pub(super) mod starts;
 use crate::chain::SerialChain;
 use crate::error::Result;
 use crate::sampling::radical_inverse_unchecked;

@@ -140,6 +140,50 @@ impl OccupancyGrid {
         [idx % self.n, (idx / self.n) % self.n, idx / (self.n * self.n)]
     }
 
+    /// The coordinates of cell `cell`, if it lies in the grid (the inverse of
+    /// [`Self::index_of`]).
+    pub fn coords_of(&self, cell: u32) -> Option<[usize; 3]> {
+        ((cell as usize) < self.n * self.n * self.n).then(|| self.coords(cell as usize))
+    }
+
+    /// The corners `(min, max)` of the cube of the cell at coordinates `c`: the points whose
+    /// [`Self::cell_coords`] are `c` fill it (up to rounding on its faces).
+    pub fn cell_bounds(&self, c: [usize; 3]) -> (Point3<f64>, Point3<f64>) {
+        let lo = c.map(|v| v as f64 * self.size - self.half);
+        let hi = c.map(|v| (v + 1) as f64 * self.size - self.half);
+        (Point3::from(lo), Point3::from(hi))
+    }
+
+    /// The cells sharing a face with the cell at coordinates `c` (up to 6; fewer on the grid's
+    /// border), in index order.
+    pub fn face_neighbours(&self, c: [usize; 3]) -> impl Iterator<Item = u32> + '_ {
+        // In index order: -z, -y, -x, +x, +y, +z (x varies fastest).
+        [(2, false), (1, false), (0, false), (0, true), (1, true), (2, true)].into_iter().filter_map(
+            move |(axis, up)| {
+                let mut d = c;
+                d[axis] = if up { c[axis].checked_add(1)? } else { c[axis].checked_sub(1)? };
+                self.index_of(d)
+            },
+        )
+    }
+
+    /// Whether cell `cell` is occupied (buffered cells included).
+    pub fn is_occupied(&self, cell: u32) -> bool {
+        self.bit(cell) || self.pending.contains(&cell)
+    }
+
+    /// The occupied cells, in index order.
+    pub fn occupied_cells(&self) -> Vec<u32> {
+        if !self.pending.is_empty() {
+            return self.clone().settled().occupied_cells();
+        }
+        let mut out = Vec::new();
+        for (w, &bits) in self.bits.iter().enumerate() {
+            out.extend((0..64).filter(|b| bits >> b & 1 == 1).map(|b| (w * 64 + b) as u32));
+        }
+        out
+    }
+
     /// Marks the cell holding `p` (points outside the grid or not finite are ignored).
     #[inline]
     pub fn insert(&mut self, p: &Point3<f64>) {
@@ -174,7 +218,7 @@ impl OccupancyGrid {
 
     /// Whether the cell holding `p` is occupied.
     pub fn contains(&self, p: &Point3<f64>) -> bool {
-        self.cell(p).is_some_and(|i| self.bit(i) || self.pending.contains(&i))
+        self.cell(p).is_some_and(|i| self.is_occupied(i))
     }
 
     /// Occupied cells.
@@ -198,18 +242,14 @@ impl OccupancyGrid {
 
     /// Centres of the occupied cells, in index order (x fastest).
     pub fn centres(&self) -> Vec<Point3<f64>> {
-        if !self.pending.is_empty() {
-            return self.clone().settled().centres();
-        }
         let centre = |c: usize| (c as f64 + 0.5) * self.size - self.half;
-        let mut out = Vec::new();
-        for (w, &bits) in self.bits.iter().enumerate() {
-            for b in (0..64).filter(|b| bits >> b & 1 == 1) {
-                let c = self.coords(w * 64 + b);
-                out.push(Point3::new(centre(c[0]), centre(c[1]), centre(c[2])));
-            }
-        }
-        out
+        self.occupied_cells()
+            .into_iter()
+            .map(|i| {
+                let c = self.coords(i as usize);
+                Point3::new(centre(c[0]), centre(c[1]), centre(c[2]))
+            })
+            .collect()
     }
 
     /// Adds the cells of `later` (a grid of the same size and extent; a different one is
@@ -304,6 +344,36 @@ mod tests {
         for c in grid.centres() {
             assert!(set.contains(&c));
         }
+    }
+
+    #[test]
+    fn cells_know_their_bounds_and_neighbours() {
+        let mut g = OccupancyGrid::new(0.1, 1.0).unwrap();
+        let n = g.cells_per_axis();
+        for idx in [0u32, 1, 57, (n * n * n - 1) as u32] {
+            let c = g.coords_of(idx).unwrap();
+            assert_eq!(g.index_of(c), Some(idx));
+            let (lo, hi) = g.cell_bounds(c);
+            assert_eq!(g.cell(&Point3::from((lo.coords + hi.coords) * 0.5)), Some(idx));
+            // Every neighbour's cube shares a face with this one, and there are 6 inside the grid.
+            let nb: Vec<u32> = g.face_neighbours(c).collect();
+            let inner = c.iter().all(|&v| v > 0 && v + 1 < n);
+            assert!(!inner || nb.len() == 6, "{c:?}: {}", nb.len());
+            assert!(nb.windows(2).all(|w| w[0] < w[1]) && !nb.contains(&idx));
+            for k in nb {
+                let d = g.coords_of(k).unwrap();
+                assert_eq!((0..3).map(|a| c[a].abs_diff(d[a])).sum::<usize>(), 1, "{c:?} {d:?}");
+            }
+        }
+        assert_eq!(g.face_neighbours([0, 0, 0]).count(), 3);
+        assert_eq!(g.face_neighbours([1, 1, 1]).count(), 6);
+        assert!(g.coords_of((n * n * n) as u32).is_none());
+        g.insert(&Point3::new(0.05, 0.05, 0.05));
+        g.insert(&Point3::new(-0.95, 0.05, 0.05));
+        let cells = g.occupied_cells();
+        assert_eq!(cells.len(), 2);
+        assert!(cells.iter().all(|&c| g.is_occupied(c)) && !g.is_occupied(cells[0] + 1));
+        assert_eq!(g.clone().settled().occupied_cells(), cells);
     }
 
     #[test]

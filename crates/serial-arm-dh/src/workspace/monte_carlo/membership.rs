@@ -75,10 +75,24 @@ pub(crate) fn reach<const N: usize>(
     start: &SVector<f64, N>,
     tol_m: f64,
 ) -> Option<SVector<f64, N>> {
+    reach_box(chain, (x, x), start, tol_m)
+}
+
+/// [`reach`] for a box target `[lo, hi]` (corners, `lo <= hi`): a configuration whose end point
+/// lies within `tol_m` of the box. The residual is the end point's offset to its projection on
+/// the box (the gradient of half the squared distance to a convex set), so a point target is the
+/// box `[x, x]` (the projection is then `x`, bit for bit: [`reach`] is this).
+pub(crate) fn reach_box<const N: usize>(
+    chain: &SerialChain<N>,
+    (b_lo, b_hi): (&Vector3<f64>, &Vector3<f64>),
+    start: &SVector<f64, N>,
+    tol_m: f64,
+) -> Option<SVector<f64, N>> {
     let (lo, hi) = (chain.lower(), chain.upper());
+    let offset = |p: Vector3<f64>| p.sup(b_lo).inf(b_hi) - p;
     let mut q = chain.clamp(start);
     let (p, mut j) = chain.position_jacobian_unchecked(&q);
-    let mut e = x - p;
+    let mut e = offset(p);
     let mut r = e.norm();
     let mut damping = 0.0;
     let mut slow = 0;
@@ -93,7 +107,7 @@ pub(crate) fn reach<const N: usize>(
         }
         let q_new = chain.clamp(&(q + dq));
         let (p_new, j_new) = chain.position_jacobian_unchecked(&q_new);
-        let e_new = x - p_new;
+        let e_new = offset(p_new);
         let r_new = e_new.norm();
         if r_new < r {
             slow = if r_new > SLOW_RATIO * r { slow + 1 } else { 0 };

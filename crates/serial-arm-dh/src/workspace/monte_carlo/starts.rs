@@ -163,16 +163,7 @@ mod tests {
 
     #[test]
     fn the_tree_query_equals_a_linear_scan() {
-        let limits = [crate::chain::JointLimits::new(-1.0, 1.5).unwrap(); 6];
-        let chain = crate::chain::tests::mixed_chain().with_limits(limits).unwrap();
-        let torso = crate::workspace::Torso {
-            centre_x_m: 0.35,
-            centre_y_m: 0.0,
-            semi_axis_x_m: 0.1,
-            semi_axis_y_m: 0.2,
-            z_min_m: -0.3,
-            z_max_m: 0.1,
-        };
+        let (chain, torso) = crate::workspace::test_chain_and_torso();
         let table = StartTable::new(&chain, Some(&torso.cylinder().unwrap()));
         assert!(table.entries.iter().any(|e| e.clear) && table.entries.iter().any(|e| !e.clear));
         for i in 0..300u64 {
