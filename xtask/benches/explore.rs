@@ -1,6 +1,7 @@
 //! Design-exploration speed at the default metric resolution: one design's metrics per
-//! mechanism (the groups of its worked example, and every group), and a whole exploration of
-//! 1 000 designs of each worked example (evaluation only; the refinement is excluded).
+//! mechanism (the groups of its worked example, every group, and each group alone), and a whole
+//! exploration of 1 000 designs of each worked example (evaluation only; the refinement is
+//! excluded).
 //! Goals (designs/s, this 2-core machine): parallel shoulder >= 200, Suh >= 500, Korayem >= 50.
 
 use std::hint::black_box;
@@ -45,6 +46,12 @@ fn one_design(c: &mut Criterion) {
                 }
             })
         });
+        // Each group on its own: which one an exploration pays for.
+        for grp in &mech.groups {
+            g.bench_function(format!("{name}/group/{}", grp.name), |b| {
+                b.iter(|| black_box((grp.eval)(&v, MetricResolution::Default).unwrap()))
+            });
+        }
     }
     g.finish();
 }
