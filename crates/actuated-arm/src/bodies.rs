@@ -16,6 +16,8 @@
 //! the collision crate's: [`collision::segment_segment`], [`collision::point_segment`] and, for
 //! the plates, [`collision::disc::segment_disc`].
 
+use core::ops::ControlFlow;
+
 use nalgebra::{Rotation3, Vector3};
 
 use collision::disc::{Disc, segment_disc, segment_disc_lower_bound};
@@ -102,6 +104,109 @@ fn disc(centre: Vector3<f64>, normal: Vector3<f64>, radius: f64) -> Result<Disc>
 /// exact distance is skipped: far above the rounding of either (about 1e-13 mm here).
 const DISC_BOUND_MARGIN_MM: f64 = 1e-9;
 
+/// The checked pairs in the order [`ShoulderBodies::clearance`] offers them (a tie goes to the
+/// first): per actuator its closed-form pairs, then the plates.
+const MIN_ORDER: [BodyPair; 22] = {
+    use BodyPair::*;
+    [
+        Actuators(0, 1),
+        Actuators(0, 2),
+        Ball(0),
+        BasePost(0),
+        PlatformPost(0),
+        UpperArm(0),
+        Actuators(1, 2),
+        Ball(1),
+        BasePost(1),
+        PlatformPost(1),
+        UpperArm(1),
+        Ball(2),
+        BasePost(2),
+        PlatformPost(2),
+        UpperArm(2),
+        Platform(0),
+        Base(0),
+        Platform(1),
+        Base(1),
+        Platform(2),
+        Base(2),
+        UpperArmBase,
+    ]
+};
+
+/// Calls `f` on each pair of `order` in turn until it breaks, written out call by call: each
+/// call then sees a constant pair, so that [`ShoulderBodies::pair_clearance`]'s match folds away
+/// (a loop over the table kept the match, and a closure left out of line cost as much: a
+/// quarter more time than the hand-written sequence this replaced).
+#[inline(always)]
+fn try_each_pair<B>(order: &[BodyPair; 22], mut f: impl FnMut(BodyPair) -> ControlFlow<B>) -> ControlFlow<B> {
+    macro_rules! each {
+        ($($k:literal)*) => { $( f(order[$k])?; )* };
+    }
+    each!(0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21);
+    ControlFlow::Continue(())
+}
+
+/// The bodies placed at one rotation (shoulder frame).
+struct Placed {
+    /// The actuators' capsule axes, shortened by the rod-ends.
+    actuators: [(Vector3<f64>, Vector3<f64>); 3],
+    /// The platform plate.
+    platform_disc: Disc,
+    /// The upper arm's axis: from the platform plate's centre outwards along its normal.
+    upper_arm: (Vector3<f64>, Vector3<f64>),
+}
+
+impl Placed {
+    /// Actuator `i`'s axis (`i` is below 3 by construction of the pair tables; the remainder
+    /// keeps the indexing total).
+    #[inline(always)]
+    fn actuator(&self, i: usize) -> (&Vector3<f64>, &Vector3<f64>) {
+        let (a, b) = &self.actuators[i % 3];
+        (a, b)
+    }
+}
+
+/// One pair's clearance at a placement: closed form, or a segment against a plate, whose
+/// distance is iterative and so is tried against its lower bound first.
+enum PairClearance<'a> {
+    /// The clearance (mm) of a pair of capsules or of a capsule and the ball.
+    Closed(f64),
+    /// A segment `a`-`b` against a plate `disc`; the clearance is the distance minus `radii`.
+    Plate { a: &'a Vector3<f64>, b: &'a Vector3<f64>, disc: &'a Disc, radii: f64 },
+}
+
+impl PairClearance<'_> {
+    /// A lower bound (mm) of [`Self::exact`], without iteration (the exact value itself for a
+    /// closed-form pair).
+    #[inline(always)]
+    fn lower_bound(&self) -> f64 {
+        match *self {
+            PairClearance::Closed(c) => c,
+            PairClearance::Plate { a, b, disc, radii } => segment_disc_lower_bound(a, b, disc) - radii,
+        }
+    }
+
+    /// The clearance (mm).
+    #[inline(always)]
+    fn exact(&self) -> f64 {
+        match *self {
+            PairClearance::Closed(c) => c,
+            PairClearance::Plate { a, b, disc, radii } => segment_disc(a, b, disc) - radii,
+        }
+    }
+
+    /// Whether the exact clearance is certainly above `level` (mm) from the lower bound alone:
+    /// never for a closed-form pair (its value is at hand anyway).
+    #[inline(always)]
+    fn bounded_above(&self, level: f64) -> bool {
+        match self {
+            PairClearance::Closed(_) => false,
+            PairClearance::Plate { .. } => self.lower_bound() > level + DISC_BOUND_MARGIN_MM,
+        }
+    }
+}
+
 impl ShoulderBodies {
     /// The bodies of a design (both parts validated first).
     pub fn new(shoulder: &ShoulderDesign, sizes: &BodyDesign) -> Result<Self> {
@@ -137,81 +242,93 @@ impl ShoulderBodies {
         self.clearance_pruned(r, true)
     }
 
-    /// The clearance, with the disc pairs pruned by their lower bounds or (`prune = false`, the
-    /// reference of the tests) all computed.
-    #[inline]
-    fn clearance_pruned(&self, r: &Rotation3<f64>, prune: bool) -> Clearance {
+    /// The bodies at `R_e^s = r`.
+    #[inline(always)]
+    fn place(&self, r: &Rotation3<f64>) -> Placed {
         let s = &self.sizes;
-        let ra = 0.5 * s.actuator_diameter_mm;
-        let half_plate = 0.5 * s.plate_thickness_mm;
-        let mut best = Clearance { clearance_mm: f64::INFINITY, pair: BodyPair::UpperArmBase };
-        let offer = |best: &mut Clearance, c: f64, pair: BodyPair| {
-            if c < best.clearance_mm {
-                *best = Clearance { clearance_mm: c, pair };
-            }
-        };
-        // Actuator capsule segments, shortened by the rod-ends.
-        let seg: [(Vector3<f64>, Vector3<f64>); 3] = core::array::from_fn(|i| {
+        let actuators = core::array::from_fn(|i| {
             let (b, p) = (self.base[i], r * self.platform[i]);
             let l = (p - b).norm();
             let u = if l > 0.0 { (p - b) / l } else { Vector3::zeros() };
             let cut = s.rod_end_mm.min(0.5 * l);
             (b + u * cut, p - u * cut)
         });
+        let platform_disc = self.platform_disc.rotated(r);
+        let pc = platform_disc.centre();
+        let upper_arm = (pc, pc + platform_disc.normal() * s.upper_arm_length_mm);
+        Placed { actuators, platform_disc, upper_arm }
+    }
+
+    /// How the clearance of `pair` at a placement is found: the closed-form distances of
+    /// [`collision::segment_segment`] and [`collision::point_segment`] (Lenarčič et al.,
+    /// Eqs. 25-30) minus both radii, or a segment against a plate
+    /// ([`collision::disc::segment_disc`]).
+    #[inline(always)]
+    fn pair_clearance<'a>(&'a self, at: &'a Placed, pair: BodyPair) -> PairClearance<'a> {
+        let s = &self.sizes;
+        let ra = 0.5 * s.actuator_diameter_mm;
+        let rp = 0.5 * s.post_diameter_mm;
+        let half_plate = 0.5 * s.plate_thickness_mm;
         let origin = Vector3::zeros();
-        let pdisc = self.platform_disc.rotated(r);
-        let (pc, pn) = (pdisc.centre(), pdisc.normal());
-        let arm_top = pc + pn * s.upper_arm_length_mm;
+        let (pc, arm_top) = (&at.upper_arm.0, &at.upper_arm.1);
         let bc = self.base_disc.centre();
-        for i in 0..3 {
-            let (a0, a1) = (&seg[i].0, &seg[i].1);
-            for (j, sj) in seg.iter().enumerate().skip(i + 1) {
-                offer(
-                    &mut best,
-                    segment_segment(a0, a1, &sj.0, &sj.1).distance - 2.0 * ra,
-                    BodyPair::Actuators(i, j),
-                );
+        // The radii are subtracted one by one, as they always were (the same rounding).
+        let seg = |(a0, a1): (&Vector3<f64>, &Vector3<f64>), b0: &Vector3<f64>, b1: &Vector3<f64>| {
+            segment_segment(a0, a1, b0, b1).distance
+        };
+        match pair {
+            BodyPair::Actuators(i, j) => {
+                let (b0, b1) = at.actuator(j);
+                PairClearance::Closed(seg(at.actuator(i), b0, b1) - 2.0 * ra)
             }
-            offer(
-                &mut best,
-                point_segment(&origin, a0, a1).distance - ra - 0.5 * s.ball_diameter_mm,
-                BodyPair::Ball(i),
-            );
-            let rp = 0.5 * s.post_diameter_mm;
-            offer(&mut best, segment_segment(a0, a1, &origin, &bc).distance - ra - rp, BodyPair::BasePost(i));
-            offer(
-                &mut best,
-                segment_segment(a0, a1, &origin, &pc).distance - ra - rp,
-                BodyPair::PlatformPost(i),
-            );
-            offer(
-                &mut best,
-                segment_segment(a0, a1, &pc, &arm_top).distance - ra - 0.5 * s.upper_arm_diameter_mm,
-                BodyPair::UpperArm(i),
-            );
+            BodyPair::Ball(i) => {
+                let (a0, a1) = at.actuator(i);
+                PairClearance::Closed(point_segment(&origin, a0, a1).distance - ra - 0.5 * s.ball_diameter_mm)
+            }
+            BodyPair::BasePost(i) => PairClearance::Closed(seg(at.actuator(i), &origin, &bc) - ra - rp),
+            BodyPair::PlatformPost(i) => PairClearance::Closed(seg(at.actuator(i), &origin, pc) - ra - rp),
+            BodyPair::UpperArm(i) => {
+                PairClearance::Closed(seg(at.actuator(i), pc, arm_top) - ra - 0.5 * s.upper_arm_diameter_mm)
+            }
+            BodyPair::Platform(i) => {
+                let (a, b) = at.actuator(i);
+                PairClearance::Plate { a, b, disc: &at.platform_disc, radii: ra + half_plate }
+            }
+            BodyPair::Base(i) => {
+                let (a, b) = at.actuator(i);
+                PairClearance::Plate { a, b, disc: &self.base_disc, radii: ra + half_plate }
+            }
+            BodyPair::UpperArmBase => PairClearance::Plate {
+                a: pc,
+                b: arm_top,
+                disc: &self.base_disc,
+                radii: 0.5 * s.upper_arm_diameter_mm + half_plate,
+            },
         }
-        // The disc distances are iterative (collision::disc): each is computed only when its
-        // lower bound does not already exceed the best clearance found, which leaves the result
-        // unchanged (the exact value is at least the bound; the margin covers rounding).
-        let offer_disc =
-            |best: &mut Clearance, (a, b): (&Vector3<f64>, &Vector3<f64>), disc: &Disc, radii: f64, pair| {
-                if !prune
-                    || segment_disc_lower_bound(a, b, disc) - radii
-                        <= best.clearance_mm + DISC_BOUND_MARGIN_MM
-                {
-                    offer(best, segment_disc(a, b, disc) - radii, pair);
+    }
+
+    /// The clearance, with the disc pairs pruned by their lower bounds or (`prune = false`, the
+    /// reference of the tests) all computed.
+    #[inline]
+    fn clearance_pruned(&self, r: &Rotation3<f64>, prune: bool) -> Clearance {
+        let at = self.place(r);
+        let mut best = Clearance { clearance_mm: f64::INFINITY, pair: BodyPair::UpperArmBase };
+        let _ = try_each_pair::<()>(
+            &MIN_ORDER,
+            #[inline(always)]
+            |pair| {
+                // A disc distance is iterative (collision::disc): it is computed only when its lower
+                // bound does not already exceed the best clearance found, which leaves the result
+                // unchanged (the exact value is at least the bound; the margin covers rounding).
+                let p = self.pair_clearance(&at, pair);
+                if !(prune && p.bounded_above(best.clearance_mm)) {
+                    let c = p.exact();
+                    if c < best.clearance_mm {
+                        best = Clearance { clearance_mm: c, pair };
+                    }
                 }
-            };
-        for (i, (a0, a1)) in seg.iter().enumerate() {
-            offer_disc(&mut best, (a0, a1), &pdisc, ra + half_plate, BodyPair::Platform(i));
-            offer_disc(&mut best, (a0, a1), &self.base_disc, ra + half_plate, BodyPair::Base(i));
-        }
-        offer_disc(
-            &mut best,
-            (&pc, &arm_top),
-            &self.base_disc,
-            0.5 * s.upper_arm_diameter_mm + half_plate,
-            BodyPair::UpperArmBase,
+                ControlFlow::Continue(())
+            },
         );
         best
     }
@@ -224,18 +341,41 @@ mod tests {
 
     #[test]
     fn pruning_the_disc_pairs_changes_nothing() {
-        let d = Design::default();
-        let b = ShoulderBodies::new(&d.shoulder, &d.bodies).unwrap();
         let (mut free, mut hit) = (0, 0);
-        for i in 0..20_000 {
-            let r = kin_core::so3::super_fibonacci(i, 20_000).rotation;
-            let (fast, full) = (b.clearance_pruned(&r, true), b.clearance_pruned(&r, false));
-            assert_eq!(fast, full, "rotation {i}");
-            free += usize::from(fast.clearance_mm > 0.0);
-            hit += usize::from(fast.clearance_mm < 0.0);
+        for (k, d) in designs().iter().enumerate() {
+            let b = ShoulderBodies::new(&d.shoulder, &d.bodies).unwrap();
+            for i in 0..20_000 {
+                let r = kin_core::so3::super_fibonacci(i, 20_000).rotation;
+                let (fast, full) = (b.clearance_pruned(&r, true), b.clearance_pruned(&r, false));
+                assert_eq!(fast, full, "design {k}, rotation {i}");
+                free += usize::from(fast.clearance_mm > 0.0);
+                hit += usize::from(fast.clearance_mm < 0.0);
+            }
         }
         // Both kinds of rotation are in the set.
         assert!(free > 1000 && hit > 1000, "{free} free, {hit} colliding");
+    }
+
+    /// The shoulder designs of the tests: the paper's, and the corners and centre of the Suh
+    /// design space (`docs/designs/suh-space.toml`: base and platform circle radii and heights).
+    fn designs() -> Vec<Design> {
+        let mut out = vec![Design::default()];
+        for (rb, rp, zb, zp) in [
+            (150.0, 25.0, -120.0, 40.0),
+            (250.0, 60.0, -40.0, 120.0),
+            (150.0, 60.0, -40.0, 40.0),
+            (250.0, 25.0, -120.0, 120.0),
+            (200.0, 42.5, -80.0, 80.0),
+        ] {
+            let mut d = Design::default();
+            for i in 0..3 {
+                let (s, c) = (2.0 * core::f64::consts::PI * i as f64 / 3.0).sin_cos();
+                d.shoulder.base_mm[i] = Vector3::new(rb * c, rb * s, zb);
+                d.shoulder.platform_mm[i] = Vector3::new(rp * c, rp * s, zp);
+            }
+            out.push(d);
+        }
+        out
     }
 
     #[test]
