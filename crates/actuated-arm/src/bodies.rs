@@ -100,8 +100,9 @@ fn disc(centre: Vector3<f64>, normal: Vector3<f64>, radius: f64) -> Result<Disc>
     })
 }
 
-/// The margin (mm) by which a disc pair's lower bound must exceed the best clearance before its
-/// exact distance is skipped: far above the rounding of either (about 1e-13 mm here).
+/// The margin (mm) by which a disc pair's lower bound must exceed the best clearance (or the
+/// threshold that matters) before its exact distance is skipped: far above the rounding of
+/// either (about 1e-13 mm here).
 const DISC_BOUND_MARGIN_MM: f64 = 1e-9;
 
 /// The checked pairs in the order [`ShoulderBodies::clearance`] offers them (a tie goes to the
@@ -131,6 +132,39 @@ const MIN_ORDER: [BodyPair; 22] = {
         Platform(2),
         Base(2),
         UpperArmBase,
+    ]
+};
+
+/// The checked pairs in the order [`ShoulderBodies::clears`] tries them: the ones that most
+/// often collide first, so that a colliding pose stops early. Over the Suh design space
+/// (`docs/designs/suh-space.toml`, 81 designs x 5 000 rotations in stroke) an actuator against
+/// the platform plate is the first colliding pair of 77% of the colliding poses, an actuator
+/// against the platform post of a further 19%; the order of the rest hardly matters.
+const THRESHOLD_ORDER: [BodyPair; 22] = {
+    use BodyPair::*;
+    [
+        Platform(0),
+        Platform(1),
+        Platform(2),
+        PlatformPost(0),
+        PlatformPost(1),
+        PlatformPost(2),
+        UpperArmBase,
+        Base(0),
+        Base(1),
+        Base(2),
+        Actuators(0, 1),
+        Actuators(0, 2),
+        Actuators(1, 2),
+        Ball(0),
+        Ball(1),
+        Ball(2),
+        UpperArm(0),
+        UpperArm(1),
+        UpperArm(2),
+        BasePost(0),
+        BasePost(1),
+        BasePost(2),
     ]
 };
 
@@ -332,6 +366,51 @@ impl ShoulderBodies {
         );
         best
     }
+
+    /// Whether the clearance at `R_e^s = r` reaches each threshold (mm): exactly
+    /// `thresholds_mm.map(|t| self.clearance_unchecked(r).clearance_mm >= t)` (tested), for
+    /// sweeps that only classify poses (unchecked like [`Self::clearance_unchecked`]).
+    ///
+    /// Faster, as it needs no exact minimum: with `m` the least clearance found so far, a pair
+    /// changes an answer only if its clearance is below `cut`, the largest threshold not above
+    /// `m` (a pair of clearance `d >= cut` leaves every `min(m, d) >= t` as `m >= t`). So a
+    /// disc pair whose lower bound exceeds `cut` (with the rounding margin) is skipped, and once
+    /// `m` is below every threshold all answers are "no" and the search stops. The pairs that
+    /// collide most often are tried first ([`THRESHOLD_ORDER`]). NaN thresholds are never
+    /// reached, as in the comparison.
+    #[inline]
+    pub(crate) fn clears<const K: usize>(&self, r: &Rotation3<f64>, thresholds_mm: [f64; K]) -> [bool; K] {
+        // The largest threshold not above `m`, if any.
+        let cut = |m: f64| thresholds_mm.iter().copied().filter(|&t| t <= m).reduce(f64::max);
+        let Some(mut level) = cut(f64::INFINITY) else {
+            return [false; K];
+        };
+        let at = self.place(r);
+        let mut least = f64::INFINITY;
+        let search = try_each_pair(
+            &THRESHOLD_ORDER,
+            #[inline(always)]
+            |pair| {
+                let p = self.pair_clearance(&at, pair);
+                if !p.bounded_above(level) {
+                    let c = p.exact();
+                    if c < level {
+                        least = c;
+                        // Below every threshold: every answer is "no" whatever follows.
+                        level = match cut(least) {
+                            Some(l) => l,
+                            None => return ControlFlow::Break(()),
+                        };
+                    }
+                }
+                ControlFlow::Continue(())
+            },
+        );
+        if search.is_break() {
+            return [false; K];
+        }
+        thresholds_mm.map(|t| least >= t)
+    }
 }
 
 #[cfg(test)]
@@ -376,6 +455,67 @@ mod tests {
             out.push(d);
         }
         out
+    }
+
+    /// `clears` against the comparison it replaces, at one rotation and many threshold sets:
+    /// the metrics' (0, 5 mm), each alone, both swapped, the clearance itself and its
+    /// neighbouring floats (ties and near-ties), and NaN and infinite thresholds.
+    fn check_clears(b: &ShoulderBodies, r: &Rotation3<f64>, what: &str) {
+        let c = b.clearance_pruned(r, false).clearance_mm;
+        let exact = |t: &[f64]| t.iter().map(|&t| c >= t).collect::<Vec<_>>();
+        let (up, down) = (c.next_up(), c.next_down());
+        for t in [[0.0, 5.0], [5.0, 0.0], [c, up], [down, c], [c - 1e-12, c + 1e-12], [f64::NAN, 0.0]] {
+            assert_eq!(b.clears(r, t).to_vec(), exact(&t), "{what}: clearance {c}, thresholds {t:?}");
+        }
+        for t in [0.0, 5.0, c, up, down, f64::NEG_INFINITY, f64::INFINITY, f64::NAN] {
+            assert_eq!(b.clears(r, [t]).to_vec(), exact(&[t]), "{what}: clearance {c}, threshold {t}");
+        }
+        assert_eq!(b.clears(r, [0.0, 1.0, 2.0, 5.0, 10.0]).to_vec(), exact(&[0.0, 1.0, 2.0, 5.0, 10.0]));
+    }
+
+    #[test]
+    fn the_threshold_query_answers_as_the_clearance() {
+        let (mut free, mut hit, mut near) = (0, 0, [0; 2]);
+        for (k, d) in designs().iter().enumerate() {
+            let b = ShoulderBodies::new(&d.shoulder, &d.bodies).unwrap();
+            let n = 4_000;
+            let rotations: Vec<_> = (0..n).map(|i| kin_core::so3::super_fibonacci(i, n).rotation).collect();
+            for (i, r) in rotations.iter().enumerate() {
+                check_clears(&b, r, &format!("design {k}, rotation {i}"));
+                let c = b.clearance_pruned(r, false).clearance_mm;
+                free += usize::from(c >= 5.0);
+                hit += usize::from(c < 0.0);
+            }
+            // Poses on the boundaries: between consecutive rotations on either side of 0 or
+            // 5 mm, bisect along the shortest arc until the clearance is within 1e-9 mm of it.
+            for (j, level) in [0.0, 5.0].into_iter().enumerate() {
+                for (i, w) in rotations.windows(2).enumerate().filter(|(i, _)| i % 4 == 0) {
+                    let q = |r: &Rotation3<f64>| nalgebra::UnitQuaternion::from_rotation_matrix(r);
+                    let (q0, q1) = (q(&w[0]), q(&w[1]));
+                    let side = |t: f64| {
+                        let r = q0.slerp(&q1, t).to_rotation_matrix();
+                        (b.clearance_pruned(&r, false).clearance_mm >= level, r)
+                    };
+                    let (s0, s1) = (side(0.0).0, side(1.0).0);
+                    if s0 == s1 {
+                        continue;
+                    }
+                    let (mut lo, mut hi) = (0.0, 1.0);
+                    for _ in 0..60 {
+                        let mid = 0.5 * (lo + hi);
+                        if side(mid).0 == s0 { lo = mid } else { hi = mid }
+                    }
+                    for t in [lo, hi] {
+                        let r = side(t).1;
+                        let c = b.clearance_pruned(&r, false).clearance_mm;
+                        near[j] += usize::from((c - level).abs() < 1e-9);
+                        check_clears(&b, &r, &format!("design {k}, arc {i}, t = {t}, near {level} mm"));
+                    }
+                }
+            }
+        }
+        // Every kind of pose is in the set: free, colliding and on both boundaries.
+        assert!(free > 1000 && hit > 1000 && near[0] > 100 && near[1] > 100, "{free} {hit} {near:?}");
     }
 
     #[test]

@@ -282,11 +282,12 @@ pub struct Reachable<'a> {
 }
 
 impl Reachable<'_> {
-    /// Whether `r` is in stroke (and free of collisions when bodies are given).
+    /// Whether `r` is in stroke (and, when bodies are given, its clearance at least the required
+    /// one, decided by a threshold query that gives the answer of the exact clearance without
+    /// computing it).
     #[inline]
     pub fn contains(&self, r: &Rotation3<f64>) -> bool {
-        self.shoulder.in_stroke(r)
-            && self.bodies.is_none_or(|(b, c)| b.clearance_unchecked(r).clearance_mm >= c)
+        self.shoulder.in_stroke(r) && self.bodies.is_none_or(|(b, c)| b.clears(r, [c]) == [true])
     }
 
     fn any_twist(&self, azimuth: f64, tilt: f64, twist_steps: usize) -> bool {

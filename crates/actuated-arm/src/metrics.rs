@@ -3,7 +3,7 @@
 //!
 //! | group | metrics | machinery | resolution (test / default / full) |
 //! |---|---|---|---|
-//! | `dexterity` | `dexterity_fraction` (Algorithm 1's Haar fraction of SO(3) with every shoulder length in stroke); `collision_free_fraction`, `collision_free_fraction_5mm` (and clearance >= 0 or 5 mm); `shoulder_stroke_used` (largest share of a shoulder actuator's stroke used over the collision-free set) | [`Shoulder::in_stroke`], [`Shoulder::lengths`], [`ShoulderBodies::clearance`] on the super-Fibonacci set of `kin_core::so3` | 2 000 / [`DEFAULT_ROTATIONS`] / 1 000 000 rotations |
+//! | `dexterity` | `dexterity_fraction` (Algorithm 1's Haar fraction of SO(3) with every shoulder length in stroke); `collision_free_fraction`, `collision_free_fraction_5mm` (and clearance >= 0 or 5 mm); `shoulder_stroke_used` (largest share of a shoulder actuator's stroke used over the collision-free set) | [`Shoulder::in_stroke`], [`Shoulder::lengths`], the clearance of [`ShoulderBodies::clearance`] (classified against 0 and 5 mm) on the super-Fibonacci set of `kin_core::so3` | 2 000 / [`DEFAULT_ROTATIONS`] / 1 000 000 rotations |
 //! | `cone` | `cone_half_angle`, `cone_half_angle_free`: the tilt reached in every direction with some twist (strokes only; collision-free) | [`section`], as `suh_fig3_sections` | 24 azimuths x (60 tilts, 16 twists) / [`default_scan`] / 120 x (360, 72) |
 //! | `joints` | `elbow_range_lo`, `elbow_range_hi`, `elbow_range` (the mechanical range cut by L1 and L2's strokes); `wrist_range_lo`, `wrist_range_hi`, `wrist_range` (by L3's) | [`crate::elbow::Elbow::allowed_hull`], [`crate::wrist::Wrist::allowed_hull`] (closed form) | exact |
 //!
@@ -102,13 +102,12 @@ fn dexterity_values(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<
     let acc = reduce(n, make, |i| {
         let s = super_fibonacci(i, n);
         let inside = shoulder.in_stroke(&s.rotation);
-        // A clearance query that fails (it cannot for a valid design and rotation) counts as a collision.
-        let c = if inside {
-            bodies.clearance(&s.rotation).map_or(f64::NEG_INFINITY, |c| c.clearance_mm)
-        } else {
-            f64::NEG_INFINITY
-        };
-        (inside, c >= 0.0, c >= CLEARANCE_MM, shoulder.lengths(&s.rotation), s.weight)
+        // Only the classification is needed (clearance >= 0, >= 5 mm), not the clearance itself:
+        // the threshold query stops at the first pair that decides it. The rotations are unit
+        // quaternions' matrices, so the unchecked query is safe.
+        let [free, free5] =
+            if inside { bodies.clears(&s.rotation, [0.0, CLEARANCE_MM]) } else { [false, false] };
+        (inside, free, free5, shoulder.lengths(&s.rotation), s.weight)
     });
     let stroke = d.shoulder.stroke.max_mm - d.shoulder.stroke.min_mm;
     let used = acc
