@@ -107,7 +107,9 @@ fn dexterity_values(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<
         // quaternions' matrices, so the unchecked query is safe.
         let [free, free5] =
             if inside { bodies.clears(&s.rotation, [0.0, CLEARANCE_MM]) } else { [false, false] };
-        (inside, free, free5, shoulder.lengths(&s.rotation), s.weight)
+        // The lengths are read only for collision-free samples (`Acc::add`).
+        let lengths = if free { shoulder.lengths(&s.rotation) } else { [f64::NAN; 3] };
+        (inside, free, free5, lengths, s.weight)
     });
     let stroke = d.shoulder.stroke.max_mm - d.shoulder.stroke.min_mm;
     let used = acc
