@@ -280,13 +280,18 @@ impl ShoulderBodies {
     #[inline(always)]
     fn place(&self, r: &Rotation3<f64>) -> Placed {
         let s = &self.sizes;
-        let actuators = core::array::from_fn(|i| {
-            let (b, p) = (self.base[i], r * self.platform[i]);
+        let actuator = |(b, p): (Vector3<f64>, Vector3<f64>)| {
+            let p = r * p;
             let l = (p - b).norm();
             let u = if l > 0.0 { (p - b) / l } else { Vector3::zeros() };
             let cut = s.rod_end_mm.min(0.5 * l);
             (b + u * cut, p - u * cut)
-        });
+        };
+        // Written out rather than `core::array::from_fn`, which built the array through a
+        // memcpy (3% of an exploration's time once the threshold query made the rest cheap).
+        let [b0, b1, b2] = self.base;
+        let [p0, p1, p2] = self.platform;
+        let actuators = [actuator((b0, p0)), actuator((b1, p1)), actuator((b2, p2))];
         let platform_disc = self.platform_disc.rotated(r);
         let pc = platform_disc.centre();
         let upper_arm = (pc, pc + platform_disc.normal() * s.upper_arm_length_mm);
