@@ -136,10 +136,11 @@ const MIN_ORDER: [BodyPair; 22] = {
 };
 
 /// The checked pairs in the order [`ShoulderBodies::clears`] tries them: the ones that most
-/// often collide first, so that a colliding pose stops early. Over the Suh design space
-/// (`docs/designs/suh-space.toml`, 81 designs x 5 000 rotations in stroke) an actuator against
-/// the platform plate is the first colliding pair of 77% of the colliding poses, an actuator
-/// against the platform post of a further 19%; the order of the rest hardly matters.
+/// often collide first, so that a colliding pose stops early. Over the in-stroke poses of the
+/// Suh design space (`docs/designs/suh-space.toml`), an actuator against the platform plate is
+/// most often the first colliding pair, an actuator against the platform post next; the order
+/// of the rest hardly matters. The order changes only the time: the answer is the same for any
+/// order (test `the_threshold_query_answers_as_the_clearance`).
 const THRESHOLD_ORDER: [BodyPair; 22] = {
     use BodyPair::*;
     [
