@@ -1,7 +1,8 @@
 //! Design-exploration speed at the default metric resolution: one design's metrics per
 //! mechanism (the groups of its worked example, every group, and each group alone), and a whole
 //! exploration of 1 000 designs of each worked example (evaluation only; the refinement is
-//! excluded).
+//! excluded), and of 200 designs of Korayem's with the workspace volume too (its goal counts the
+//! volume; the worked example does not ask for it).
 //! Goals (designs/s, this 2-core machine): parallel shoulder >= 200, Suh >= 500, Korayem >= 50.
 
 use std::hint::black_box;
@@ -13,8 +14,16 @@ use workspace_sweep::explore::{MetricResolution, Space};
 use workspace_sweep::figure::DesignFile;
 
 fn space(file: &str, designs: usize) -> Space {
+    space_reporting(file, designs, &[])
+}
+
+/// The worked example's space with `designs` designs, reporting `extra` metrics besides its own
+/// (so that their groups are evaluated too).
+fn space_reporting(file: &str, designs: usize, extra: &[&str]) -> Space {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../docs/designs").join(file);
     let text = std::fs::read_to_string(&path).unwrap();
+    let quoted: String = extra.iter().map(|m| format!("\"{m}\", ")).collect();
+    let text = text.replacen("report = [", &format!("report = [{quoted}"), 1);
     let text = text.replacen(
         &text.lines().find(|l| l.starts_with("designs =")).unwrap().to_string(),
         &format!("designs = {designs}"),
@@ -65,6 +74,15 @@ fn thousand_designs(c: &mut Criterion) {
         let all: Vec<usize> = (0..1000).collect();
         g.bench_function(name, |b| b.iter(|| black_box(evaluate_samples(&s, &all))));
     }
+    g.finish();
+    // The example's space with the workspace group as well, 200 designs (a volume costs many
+    // path groups).
+    let mut g = c.benchmark_group("explore/200_designs");
+    g.sample_size(10);
+    g.throughput(Throughput::Elements(200));
+    let s = space_reporting("korayem-space.toml", 200, &["workspace_volume"]);
+    let all: Vec<usize> = (0..200).collect();
+    g.bench_function("serial-arm-dh_with_volume", |b| b.iter(|| black_box(evaluate_samples(&s, &all))));
     g.finish();
 }
 
