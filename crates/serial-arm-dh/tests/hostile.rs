@@ -246,6 +246,35 @@ fn workspace_entry_points() {
         },
     );
     check(
+        "OccupancyGrid::coords_of + cell_bounds + face_neighbours + is_occupied + occupied_cells",
+        (
+            hostile_in(0.05, 1.0),
+            hostile_in(0.5, 2.0),
+            any::<u32>(),
+            [any::<usize>(), any::<usize>(), any::<usize>()],
+        ),
+        |(h, half, cell, c)| match OccupancyGrid::new(h, half) {
+            Ok(mut g) => {
+                g.insert(&nalgebra::Point3::new(0.0, 0.0, 0.0));
+                let coords = g.coords_of(cell);
+                let bounds = [c, coords.unwrap_or([0; 3])].map(|k| g.cell_bounds(k));
+                let corners: Vec<f64> = bounds
+                    .iter()
+                    .flatten()
+                    .flat_map(|(lo, hi)| [lo.x, lo.y, lo.z, hi.x, hi.y, hi.z])
+                    .collect();
+                let nb = g.face_neighbours(c).count() + coords.map_or(0, |k| g.face_neighbours(k).count());
+                let occupied = g.occupied_cells();
+                let flags =
+                    usize::from(g.is_occupied(cell)) + occupied.iter().filter(|&&k| g.is_occupied(k)).count();
+                let mut out = corners;
+                out.extend([nb as f64, flags as f64, occupied.len() as f64]);
+                Outcome::ok(out)
+            }
+            Err(_) => Outcome::Err,
+        },
+    );
+    check(
         "OccupancyGrid::cell_coords + index_of + halved_cell",
         (
             hostile_f64(),

@@ -153,8 +153,7 @@ impl<const N: usize> Growth<'_, N> {
     /// Whether a configuration found from the nearest starts puts the end point in voxel `cell`
     /// (with its links clear of the torso, for a torso's growth).
     fn meets(&self, grid: &OccupancyGrid, cell: u32, within: Within<'_>) -> bool {
-        let Some(coords) = grid.coords_of(cell) else { return false };
-        let (lo, hi) = grid.cell_bounds(coords);
+        let Some((lo, hi)) = grid.coords_of(cell).and_then(|c| grid.cell_bounds(c)) else { return false };
         let m = MARGIN * grid.size();
         let (aim_lo, aim_hi) = (lo.coords.add_scalar(m), hi.coords.add_scalar(-m));
         let centre = (lo.coords + hi.coords) * 0.5;

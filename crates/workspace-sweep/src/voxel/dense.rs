@@ -146,12 +146,14 @@ impl OccupancyGrid {
         ((cell as usize) < self.n * self.n * self.n).then(|| self.coords(cell as usize))
     }
 
-    /// The corners `(min, max)` of the cube of the cell at coordinates `c`: the points whose
-    /// [`Self::cell_coords`] are `c` fill it (up to rounding on its faces).
-    pub fn cell_bounds(&self, c: [usize; 3]) -> (Point3<f64>, Point3<f64>) {
+    /// The corners `(min, max)` of the cube of the cell at coordinates `c`, if `c` lies in the
+    /// grid: the points whose [`Self::cell_coords`] are `c` fill it (up to rounding on its
+    /// faces).
+    pub fn cell_bounds(&self, c: [usize; 3]) -> Option<(Point3<f64>, Point3<f64>)> {
+        self.index_of(c)?;
         let lo = c.map(|v| v as f64 * self.size - self.half);
-        let hi = c.map(|v| (v + 1) as f64 * self.size - self.half);
-        (Point3::from(lo), Point3::from(hi))
+        let hi = c.map(|v| (v as f64 + 1.0) * self.size - self.half);
+        Some((Point3::from(lo), Point3::from(hi)))
     }
 
     /// The cells sharing a face with the cell at coordinates `c` (up to 6; fewer on the grid's
@@ -353,7 +355,7 @@ mod tests {
         for idx in [0u32, 1, 57, (n * n * n - 1) as u32] {
             let c = g.coords_of(idx).unwrap();
             assert_eq!(g.index_of(c), Some(idx));
-            let (lo, hi) = g.cell_bounds(c);
+            let (lo, hi) = g.cell_bounds(c).unwrap();
             assert_eq!(g.cell(&Point3::from((lo.coords + hi.coords) * 0.5)), Some(idx));
             // Every neighbour's cube shares a face with this one, and there are 6 inside the grid.
             let nb: Vec<u32> = g.face_neighbours(c).collect();
@@ -368,6 +370,7 @@ mod tests {
         assert_eq!(g.face_neighbours([0, 0, 0]).count(), 3);
         assert_eq!(g.face_neighbours([1, 1, 1]).count(), 6);
         assert!(g.coords_of((n * n * n) as u32).is_none());
+        assert!(g.cell_bounds([n, 0, 0]).is_none() && g.cell_bounds([usize::MAX; 3]).is_none());
         g.insert(&Point3::new(0.05, 0.05, 0.05));
         g.insert(&Point3::new(-0.95, 0.05, 0.05));
         let cells = g.occupied_cells();
