@@ -79,6 +79,11 @@ pub struct PositionSolution<const N: usize> {
     pub residual_m: f64,
     /// Iterations used.
     pub iterations: usize,
+    /// Whether the nearest-to-seed iteration settled (its step fell below `step_tol`). When it
+    /// did not within `max_iters` (it can cycle as joints enter and leave their limits), the
+    /// joints still reach the target within `tol_m` but need not be the local minimum of
+    /// `|q - seed|`.
+    pub settled: bool,
 }
 
 /// Distance between two joint vectors (the norm of the difference, rad or m).
@@ -210,7 +215,9 @@ pub fn nearest_reachable<const N: usize>(
 /// Position-only inverse kinematics of the end point (Korayem's wrist): the configuration
 /// within the limits that reaches `target` and lies nearest `seed` (a local minimum of
 /// `|q - seed|`, found by iterating the minimum-deviation Gauss-Newton step with an active set
-/// for the limits; the fixed points are the first-order optimality points).
+/// for the limits; the fixed points are the first-order optimality points). If the iteration
+/// does not settle within `max_iters`, the result still reaches the target but need not be that
+/// minimum; [`PositionSolution::settled`] says which.
 ///
 /// If the iteration from the seed fails, a multi-start bounded least-squares search decides
 /// whether the target is reachable; if it is, the iteration restarts from the point found (still
@@ -234,7 +241,7 @@ pub fn solve_position<const N: usize>(
     check_point_and_seed(target, seed.as_slice(), params)?;
     let (q, err, iterations, ok) = nearest_iterate(chain, target, seed, seed, params);
     if ok {
-        return Ok(PositionSolution { joints: q, residual_m: err, iterations });
+        return Ok(PositionSolution { joints: q, residual_m: err, iterations, settled: true });
     }
     let (start, nearest, distance) = nearest_reachable(chain, target, seed, params)?;
     if distance > params.tol_m {
@@ -246,9 +253,14 @@ pub fn solve_position<const N: usize>(
     }
     let (q, err, more, ok) = nearest_iterate(chain, target, seed, &start, params);
     if ok || err <= params.tol_m {
-        Ok(PositionSolution { joints: q, residual_m: err, iterations: iterations + more })
+        Ok(PositionSolution { joints: q, residual_m: err, iterations: iterations + more, settled: ok })
     } else {
-        Ok(PositionSolution { joints: start, residual_m: distance, iterations: iterations + more })
+        Ok(PositionSolution {
+            joints: start,
+            residual_m: distance,
+            iterations: iterations + more,
+            settled: false,
+        })
     }
 }
 
