@@ -3,7 +3,8 @@
 //! The index range is cut into fixed chunks of [`CHUNK`] indices, *independently of the thread
 //! count*; each chunk is folded sequentially in index order, and the chunk results are merged in
 //! chunk order. Floating-point sums, ties of minima and histogram counts therefore come out
-//! bit-identical whatever `RAYON_NUM_THREADS` is (tested in `tests/determinism.rs`).
+//! bit-identical whatever `RAYON_NUM_THREADS` is (tested in `tests/determinism.rs`). The merges
+//! of one wave of chunks overlap the folding of the next.
 //!
 //! Samples are evaluated and folded on the fly: nothing of size `n` is ever stored.
 
@@ -39,27 +40,40 @@ where
 {
     let chunks = n.div_ceil(CHUNK);
     let observer = OBSERVER.get();
-    let parts: Vec<R> = (0..chunks)
-        .into_par_iter()
-        .map(|c| {
-            let mut acc = make();
-            let start = c * CHUNK;
-            let end = start.saturating_add(CHUNK).min(n);
-            for i in start..end {
-                acc.add(i, &eval(i));
-            }
-            if let Some(o) = observer {
-                o.samples_done((end - start) as u64);
-            }
-            acc
-        })
-        .collect();
+    let fold = |c: usize| {
+        let mut acc = make();
+        let start = c * CHUNK;
+        let end = start.saturating_add(CHUNK).min(n);
+        for i in start..end {
+            acc.add(i, &eval(i));
+        }
+        if let Some(o) = observer {
+            o.samples_done((end - start) as u64);
+        }
+        acc
+    };
+    // The chunks are folded wave by wave, and each wave's accumulators are merged, in chunk order,
+    // while the next wave is folded: the merges (a sequential left fold, so the result does not
+    // depend on the thread count) no longer leave the other threads idle at the end, and at most
+    // two waves of accumulators are alive at once.
     let mut out = make();
-    for p in parts {
-        out.merge(p);
+    let mut folded: Vec<R> = Vec::new();
+    let mut next = 0;
+    while next < chunks || !folded.is_empty() {
+        let end = next.saturating_add(WAVE_CHUNKS).min(chunks);
+        let (wave, ()) = rayon::join(
+            || (next..end).into_par_iter().map(fold).collect::<Vec<R>>(),
+            || folded.drain(..).for_each(|p| out.merge(p)),
+        );
+        folded = wave;
+        next = end;
     }
     out
 }
+
+/// Chunks per wave of [`reduce`]: enough to keep every thread busy while one merges the
+/// previous wave.
+const WAVE_CHUNKS: usize = 64;
 
 /// Told the progress of every [`reduce`] in the process: an application (the xtask) installs
 /// one to show a progress bar; the library never prints.
@@ -451,6 +465,26 @@ impl<T, R: Reduce<T>, const K: usize> Reduce<[T; K]> for [R; K] {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Over several waves, the result is the left fold of the chunk accumulators in chunk order,
+    /// bit for bit: a floating-point sum (not associative) computed sequentially the same way.
+    #[test]
+    fn waves_merge_in_chunk_order() {
+        let n = 2 * WAVE_CHUNKS * CHUNK + 3 * CHUNK + 17;
+        let value = |i: usize| (i as f64 * 0.37).sin() * 1e3 + 1.0 / (i as f64 + 1.0);
+        let got = reduce(n, Stats::default, value);
+        let mut expected = Stats::default();
+        for c in 0..n.div_ceil(CHUNK) {
+            let mut acc = Stats::default();
+            for i in c * CHUNK..((c + 1) * CHUNK).min(n) {
+                Reduce::<f64>::add(&mut acc, i, &value(i));
+            }
+            Reduce::<f64>::merge(&mut expected, acc);
+        }
+        assert_eq!(got.count, n);
+        assert_eq!(got.sum.to_bits(), expected.sum.to_bits());
+        assert_eq!((got.min, got.max), (expected.min, expected.max));
+    }
 
     #[test]
     fn extremum_ties_go_to_the_smallest_index() {
