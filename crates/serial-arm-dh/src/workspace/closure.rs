@@ -45,7 +45,7 @@ use collision::EllipticCylinder;
 const MARGIN: f64 = 1e-3;
 
 /// Most searches of one closure (candidate voxels times starts, each search a few Jacobian
-/// evaluations): about a second on this machine. A finer grid's boundary needs more; [`close`]
+/// evaluations, a microsecond or a few): seconds of one core at most. A finer grid's boundary needs more; [`close`]
 /// refuses before a round would pass this.
 pub const MAX_CLOSURE_SEARCHES: usize = 1 << 20;
 
