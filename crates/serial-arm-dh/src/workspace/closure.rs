@@ -45,8 +45,8 @@ use collision::EllipticCylinder;
 const MARGIN: f64 = 1e-3;
 
 /// Most searches of one closure (candidate voxels times starts, each search a few Jacobian
-/// evaluations, a microsecond or a few): seconds of one core at most. A finer grid's boundary needs more; [`close`]
-/// refuses before a round would pass this.
+/// evaluations, a microsecond or a few): seconds of one core at most. A finer grid's boundary
+/// needs more; [`close`] refuses before a round would pass this.
 pub const MAX_CLOSURE_SEARCHES: usize = 1 << 20;
 
 /// A sweep's occupancy at one voxel size, closed ([`close`]).
