@@ -11,7 +11,8 @@ start=$(date +%s)
 python="$(bash sim/setup.sh)"
 out="$root/target/sim"
 mkdir -p "$out"
-# The test profile: its dependencies are the ones `cargo test --workspace` builds next in CI.
+# The test profile: the build .ci/run runs every xtask command from, with the dependencies that
+# `cargo test --workspace` builds next.
 cargo build --quiet --profile test -p xtask
 xtask="${CARGO_TARGET_DIR:-$root/target}/debug/xtask"
 models=("$@")
