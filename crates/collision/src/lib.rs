@@ -51,7 +51,7 @@ pub mod shape;
 
 pub use error::{CollisionError, MAX_COORDINATE, Result};
 pub use segment::{
-    PointSegmentDistance, SegmentDistance, line_line_parameters, point_segment, segment_segment,
-    try_point_segment, try_segment_segment,
+    PointSegmentDistance, PreparedSegment, SegmentDistance, line_line_parameters, point_segment,
+    segment_segment, try_point_segment, try_segment_segment,
 };
 pub use shape::{EllipticCylinder, Shape};

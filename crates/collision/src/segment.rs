@@ -135,47 +135,82 @@ pub fn segment_segment(
     b0: &Vector3<f64>,
     b1: &Vector3<f64>,
 ) -> SegmentDistance {
-    let da = a1 - a0;
-    let db = b1 - b0;
-    let r = a0 - b0;
-    let aa = da.norm_squared();
-    let bb = db.norm_squared();
-    let rb = r.dot(&db);
+    PreparedSegment::new(a0, a1).distance_to(&PreparedSegment::new(b0, b1))
+}
 
-    let (s, t) = if aa < ZERO_LENGTH_SQ && bb < ZERO_LENGTH_SQ {
-        (0.0, 0.0)
-    } else if aa < ZERO_LENGTH_SQ {
-        // a is a point: the corrected Eq. (30) on b.
-        (0.0, clamp01(rb / bb))
-    } else {
-        let ra = r.dot(&da);
-        if bb < ZERO_LENGTH_SQ {
-            // b is a point: the corrected Eq. (30) on a.
-            (clamp01(-ra / aa), 0.0)
+/// A segment with what every [`segment_segment`] query of it computes first (its direction, its
+/// squared length and that length's reciprocal), computed once: for a segment met by several
+/// others, such as a leg in Fig. 8's nine pairs of a pose. [`PreparedSegment::distance_to`] is
+/// [`segment_segment`], bit for bit.
+///
+/// ```
+/// use nalgebra::Vector3;
+/// use collision::{PreparedSegment, segment_segment};
+/// let (a0, a1) = (Vector3::zeros(), Vector3::new(1.0, 0.0, 0.0));
+/// let (b0, b1) = (Vector3::new(2.0, -0.5, 1.0), Vector3::new(2.0, 0.5, 1.0));
+/// let d = PreparedSegment::new(&a0, &a1).distance_to(&PreparedSegment::new(&b0, &b1));
+/// assert_eq!(d, segment_segment(&a0, &a1, &b0, &b1));
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PreparedSegment {
+    start: Vector3<f64>,
+    dir: Vector3<f64>,
+    len_sq: f64,
+    inv_len_sq: f64,
+}
+
+impl PreparedSegment {
+    /// The segment from `start` to `end`.
+    #[inline]
+    pub fn new(start: &Vector3<f64>, end: &Vector3<f64>) -> Self {
+        let dir = end - start;
+        let len_sq = dir.norm_squared();
+        Self { start: *start, dir, len_sq, inv_len_sq: 1.0 / len_sq }
+    }
+
+    /// The minimal distance to segment `b` and where it is attained, with `s` on `self` and `t`
+    /// on `b`: [`segment_segment`].
+    #[inline]
+    pub fn distance_to(&self, b: &PreparedSegment) -> SegmentDistance {
+        let (a0, da, aa) = (&self.start, &self.dir, self.len_sq);
+        let (b0, db, bb) = (&b.start, &b.dir, b.len_sq);
+        let r = a0 - b0;
+        let rb = r.dot(db);
+
+        let (s, t) = if aa < ZERO_LENGTH_SQ && bb < ZERO_LENGTH_SQ {
+            (0.0, 0.0)
+        } else if aa < ZERO_LENGTH_SQ {
+            // a is a point: the corrected Eq. (30) on b.
+            (0.0, clamp01(rb / bb))
         } else {
-            // The reciprocals are independent of the solve, so they run in parallel with it and
-            // keep two divisions off the critical path.
-            let (inv_aa, inv_bb) = (1.0 / aa, 1.0 / bb);
-            let ab = da.dot(&db);
-            let n = da.cross(&db);
-            let nn = n.norm_squared();
-            // Eqs. (28, 29) for k_m (see `line_line_parameters`), clamped; any s is on a closest
-            // pair of parallel lines, so 0 is taken.
-            let s_line = if nn > PARALLEL * aa * bb { clamp01(db.cross(&r).dot(&n) / nn) } else { 0.0 };
-            // k_n minimising over b for that s (Eq. 30 corrected, with n = a0 + s d_a).
-            let t_line = (ab * s_line + rb) * inv_bb;
-            if t_line < 0.0 {
-                (clamp01(-ra * inv_aa), 0.0)
-            } else if t_line > 1.0 {
-                (clamp01((ab - ra) * inv_aa), 1.0)
+            let ra = r.dot(da);
+            if bb < ZERO_LENGTH_SQ {
+                // b is a point: the corrected Eq. (30) on a.
+                (clamp01(-ra / aa), 0.0)
             } else {
-                (s_line, t_line)
+                // The reciprocals were computed with the segments, off this solve's critical path.
+                let (inv_aa, inv_bb) = (self.inv_len_sq, b.inv_len_sq);
+                let ab = da.dot(db);
+                let n = da.cross(db);
+                let nn = n.norm_squared();
+                // Eqs. (28, 29) for k_m (see `line_line_parameters`), clamped; any s is on a
+                // closest pair of parallel lines, so 0 is taken.
+                let s_line = if nn > PARALLEL * aa * bb { clamp01(db.cross(&r).dot(&n) / nn) } else { 0.0 };
+                // k_n minimising over b for that s (Eq. 30 corrected, with n = a0 + s d_a).
+                let t_line = (ab * s_line + rb) * inv_bb;
+                if t_line < 0.0 {
+                    (clamp01(-ra * inv_aa), 0.0)
+                } else if t_line > 1.0 {
+                    (clamp01((ab - ra) * inv_aa), 1.0)
+                } else {
+                    (s_line, t_line)
+                }
             }
-        }
-    };
-    let point_on_a = a0 + da * s;
-    let point_on_b = b0 + db * t;
-    SegmentDistance { distance: (point_on_a - point_on_b).norm(), point_on_a, point_on_b, s, t }
+        };
+        let point_on_a = a0 + da * s;
+        let point_on_b = b0 + db * t;
+        SegmentDistance { distance: (point_on_a - point_on_b).norm(), point_on_a, point_on_b, s, t }
+    }
 }
 
 /// Minimal distance from point `p` to segment `b0`-`b1`: Eqs. (25, 26) with the parameter of

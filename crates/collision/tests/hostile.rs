@@ -1,13 +1,13 @@
 //! Hostile inputs against every public entry point of collision (those of this crate's
 //! segment, shape and query modules; `BodyModel` has its own): no panic, no hang, and `Ok` (or
 //! the returned value, for the total closed forms) always finite. The closed forms
-//! (`segment_segment`, `point_segment`, `line_line_parameters`, the `EllipticCylinder` foot
-//! points) are total for coordinates within `MAX_COORDINATE` (NaN in gives NaN out): their checks
-//! feed such coordinates and count others as refused.
+//! (`segment_segment`, `PreparedSegment`, `point_segment`, `line_line_parameters`, the
+//! `EllipticCylinder` foot points) are total for coordinates within `MAX_COORDINATE` (NaN in
+//! gives NaN out): their checks feed such coordinates and count others as refused.
 
 use collision::{
-    EllipticCylinder, MAX_COORDINATE, Shape, line_line_parameters, point_segment, query, segment_segment,
-    try_point_segment, try_segment_segment,
+    EllipticCylinder, MAX_COORDINATE, PreparedSegment, Shape, line_line_parameters, point_segment, query,
+    segment_segment, try_point_segment, try_segment_segment,
 };
 use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion, Vector3};
 use test_support::{Outcome, array, check, hostile_in};
@@ -40,6 +40,14 @@ fn segments() {
             return Outcome::Err;
         }
         let d = segment_segment(&v(&c[0..]), &v(&c[3..]), &v(&c[6..]), &v(&c[9..]));
+        Outcome::ok([d.distance, d.s, d.t])
+    });
+    check("PreparedSegment::new + distance_to", coords::<12>(), |c| {
+        if !in_domain(&c) {
+            return Outcome::Err;
+        }
+        let a = PreparedSegment::new(&v(&c[0..]), &v(&c[3..]));
+        let d = a.distance_to(&PreparedSegment::new(&v(&c[6..]), &v(&c[9..])));
         Outcome::ok([d.distance, d.s, d.t])
     });
     check("point_segment", coords::<9>(), |c| {

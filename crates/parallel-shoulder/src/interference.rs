@@ -61,17 +61,18 @@ impl Mechanism {
         }
     }
 
-    /// The distances of Eqs. (25)-(29) between every pair of legs of a pose.
+    /// The distances of Eqs. (25)-(29) between every pair of legs of a pose: each of the five
+    /// segments prepared once ([`collision::PreparedSegment`]) for the nine pairs.
     #[inline]
     pub fn leg_distances(&self, legs: &Legs) -> LegDistances {
         let s = self.leg_segments(legs);
-        let d = |a: &[Vector3<f64>; 2], b: &[Vector3<f64>; 2]| {
-            collision::segment_segment(&a[0], &a[1], &b[0], &b[1]).distance
-        };
+        let prepare = |seg: &[Vector3<f64>; 2]| collision::PreparedSegment::new(&seg[0], &seg[1]);
+        let outer = s.outer.each_ref().map(prepare);
+        let (lower, upper) = (prepare(&s.central_lower), prepare(&s.central_upper));
         LegDistances {
-            outer: OUTER_PAIRS.map(|(i, j)| d(&s.outer[i], &s.outer[j])),
-            central_lower: [0, 1, 2].map(|i| d(&s.outer[i], &s.central_lower)),
-            central_upper: [0, 1, 2].map(|i| d(&s.outer[i], &s.central_upper)),
+            outer: OUTER_PAIRS.map(|(i, j)| outer[i].distance_to(&outer[j]).distance),
+            central_lower: outer.each_ref().map(|o| o.distance_to(&lower).distance),
+            central_upper: outer.each_ref().map(|o| o.distance_to(&upper).distance),
         }
     }
 }

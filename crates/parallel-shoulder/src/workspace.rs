@@ -192,11 +192,14 @@ impl WorkspaceGrid {
 /// the workspace's φ_R range contains 0 and no grid value is exactly 0, a layer of the grid's
 /// (inclination, azimuth) pairs at φ_R = 0, so that the singular pose φ_F = φ_A = φ_R = 0 of
 /// Sec. 4 is sampled wherever the workspace holds it.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone)]
 pub struct WorkspaceSamples<'a> {
     grid: WorkspaceGrid,
     m: &'a Mechanism,
     zero_layer: bool,
+    /// `(φ_F, φ_A)` of every (inclination, azimuth) pair, in grid order: the tilt map's atan2 and
+    /// asin once per pair rather than once per pose (the same numbers, so the same poses).
+    tilts: Vec<(f64, f64)>,
 }
 
 impl<'a> WorkspaceSamples<'a> {
@@ -204,7 +207,14 @@ impl<'a> WorkspaceSamples<'a> {
     pub fn new(m: &'a Mechanism, grid: &WorkspaceGrid) -> Self {
         let (lo, hi) = m.workspace_rotation_range();
         let on_grid = (0..grid.n_rotation).any(|k| grid.rotation_value(lo, hi, k) == 0.0);
-        Self { grid: *grid, m, zero_layer: lo <= 0.0 && 0.0 <= hi && !on_grid }
+        let tilts = (0..grid.n_inclination * grid.n_azimuth)
+            .map(|t| {
+                let (i, j) = (t / grid.n_azimuth, t % grid.n_azimuth);
+                let p = tilt_to_angles_unchecked(grid.inclination_value(m, i), grid.azimuth_value(j), 0.0);
+                (p.phi_f, p.phi_a)
+            })
+            .collect();
+        Self { grid: *grid, m, zero_layer: lo <= 0.0 && 0.0 <= hi && !on_grid, tilts }
     }
 
     /// Whether the extra φ_R = 0 layer is swept.
@@ -226,16 +236,19 @@ impl<'a> WorkspaceSamples<'a> {
         self.len() == 0
     }
 
-    /// Pose `index` (below `len()`): the grid's, then the φ_R = 0 layer in grid order.
+    /// Pose `index` (below `len()`): the grid's ([`WorkspaceGrid::sample`]), then the φ_R = 0
+    /// layer in grid order.
     #[inline]
     pub(crate) fn sample_unchecked(&self, index: usize) -> PlatformAngles {
         let g = &self.grid;
-        if index < g.len() {
-            return g.sample_unchecked(self.m, index);
-        }
-        let layer = index - g.len();
-        let (i, j) = (layer / g.n_azimuth, layer % g.n_azimuth);
-        tilt_to_angles_unchecked(g.inclination_value(self.m, i), g.azimuth_value(j), 0.0)
+        let (tilt, phi_r) = if index < g.len() {
+            let (lo, hi) = self.m.workspace_rotation_range();
+            (index / g.n_rotation, g.rotation_value(lo, hi, index % g.n_rotation))
+        } else {
+            (index - g.len(), 0.0)
+        };
+        let (phi_f, phi_a) = self.tilts[tilt];
+        PlatformAngles::new(phi_f, phi_a, phi_r)
     }
 
     /// Pose `index` of the samples. Errors: `index >= len()`.
@@ -282,6 +295,25 @@ mod tests {
         assert!(!m.in_workspace(&PlatformAngles::new(0.0, 0.0, m.phi_r0() + 0.2), 0.0));
         assert!(!m.in_workspace(&PlatformAngles::new(0.6, 0.0, m.phi_r0()), 0.0));
         assert!(WorkspaceGrid::new(1, 8, 4).is_err());
+    }
+
+    /// The tilt table changes no pose: the samples are the grid's, bit for bit, then the φ_R = 0
+    /// layer of the grid's tilts.
+    #[test]
+    fn samples_are_the_grid_poses_then_the_zero_layer() {
+        let m = Design::default().with_phi_r0(0.05).build().unwrap();
+        let g = WorkspaceGrid::new(4, 7, 6).unwrap();
+        let s = WorkspaceSamples::new(&m, &g);
+        assert!(s.has_zero_layer() && s.len() == g.len() + 28);
+        for i in 0..g.len() {
+            assert_eq!(s.sample(i).unwrap(), g.sample(&m, i).unwrap(), "pose {i}");
+        }
+        for t in 0..28 {
+            let on_grid = g.sample(&m, t * g.n_rotation()).unwrap();
+            let layer = s.sample(g.len() + t).unwrap();
+            assert_eq!((layer.phi_f, layer.phi_a, layer.phi_r), (on_grid.phi_f, on_grid.phi_a, 0.0));
+        }
+        assert!(s.sample(s.len()).is_err());
     }
 
     #[test]

@@ -16,7 +16,8 @@ use serial_arm_dh::korayem::torques::{HandRimForce, JointSpline, propulsion_torq
 use serial_arm_dh::korayem::{self, KorayemGeometry};
 use serial_arm_dh::sampling::{halton_joints, halton_joints_towards_limits, radical_inverse};
 use serial_arm_dh::workspace::{
-    BoundingBox, Torso, WorkspaceSpec, clears_torso, close, membership_survey, monte_carlo_volume, sweep,
+    BoundingBox, Convergence, ConvergenceRow, Torso, WorkspaceSpec, clears_torso, close, convergence,
+    membership_survey, monte_carlo_volume, sweep,
 };
 use serial_arm_dh::{trig, urdf};
 use test_support::{Outcome, array, check, hostile_f64, hostile_in};
@@ -207,6 +208,22 @@ fn workspace_entry_points() {
         Outcome::of(
             sweep(&arm, &s).map(|w| (w.free.iter().map(|g| g.volume()).collect::<Vec<_>>(), w.samples)),
         )
+    });
+    let volumes =
+        |rows: &[ConvergenceRow]| rows.iter().flat_map(|r| [r.volume_free_m3, r.volume_torso_m3]).collect();
+    let spec = || (proptest::collection::vec(0usize..2000, 0..4), hostile_in(0.0, 0.2), 0usize..4, torso());
+    check("workspace::convergence", spec(), |(counts, h, levels, torso)| {
+        let s = WorkspaceSpec { samples: 1, coarsest_voxel_m: h, levels, torso, section_z_m: 0.0 };
+        Outcome::of(convergence(&arm, &s, &counts).map(|rows| volumes(&rows)))
+    });
+    check("Convergence::new + grow_to", spec(), |(counts, h, levels, torso)| {
+        let s = WorkspaceSpec { samples: 1, coarsest_voxel_m: h, levels, torso, section_z_m: 0.0 };
+        Outcome::of(Convergence::new(&arm, &s).and_then(|mut ladder| {
+            for &n in &counts {
+                ladder.grow_to(n)?;
+            }
+            Ok::<Vec<f64>, _>(volumes(ladder.rows()))
+        }))
     });
     let spec = (0usize..300, hostile_in(0.1, 0.3), 0usize..3, torso(), 0usize..3, 0usize..70);
     check("workspace::close", spec, |(n, h, levels, torso, level, starts)| {

@@ -21,6 +21,7 @@ use crate::error::{ArmError, MAX_LENGTH_M, Result, check_positive};
 use crate::sampling::halton_joints_towards_limits_unchecked;
 
 mod closure;
+mod convergence;
 mod monte_carlo;
 
 /// The workspace modules' test fixture: the mixed test chain with every joint limited to
@@ -40,6 +41,7 @@ pub(crate) fn test_chain_and_torso() -> (SerialChain<6>, Torso) {
     (chain, torso)
 }
 pub use closure::{ClosedWorkspace, MAX_CLOSURE_SEARCHES, close};
+pub use convergence::{Convergence, ConvergenceRow, MAX_COUNTS, converged_volume, convergence};
 pub use monte_carlo::{DEFAULT_STARTS, MembershipSurvey, membership_survey, monte_carlo_volume};
 
 /// Most joint samples of one sweep.
@@ -355,75 +357,6 @@ impl Workspace {
     fn settle(&mut self) {
         self.free.iter_mut().chain(&mut self.with_torso).for_each(OccupancyGrid::settle);
     }
-}
-
-/// One row of the convergence table.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ConvergenceRow {
-    /// Joint samples.
-    pub samples: usize,
-    /// Voxel side (m).
-    pub voxel_m: f64,
-    /// Volume of all wrist points (m^3).
-    pub volume_free_m3: f64,
-    /// Volume with the torso (m^3).
-    pub volume_torso_m3: f64,
-}
-
-/// Most sample counts of one convergence table.
-pub const MAX_COUNTS: usize = 64;
-
-/// The volume at `counts` samples and every voxel size of the spec's ladder. The Halton samples
-/// are nested (the first `n` of `2n` are the same), so ascending counts are swept incrementally:
-/// the table costs the largest count's sweep, not the sum of all.
-pub fn convergence<const N: usize>(
-    chain: &SerialChain<N>,
-    spec: &WorkspaceSpec,
-    counts: &[usize],
-) -> Result<Vec<ConvergenceRow>> {
-    kin_core::input::count("convergence sample counts", counts.len(), 1, MAX_COUNTS)?;
-    for &n in counts {
-        WorkspaceSpec { samples: n, ..*spec }.validate()?;
-    }
-    let mut rows = Vec::new();
-    let mut w = empty_workspace(chain, spec)?;
-    for &n in counts {
-        if n < w.samples {
-            w = empty_workspace(chain, spec)?;
-        }
-        let more = sweep_range(chain, spec, w.samples, n)?;
-        w.merge(more);
-        w.settle();
-        for (f, t) in w.free.iter().zip(&w.with_torso) {
-            rows.push(ConvergenceRow {
-                samples: n,
-                voxel_m: f.size(),
-                volume_free_m3: f.volume(),
-                volume_torso_m3: t.volume(),
-            });
-        }
-    }
-    Ok(rows)
-}
-
-/// The converged volume: at the largest sample count, the finest voxel size at which doubling
-/// the samples changed the volume by under `rel_tol` (both without and with the torso).
-/// Returns `(voxel_m, volume_free_m3, volume_torso_m3, change_free, change_torso)`, or `None`
-/// when no size has converged.
-pub fn converged_volume(rows: &[ConvergenceRow], rel_tol: f64) -> Option<(f64, f64, f64, f64, f64)> {
-    let n_max = rows.iter().map(|r| r.samples).max()?;
-    let n_half = rows.iter().map(|r| r.samples).filter(|&n| 2 * n == n_max).max()?;
-    let at = |n: usize, h: f64| rows.iter().find(|r| r.samples == n && r.voxel_m == h);
-    let mut best: Option<(f64, f64, f64, f64, f64)> = None;
-    for r in rows.iter().filter(|r| r.samples == n_max) {
-        let prev = at(n_half, r.voxel_m)?;
-        let cf = (r.volume_free_m3 - prev.volume_free_m3).abs() / r.volume_free_m3;
-        let ct = (r.volume_torso_m3 - prev.volume_torso_m3).abs() / r.volume_torso_m3;
-        if cf < rel_tol && ct < rel_tol && best.is_none_or(|(h, ..)| r.voxel_m < h) {
-            best = Some((r.voxel_m, r.volume_free_m3, r.volume_torso_m3, cf, ct));
-        }
-    }
-    best
 }
 
 /// The plan-view section: centres `(x, y)` of the voxels (of ladder level `level`) cut by the

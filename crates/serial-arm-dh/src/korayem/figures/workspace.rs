@@ -7,7 +7,10 @@ use workspace_sweep::figure::{
 
 use super::{compute_err, design};
 use crate::chain::SerialChain;
-use crate::workspace::{self, BoundingBox, MembershipSurvey, Torso, WorkspaceSpec};
+use crate::workspace::{
+    self, BoundingBox, Convergence, ConvergenceRow, MembershipSurvey, Torso, Workspace, WorkspaceSpec,
+};
+use workspace_sweep::voxel::OccupancyGrid;
 
 fn workspace_spec(
     ctx: &FigureContext,
@@ -22,18 +25,29 @@ fn workspace_spec(
 
 pub(super) fn run_plan(ctx: &FigureContext) -> Result<Figure, FigureError> {
     let d = design(ctx)?;
-    let (samples, voxel) = ctx.resolution.pick((200_000, 0.04), (4_000_000, 0.02));
-    with_chain!(d, |chain| plan_figure(&chain, &workspace_spec(ctx, d.torso, samples, voxel, 1)))
+    let samples = ctx.resolution.pick(200_000, 4_000_000);
+    let (counts, coarsest, levels) = volume_ladder(ctx.resolution);
+    // The volume ladder's counts below the plan's, then the plan's: at full resolution a prefix
+    // of the volume figure's counts, so that the two figures share one sweep.
+    let counts: Vec<usize> = counts.iter().copied().take_while(|&c| c < samples).chain([samples]).collect();
+    with_chain!(d, |chain| {
+        let spec = workspace_spec(ctx, d.torso, samples, coarsest, levels);
+        with_ladder(&chain, &spec, &counts, |_, w| plan_figure(w, &spec))?
+    })
 }
 
-fn plan_figure<const N: usize>(chain: &SerialChain<N>, spec: &WorkspaceSpec) -> Result<Figure, FigureError> {
-    let w = workspace::sweep(chain, spec).map_err(compute_err)?;
+/// The voxel level of the volume ladder that the plan figure cuts: 0.02 m at full resolution,
+/// 0.04 m for the snapshot.
+const PLAN_LEVEL: usize = 1;
+
+fn plan_figure(w: &Workspace, spec: &WorkspaceSpec) -> Result<Figure, FigureError> {
+    let voxel = w.free.get(PLAN_LEVEL).map_or(f64::NAN, OccupancyGrid::size);
     let mut table = Table::new(vec![
         Column::new("x", "m", 3),
         Column::new("y", "m", 3),
         Column::new("with_torso", "1", 0),
     ]);
-    for (x, y, t) in workspace::plan_section(&w, 0, spec.section_z_m) {
+    for (x, y, t) in workspace::plan_section(w, PLAN_LEVEL, spec.section_z_m) {
         table.push(vec![x.into(), y.into(), Value::Int(i64::from(t))])?;
     }
     let plot = Plot {
@@ -59,7 +73,7 @@ fn plan_figure<const N: usize>(chain: &SerialChain<N>, spec: &WorkspaceSpec) -> 
         equal_axes: true,
     };
     let e = w.bbox_free.extent();
-    let note = format!("{} samples, voxel {} m", spec.samples, spec.free_voxel());
+    let note = format!("{} samples, voxel {voxel} m", w.samples);
     let headlines = vec![
         Headline::new("bounding box x extent", e.x, "m", &note),
         Headline::new("bounding box y extent", e.y, "m", &note),
@@ -70,22 +84,60 @@ fn plan_figure<const N: usize>(chain: &SerialChain<N>, spec: &WorkspaceSpec) -> 
     Ok(Figure { table, plot: Some(plot), headlines })
 }
 
-impl WorkspaceSpec {
-    fn free_voxel(&self) -> f64 {
-        self.coarsest_voxel_m / f64::powi(2.0, self.levels as i32 - 1)
+/// The voxel ladder of the volume figure by resolution: the sample counts, the coarsest voxel
+/// side (m) and the number of sizes (each half the last).
+fn volume_ladder(resolution: Resolution) -> (&'static [usize], f64, usize) {
+    match resolution {
+        Resolution::Snapshot => (&[25_000, 50_000, 100_000], 0.08, 2),
+        Resolution::Full => (&[1_000_000, 2_000_000, 4_000_000, 8_000_000, 16_000_000], 0.04, 3),
     }
 }
 
 pub(super) fn run_volume(ctx: &FigureContext) -> Result<Figure, FigureError> {
     let d = design(ctx)?;
-    let (counts, coarsest, levels): (Vec<usize>, f64, usize) = match ctx.resolution {
-        Resolution::Snapshot => (vec![25_000, 50_000, 100_000], 0.08, 2),
-        Resolution::Full => (vec![1_000_000, 2_000_000, 4_000_000, 8_000_000, 16_000_000], 0.04, 3),
-    };
+    let (counts, coarsest, levels) = volume_ladder(ctx.resolution);
     with_chain!(d, |chain| {
-        volume_figure(&chain, &workspace_spec(ctx, d.torso, 1, coarsest, levels), &counts, ctx.resolution)
+        volume_figure(&chain, &workspace_spec(ctx, d.torso, 1, coarsest, levels), counts, ctx.resolution)
     })
 }
+
+/// The convergence ladder `f` is given: its rows at `counts` and its workspace at the last count.
+/// A ladder whose counts so far are a prefix of `counts` is grown on from the memo
+/// ([`LADDER`]); any other starts afresh. Growing is exact (`workspace::Convergence`), so the
+/// memo changes no number, only the time: the plan figure's sweep is the first quarter of the
+/// volume figure's.
+fn with_ladder<const N: usize, T>(
+    chain: &SerialChain<N>,
+    spec: &WorkspaceSpec,
+    counts: &[usize],
+    f: impl FnOnce(&[ConvergenceRow], &Workspace) -> T,
+) -> Result<T, FigureError> {
+    let key = (chain.to_spec(), WorkspaceSpec { samples: 1, ..*spec });
+    let cached = LADDER
+        .lock()
+        .unwrap_or_else(std::sync::PoisonError::into_inner)
+        .take()
+        .filter(|(k, _)| *k == key)
+        .and_then(|(_, ladder)| ladder.downcast::<Convergence<N>>().ok())
+        .filter(|ladder| counts.starts_with(ladder.counts()));
+    let mut ladder = match cached {
+        Some(ladder) => *ladder,
+        None => Convergence::new(chain, spec).map_err(compute_err)?,
+    };
+    for &n in &counts[ladder.counts().len()..] {
+        ladder.grow_to(n).map_err(compute_err)?;
+    }
+    let out = f(ladder.rows(), ladder.workspace());
+    *LADDER.lock().unwrap_or_else(std::sync::PoisonError::into_inner) = Some((key, Box::new(ladder)));
+    Ok(out)
+}
+
+/// The last convergence ladder of this process, with its chain and spec: the plan and volume
+/// figures run one after the other on one ladder.
+static LADDER: std::sync::Mutex<Option<LadderEntry>> = std::sync::Mutex::new(None);
+
+/// A ladder ([`workspace::Convergence`] of some chain length) with what it sweeps.
+type LadderEntry = ((crate::chain::ChainSpec, WorkspaceSpec), Box<dyn std::any::Any + Send>);
 
 /// The bounding box of the Monte-Carlo points: the sampled box of all wrist points (`samples`
 /// joint samples towards the limits) grown by [`BOX_MARGIN_M`] on every side. A sampled box
@@ -154,7 +206,7 @@ fn volume_figure<const N: usize>(
     counts: &[usize],
     resolution: Resolution,
 ) -> Result<Figure, FigureError> {
-    let rows = workspace::convergence(chain, spec, counts).map_err(compute_err)?;
+    let rows = with_ladder(chain, spec, counts, |rows, _| rows.to_vec())?;
     let mc = survey(chain, spec, resolution)?;
     let mut table = Table::new(vec![
         Column::new("samples", "1", 0),
@@ -437,6 +489,25 @@ mod tests {
         let heads = fit_headlines(&rows, &[4, 8]);
         assert_eq!(heads.len(), 4);
         assert!(heads[0].note.contains("converged in the sample count") && heads[2].value.abs() < 1e-12);
+    }
+
+    /// The memo changes no number: a ladder grown on from the memo gives the rows of one
+    /// convergence table and the workspace of one sweep, and a plan figure through it is the
+    /// plan of a direct sweep.
+    #[test]
+    fn the_ladder_memo_is_exact() {
+        let (arm, torso) = (crate::korayem::arm(), crate::korayem::torso());
+        let spec = workspace_spec(&FigureContext::paper(Resolution::Snapshot), torso, 3_000, 0.16, 2);
+        let first = with_ladder(&arm, &spec, &[500, 3_000], |_, w| plan_figure(w, &spec)).unwrap().unwrap();
+        let direct = workspace::sweep(&arm, &spec).unwrap();
+        assert_eq!(first.table.rows, plan_figure(&direct, &spec).unwrap().table.rows);
+        let counts = [500, 3_000, 8_000];
+        let (rows, w) = with_ladder(&arm, &spec, &counts, |r, w| (r.to_vec(), w.clone())).unwrap();
+        assert_eq!(rows, workspace::convergence(&arm, &spec, &counts).unwrap());
+        assert_eq!(w, workspace::sweep(&arm, &WorkspaceSpec { samples: 8_000, ..spec }).unwrap());
+        // Counts that do not extend the memo's start afresh.
+        let rows = with_ladder(&arm, &spec, &[2_000], |r, _| r.to_vec()).unwrap();
+        assert_eq!(rows, workspace::convergence(&arm, &spec, &[2_000]).unwrap());
     }
 
     /// The two volume figures report one survey: the Monte-Carlo headline of the volume figure
