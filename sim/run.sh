@@ -11,10 +11,14 @@ start=$(date +%s)
 python="$(bash sim/setup.sh)"
 out="$root/target/sim"
 mkdir -p "$out"
-# The test profile: the build .ci/run runs every xtask command from, with the dependencies that
-# `cargo test --workspace` builds next.
-cargo build --quiet --profile test -p xtask
-xtask="${CARGO_TARGET_DIR:-$root/target}/debug/xtask"
+# XTASK names an xtask binary already built (.ci/run passes the one `cargo test --workspace`
+# built); without it, the test-profile build.
+if [ -n "${XTASK:-}" ]; then
+  xtask="$XTASK"
+else
+  cargo build --quiet --profile test -p xtask
+  xtask="${CARGO_TARGET_DIR:-$root/target}/debug/xtask"
+fi
 models=("$@")
 [ ${#models[@]} -gt 0 ] || models=(lenarcic suh korayem)
 passed=0 failed=0
