@@ -94,7 +94,7 @@ pub fn close<const N: usize>(
     let (free, clear) = (&w.free[level], &w.with_torso[level]);
     let body = torso.cylinder()?;
     let table = StartTable::new(chain, Some(&body));
-    let grow = Growth { chain, table: &table, starts };
+    let grow = Growth { chain, table: &table, starts, reach: super::max_reach(chain) * (1.0 + 1e-12) };
     let (free, free_tested_added) = grow.closed(free, None, 0)?;
     let (with_torso, torso_tested_added) = grow.closed(clear, Some((&body, &free)), free_tested_added.0)?;
     Ok(ClosedWorkspace { free, with_torso, free_tested_added, torso_tested_added })
@@ -105,6 +105,8 @@ struct Growth<'a, const N: usize> {
     chain: &'a SerialChain<N>,
     table: &'a StartTable<N>,
     starts: usize,
+    /// [`super::max_reach`] with a margin for rounding: no end point lies farther from the base.
+    reach: f64,
 }
 
 /// The torso and the grid a torso's growth stays within.
@@ -154,6 +156,11 @@ impl<const N: usize> Growth<'_, N> {
     /// (with its links clear of the torso, for a torso's growth).
     fn meets(&self, grid: &OccupancyGrid, cell: u32, within: Within<'_>) -> bool {
         let Some((lo, hi)) = grid.coords_of(cell).and_then(|c| grid.cell_bounds(c)) else { return false };
+        // A voxel wholly beyond the end point's reach is met by no search: none is tried.
+        let nearest_point = Vector3::zeros().sup(&lo.coords).inf(&hi.coords);
+        if nearest_point.norm() > self.reach {
+            return false;
+        }
         let m = MARGIN * grid.size();
         let (aim_lo, aim_hi) = (lo.coords.add_scalar(m), hi.coords.add_scalar(-m));
         let centre = (lo.coords + hi.coords) * 0.5;

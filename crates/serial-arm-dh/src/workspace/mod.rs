@@ -189,9 +189,20 @@ impl BoundingBox {
     }
 }
 
-/// A bound on the distance of any frame origin from the base: the sum of |a| + |d| (plus the
-/// largest prismatic travel) over the links.
+/// A bound on the distance of any frame origin from the base: [`max_reach`] with each prismatic
+/// joint's travel capped at 1000, so that a voxel grid over it stays finite.
 pub fn reach_bound<const N: usize>(chain: &SerialChain<N>) -> f64 {
+    reach_with_travel_cap(chain, 1e3)
+}
+
+/// The farthest any frame origin can be from the base within the joint limits: the sum over the
+/// links of |a| + |d| plus, for a prismatic joint, its largest travel |q| (each link moves the
+/// next origin by a translation of at most that length). Infinite for an unlimited prismatic joint.
+pub fn max_reach<const N: usize>(chain: &SerialChain<N>) -> f64 {
+    reach_with_travel_cap(chain, f64::INFINITY)
+}
+
+fn reach_with_travel_cap<const N: usize>(chain: &SerialChain<N>, cap: f64) -> f64 {
     chain
         .links()
         .iter()
@@ -199,7 +210,7 @@ pub fn reach_bound<const N: usize>(chain: &SerialChain<N>) -> f64 {
         .map(|(l, lim)| {
             let travel = match l.joint {
                 kin_core::dh::JointKind::Revolute => 0.0,
-                kin_core::dh::JointKind::Prismatic => lim.lower.abs().max(lim.upper.abs()).min(1e3),
+                kin_core::dh::JointKind::Prismatic => lim.lower.abs().max(lim.upper.abs()).min(cap),
             };
             l.params.a.abs() + l.params.d.abs() + travel
         })
@@ -369,4 +380,30 @@ pub fn plan_section(w: &Workspace, level: usize, z: f64) -> Vec<(f64, f64, bool)
     // The layer of cells holding the plane: centre - z in (-h/2, h/2].
     let slab = |c: &Point3<f64>| c.z - z > -0.5 * h && c.z - z <= 0.5 * h;
     free.centres().into_iter().filter(slab).map(|c| (c.x, c.y, torso.contains(&c))).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::chain::JointLimits;
+
+    /// `max_reach` bounds every frame origin, the joint limits and their corners included, and is
+    /// infinite for an unlimited prismatic joint.
+    #[test]
+    fn max_reach_bounds_every_frame_origin() {
+        let (chain, _) = test_chain_and_torso(); // revolute and prismatic joints, both conventions
+        let r = max_reach(&chain);
+        assert!(r.is_finite() && r <= reach_bound(&chain));
+        let mut farthest: f64 = 0.0;
+        for i in 0..20_000 {
+            let q = halton_joints_towards_limits_unchecked(chain.limits(), i);
+            for o in chain.origins_unchecked(&q) {
+                farthest = farthest.max(o.norm());
+            }
+        }
+        assert!(farthest <= r && farthest > 0.5 * r, "{farthest} {r}");
+        let open = chain.with_limits([JointLimits::unlimited(); 6]).unwrap();
+        assert_eq!(max_reach(&open), f64::INFINITY);
+        assert!(reach_bound(&open).is_finite());
+    }
 }

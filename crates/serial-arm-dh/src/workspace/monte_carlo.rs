@@ -164,8 +164,15 @@ pub fn membership_survey<const N: usize>(
         near.indices().skip(1).position(|k| found_from(x, k, clear_only)).map_or(MAX_STARTS, |r| r + 1)
     };
     let make = || FirstHits { free: [0; MAX_STARTS + 1], torso: [0; MAX_STARTS + 1] };
+    // A point farther from the base than any end point can be (plus the tolerance, and a margin
+    // for the rounding of the norm) is out of reach: it is counted as the searches would count
+    // it, missed by every start, without trying them.
+    let out_of_reach = super::max_reach(chain) * (1.0 + 1e-12) + tol_m;
     let hits = reduce(points, make, |i| {
         let x = survey_point(bbox, i);
+        if x.norm() > out_of_reach {
+            return (MAX_STARTS, MAX_STARTS);
+        }
         let free = first_hit(&x, false);
         let torso =
             if body.is_some() && free < MAX_STARTS { first_hit(&x, true).max(free) } else { MAX_STARTS };

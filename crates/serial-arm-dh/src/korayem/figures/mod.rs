@@ -74,7 +74,7 @@ pub fn figures() -> Vec<FigureSpec> {
             mechanism: workspace_sweep::figure::Mechanism::SerialArmDh,
             paper: "Korayem, Figs. 3-4",
             description: "Monte-Carlo volume of the wrist workspace against the IK starts per point (miss rate)",
-            run: workspace::run_membership,
+            run: membership::run_membership,
         },
         FigureSpec {
             id: "korayem_fig5_joints",
@@ -142,6 +142,7 @@ pub(crate) fn design(ctx: &FigureContext) -> Result<KinematicsDesign, FigureErro
 }
 
 mod joints;
+mod membership;
 mod time_law;
 mod torques;
 mod workspace;
