@@ -170,7 +170,7 @@ impl PreparedSegment {
 
     /// The minimal distance to segment `b` and where it is attained, with `s` on `self` and `t`
     /// on `b`: [`segment_segment`].
-    #[inline]
+    #[inline(always)]
     pub fn distance_to(&self, b: &PreparedSegment) -> SegmentDistance {
         let (a0, da, aa) = (&self.start, &self.dir, self.len_sq);
         let (b0, db, bb) = (&b.start, &b.dir, b.len_sq);
