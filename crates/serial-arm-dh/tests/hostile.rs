@@ -17,7 +17,7 @@ use serial_arm_dh::korayem::{self, KorayemGeometry};
 use serial_arm_dh::sampling::{halton_joints, halton_joints_towards_limits, radical_inverse};
 use serial_arm_dh::workspace::{
     BoundingBox, Convergence, ConvergenceRow, Torso, WorkspaceSpec, clears_torso, close, convergence,
-    membership_survey, monte_carlo_volume, sweep,
+    max_reach, membership_survey, monte_carlo_volume, reach_bound, sweep,
 };
 use serial_arm_dh::{trig, urdf};
 use test_support::{Outcome, array, check, hostile_f64, hostile_in};
@@ -48,11 +48,18 @@ fn chain_entry_points() {
             JointLimits::new(a, b).map(|l| [l.lower.clamp(-1e300, 1e300), l.upper.clamp(-1e300, 1e300)]),
         )
     });
-    let links = (array::<4, _>(hostile_in(-1.0, 1.0)), any::<bool>(), any::<bool>());
-    check("SerialChain::new + forward", (links, hostile_in(-3.0, 3.0)), |((p, pr, m), q)| {
+    let links = || (array::<4, _>(hostile_in(-1.0, 1.0)), any::<bool>(), any::<bool>());
+    check("SerialChain::new + forward", (links(), hostile_in(-3.0, 3.0)), |((p, pr, m), q)| {
         let limits = [JointLimits::unlimited()];
         match SerialChain::new("x", [link(p, pr, m)], limits) {
             Ok(c) => Outcome::of(c.forward(&SVector::from([q])).map(|f| f.end().to_isometry())),
+            Err(_) => Outcome::Err,
+        }
+    });
+    let limits = (hostile_f64(), hostile_f64());
+    check("workspace::max_reach + reach_bound", (links(), limits), |((p, pr, m), (a, b))| {
+        match JointLimits::new(a, b).and_then(|l| SerialChain::new("x", [link(p, pr, m)], [l])) {
+            Ok(c) => Outcome::of(Ok::<_, ()>([max_reach(&c).unwrap_or(0.0), reach_bound(&c)])),
             Err(_) => Outcome::Err,
         }
     });

@@ -94,7 +94,12 @@ pub fn close<const N: usize>(
     let (free, clear) = (&w.free[level], &w.with_torso[level]);
     let body = torso.cylinder()?;
     let table = StartTable::new(chain, Some(&body));
-    let grow = Growth { chain, table: &table, starts, reach: super::max_reach(chain) * (1.0 + 1e-12) };
+    let grow = Growth {
+        chain,
+        table: &table,
+        starts,
+        reach: super::max_reach(chain).map_or(f64::INFINITY, |r| r * (1.0 + 1e-12)),
+    };
     let (free, free_tested_added) = grow.closed(free, None, 0)?;
     let (with_torso, torso_tested_added) = grow.closed(clear, Some((&body, &free)), free_tested_added.0)?;
     Ok(ClosedWorkspace { free, with_torso, free_tested_added, torso_tested_added })
@@ -105,7 +110,8 @@ struct Growth<'a, const N: usize> {
     chain: &'a SerialChain<N>,
     table: &'a StartTable<N>,
     starts: usize,
-    /// [`super::max_reach`] with a margin for rounding: no end point lies farther from the base.
+    /// [`super::max_reach`] with a margin for rounding (infinite where it is unbounded): no end
+    /// point lies farther from the base.
     reach: f64,
 }
 

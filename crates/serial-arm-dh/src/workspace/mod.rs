@@ -197,9 +197,16 @@ pub fn reach_bound<const N: usize>(chain: &SerialChain<N>) -> f64 {
 
 /// The farthest any frame origin can be from the base within the joint limits: the sum over the
 /// links of |a| + |d| plus, for a prismatic joint, its largest travel |q| (each link moves the
-/// next origin by a translation of at most that length). Infinite for an unlimited prismatic joint.
-pub fn max_reach<const N: usize>(chain: &SerialChain<N>) -> f64 {
-    reach_with_travel_cap(chain, f64::INFINITY)
+/// next origin by a translation of at most that length). `None` when a prismatic joint's travel
+/// is unlimited.
+///
+/// ```
+/// use serial_arm_dh::{korayem, workspace::max_reach};
+/// // Korayem's arm: shoulder, upper arm and forearm end to end (0.11 + 0.27 + 0.23 m).
+/// assert!((max_reach(&korayem::arm()).unwrap() - 0.61).abs() < 1e-12);
+/// ```
+pub fn max_reach<const N: usize>(chain: &SerialChain<N>) -> Option<f64> {
+    Some(reach_with_travel_cap(chain, f64::INFINITY)).filter(|r| r.is_finite())
 }
 
 fn reach_with_travel_cap<const N: usize>(chain: &SerialChain<N>, cap: f64) -> f64 {
@@ -388,12 +395,12 @@ mod tests {
     use crate::chain::JointLimits;
 
     /// `max_reach` bounds every frame origin, the joint limits and their corners included, and is
-    /// infinite for an unlimited prismatic joint.
+    /// `None` for an unlimited prismatic joint.
     #[test]
     fn max_reach_bounds_every_frame_origin() {
         let (chain, _) = test_chain_and_torso(); // revolute and prismatic joints, both conventions
-        let r = max_reach(&chain);
-        assert!(r.is_finite() && r <= reach_bound(&chain));
+        let r = max_reach(&chain).unwrap();
+        assert!(r <= reach_bound(&chain));
         let mut farthest: f64 = 0.0;
         for i in 0..20_000 {
             let q = halton_joints_towards_limits_unchecked(chain.limits(), i);
@@ -403,7 +410,7 @@ mod tests {
         }
         assert!(farthest <= r && farthest > 0.5 * r, "{farthest} {r}");
         let open = chain.with_limits([JointLimits::unlimited(); 6]).unwrap();
-        assert_eq!(max_reach(&open), f64::INFINITY);
+        assert_eq!(max_reach(&open), None);
         assert!(reach_bound(&open).is_finite());
     }
 }

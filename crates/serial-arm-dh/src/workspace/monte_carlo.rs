@@ -167,7 +167,7 @@ pub fn membership_survey<const N: usize>(
     // A point farther from the base than any end point can be (plus the tolerance, and a margin
     // for the rounding of the norm) is out of reach: it is counted as the searches would count
     // it, missed by every start, without trying them.
-    let out_of_reach = super::max_reach(chain) * (1.0 + 1e-12) + tol_m;
+    let out_of_reach = super::max_reach(chain).map_or(f64::INFINITY, |r| r * (1.0 + 1e-12) + tol_m);
     let hits = reduce(points, make, |i| {
         let x = survey_point(bbox, i);
         if x.norm() > out_of_reach {
