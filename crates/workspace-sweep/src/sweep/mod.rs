@@ -96,10 +96,11 @@ pub fn set_progress_observer(observer: &'static dyn ProgressObserver) -> bool {
 /// One full reduction per value of a design parameter (the shape of Lenarčič et al.'s Figs.
 /// 6-8: a quantity minimised over the workspace, as a function of φ_R0).
 ///
-/// The parameter values run one after another; each reduction is parallel inside, so the
-/// result is the same for any thread count.
+/// The parameter values run in parallel as well as each reduction inside them, so that one
+/// value's tail overlaps the next value's work. Each value's result is a pure function of it and
+/// the results keep the order of `params`: the same for any thread count.
 pub fn design_sweep<P: Sync, O: Send>(params: &[P], f: impl Fn(&P) -> O + Sync) -> Vec<O> {
-    params.iter().map(f).collect()
+    params.par_iter().map(&f).collect()
 }
 
 /// Most values of one [`linspace`] (2^24: a grid axis, not a data set).
@@ -152,6 +153,26 @@ mod tests {
         assert_eq!(got.count, n);
         assert_eq!(got.sum.to_bits(), expected.sum.to_bits());
         assert_eq!((got.min, got.max), (expected.min, expected.max));
+    }
+
+    /// Parameter values in parallel, reductions inside: the results keep the parameters' order
+    /// and their bits for any thread count.
+    #[test]
+    fn design_sweeps_keep_order_and_bits_for_any_thread_count() {
+        let params: Vec<f64> = (0..23).map(|k| 0.1 * k as f64).collect();
+        let run = |threads: usize| {
+            let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+            pool.install(|| {
+                design_sweep(&params, |&p| {
+                    let s: Stats = reduce(3 * CHUNK + 5, Stats::default, |i| (p * i as f64).sin());
+                    (p, s.sum.to_bits())
+                })
+            })
+        };
+        let one = run(1);
+        assert_eq!(one.iter().map(|r| r.0).collect::<Vec<_>>(), params);
+        assert_eq!(one, run(2));
+        assert_eq!(one, run(3));
     }
 
     #[test]
