@@ -314,17 +314,8 @@ fn frames_clear<const N: usize>(
     (cyl, centre): &(EllipticCylinder, Vector3<f64>),
 ) -> bool {
     let mut prev = -centre;
-    // The point of the last zero-length segment tested: links that do not translate (Korayem's
-    // shoulder and elbow frames) repeat an origin, and the same point again gets the same verdict.
-    let mut point_tested = None;
     for origin in origins {
         let o = origin - centre;
-        if o == prev {
-            if point_tested == Some(o) {
-                continue;
-            }
-            point_tested = Some(o);
-        }
         if cyl.segment_enters_interior(&prev, &o) {
             return false;
         }
@@ -402,40 +393,6 @@ pub fn plan_section(w: &Workspace, level: usize, z: f64) -> Vec<(f64, f64, bool)
 mod tests {
     use super::*;
     use crate::chain::JointLimits;
-
-    /// Skipping a repeated zero-length segment changes no verdict: against every segment tested,
-    /// for origin lists that repeat points (still links) around and inside a torso.
-    #[test]
-    fn frames_clear_skips_only_repeated_points() {
-        let (_, torso) = test_chain_and_torso();
-        let body = torso.cylinder().unwrap();
-        let every = |origins: &[Vector3<f64>; 6]| {
-            let mut prev = -body.1;
-            origins.iter().all(|o| {
-                let (a, b) = (prev, o - body.1);
-                prev = b;
-                !body.0.segment_enters_interior(&a, &b)
-            })
-        };
-        let point = |k: u64| {
-            let u = |j: u64| crate::sampling::radical_inverse(k, [2, 3, 5, 7, 11, 13][j as usize]).unwrap();
-            Vector3::new(0.1 + 0.5 * u(0), -0.3 + 0.6 * u(1), -0.4 + 0.6 * u(2))
-        };
-        let (mut clear, mut blocked) = (0, 0);
-        for k in 1..4000u64 {
-            let (p, q) = (point(k), point(k + 7919));
-            let lists = [
-                [Vector3::zeros(), p, p, p, q, q],
-                [Vector3::zeros(), Vector3::zeros(), p, q, q, p],
-                [p, p, Vector3::zeros(), Vector3::zeros(), p, p],
-            ];
-            for o in &lists {
-                assert_eq!(frames_clear(o, &body), every(o), "{o:?}");
-                if every(o) { clear += 1 } else { blocked += 1 }
-            }
-        }
-        assert!(clear > 1000 && blocked > 1000, "{clear} {blocked}");
-    }
 
     /// `max_reach` bounds every frame origin, the joint limits and their corners included, and is
     /// `None` for an unlimited prismatic joint.
