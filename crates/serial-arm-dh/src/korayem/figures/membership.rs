@@ -108,11 +108,7 @@ pub(super) fn monte_carlo_headlines(mc: &MembershipSurvey) -> Vec<Headline> {
 
 pub(super) fn run_membership(ctx: &FigureContext) -> Result<Figure, FigureError> {
     let d = design(ctx)?;
-    with_chain!(d, |chain| membership_figure(
-        &chain,
-        &workspace_spec(ctx, d.torso, 1, 0.04, 1),
-        ctx.resolution
-    ))
+    with_chain!(d, |chain| membership_figure(&chain, &workspace_spec(d.torso, 1, 0.04, 1), ctx.resolution))
 }
 
 /// The miss rate of the Monte-Carlo membership against the number of starts per point.
@@ -220,8 +216,7 @@ mod tests {
     #[test]
     fn the_survey_box_holds_the_box_of_ten_times_the_samples() {
         let arm = crate::korayem::arm();
-        let spec =
-            workspace_spec(&FigureContext::paper(Resolution::Full), crate::korayem::torso(), 1, 0.04, 1);
+        let spec = workspace_spec(crate::korayem::torso(), 1, 0.04, 1);
         let big = workspace::sweep(&arm, &WorkspaceSpec { samples: 2_000_000, ..spec }).unwrap().bbox_free;
         for n in [50_000, 200_000] {
             let b = survey_box(&arm, &spec, n).unwrap();

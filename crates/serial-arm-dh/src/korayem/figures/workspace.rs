@@ -10,14 +10,9 @@ use crate::chain::SerialChain;
 use crate::workspace::{self, Convergence, ConvergenceRow, Torso, Workspace, WorkspaceSpec};
 use workspace_sweep::voxel::OccupancyGrid;
 
-pub(super) fn workspace_spec(
-    ctx: &FigureContext,
-    torso: Torso,
-    samples: usize,
-    coarsest: f64,
-    levels: usize,
-) -> WorkspaceSpec {
-    let _ = ctx;
+/// The figures' sweep of `samples` joint samples on a ladder of `levels` voxel sizes from
+/// `coarsest` (m), with the section at z = 0.
+pub(super) fn workspace_spec(torso: Torso, samples: usize, coarsest: f64, levels: usize) -> WorkspaceSpec {
     WorkspaceSpec { samples, coarsest_voxel_m: coarsest, levels, torso, section_z_m: 0.0 }
 }
 
@@ -29,7 +24,7 @@ pub(super) fn run_plan(ctx: &FigureContext) -> Result<Figure, FigureError> {
     // of the volume figure's counts, so that the two figures share one sweep.
     let counts: Vec<usize> = counts.iter().copied().take_while(|&c| c < samples).chain([samples]).collect();
     with_chain!(d, |chain| {
-        let spec = workspace_spec(ctx, d.torso, samples, coarsest, levels);
+        let spec = workspace_spec(d.torso, samples, coarsest, levels);
         with_ladder(&chain, &spec, &counts, |_, w| plan_figure(w, &spec))?
     })
 }
@@ -95,7 +90,7 @@ pub(super) fn run_volume(ctx: &FigureContext) -> Result<Figure, FigureError> {
     let d = design(ctx)?;
     let (counts, coarsest, levels) = volume_ladder(ctx.resolution);
     with_chain!(d, |chain| {
-        volume_figure(&chain, &workspace_spec(ctx, d.torso, 1, coarsest, levels), counts, ctx.resolution)
+        volume_figure(&chain, &workspace_spec(d.torso, 1, coarsest, levels), counts, ctx.resolution)
     })
 }
 
@@ -314,7 +309,7 @@ mod tests {
     #[test]
     fn the_ladder_memo_is_exact() {
         let (arm, torso) = (crate::korayem::arm(), crate::korayem::torso());
-        let spec = workspace_spec(&FigureContext::paper(Resolution::Snapshot), torso, 3_000, 0.16, 2);
+        let spec = workspace_spec(torso, 3_000, 0.16, 2);
         let first = with_ladder(&arm, &spec, &[500, 3_000], |_, w| plan_figure(w, &spec)).unwrap().unwrap();
         let direct = workspace::sweep(&arm, &spec).unwrap();
         assert_eq!(first.table.rows, plan_figure(&direct, &spec).unwrap().table.rows);
