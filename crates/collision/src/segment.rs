@@ -160,12 +160,28 @@ pub struct PreparedSegment {
 }
 
 impl PreparedSegment {
-    /// The segment from `start` to `end`.
+    /// The segment from `start` to `end`, unchecked like [`segment_segment`]: NaN in gives NaN
+    /// distances out ([`PreparedSegment::try_new`] checks first).
     #[inline]
     pub fn new(start: &Vector3<f64>, end: &Vector3<f64>) -> Self {
         let dir = end - start;
         let len_sq = dir.norm_squared();
         Self { start: *start, dir, len_sq, inv_len_sq: 1.0 / len_sq }
+    }
+
+    /// [`PreparedSegment::new`] after checking that every coordinate is finite and within
+    /// [`MAX_COORDINATE`](crate::MAX_COORDINATE), so that every distance to another checked
+    /// segment is finite.
+    ///
+    /// ```
+    /// use nalgebra::Vector3;
+    /// let bad = Vector3::new(0.0, f64::INFINITY, 0.0);
+    /// assert!(collision::PreparedSegment::try_new(&Vector3::zeros(), &bad).is_err());
+    /// ```
+    pub fn try_new(start: &Vector3<f64>, end: &Vector3<f64>) -> Result<Self> {
+        check_vector("segment start", start)?;
+        check_vector("segment end", end)?;
+        Ok(Self::new(start, end))
     }
 
     /// The minimal distance to segment `b` and where it is attained, with `s` on `self` and `t`

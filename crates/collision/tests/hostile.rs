@@ -42,6 +42,12 @@ fn segments() {
         let d = segment_segment(&v(&c[0..]), &v(&c[3..]), &v(&c[6..]), &v(&c[9..]));
         Outcome::ok([d.distance, d.s, d.t])
     });
+    check("PreparedSegment::try_new + distance_to", coords::<12>(), |c| {
+        Outcome::of(PreparedSegment::try_new(&v(&c[0..]), &v(&c[3..])).and_then(|a| {
+            let d = a.distance_to(&PreparedSegment::try_new(&v(&c[6..]), &v(&c[9..]))?);
+            Ok([d.distance, d.s, d.t])
+        }))
+    });
     check("PreparedSegment::new + distance_to", coords::<12>(), |c| {
         if !in_domain(&c) {
             return Outcome::Err;
