@@ -191,7 +191,7 @@ pub(crate) fn halton_joints_towards_limits_unchecked<const N: usize>(
 ) -> SVector<f64, N> {
     let angle: [f64; N] = core::array::from_fn(|i| {
         let u = if i < PRIMES.len() { radical_inverse_unchecked(index + 1, PRIMES[i]) } else { 0.5 };
-        core::f64::consts::PI * ((u - 0.1) / 0.8).clamp(0.0, 1.0)
+        core::f64::consts::PI * div_08(u - 0.1).clamp(0.0, 1.0)
     });
     // All the cosines in one branch-free pass (the same bits as the scalar `sin_cos`).
     let (_, cos) = crate::trig::sin_cos_array(&angle);
@@ -199,6 +199,21 @@ pub(crate) fn halton_joints_towards_limits_unchecked<const N: usize>(
         let (lo, hi) = finite_range(&limits[i]);
         lo + (hi - lo) * 0.5 * (1.0 - cos[i])
     })
+}
+
+/// `x / 0.8`, correctly rounded as the division is, by Markstein's correction (Muller et al.,
+/// *Handbook of Floating-Point Arithmetic*, Thm. 4.10 in the 2nd ed.): with `y = 1.25`, the
+/// correctly rounded reciprocal of the double 0.8 (1/0.8 lies 0.31 ulp below 1.25), the
+/// quotient `q = x y` lies within 1 ulp of `x / 0.8`, so the residual `x - 0.8 q` is exact in
+/// one fused multiply-add and `q + r y` rounds to `x / 0.8` exactly. A sweep computes six per
+/// sample, and the division was the largest single cost of the sampling (perf, issue 12);
+/// equality with `/` is tested bit for bit (NaN and infinities aside, which a sample never has).
+#[inline(always)]
+fn div_08(x: f64) -> f64 {
+    let q = x * 1.25;
+    let r = (-q).mul_add(0.8, x);
+    // The sign of x, for -0 (the correction would give +0); a bit operation.
+    r.mul_add(1.25, q).copysign(x)
 }
 
 /// The sampled range of a joint: its limits, or [-π, π] (from the finite limit, if one side
@@ -285,6 +300,31 @@ mod tests {
                 let scalar = lo + (hi - lo) * 0.5 * (1.0 - crate::trig::sin_cos(core::f64::consts::PI * v).1);
                 assert_eq!(q[k].to_bits(), scalar.to_bits(), "{i} {k}");
             }
+        }
+    }
+
+    #[test]
+    fn markstein_division_by_0_8_equals_the_division() {
+        // 1/0.8 rounds to 1.25: the hypothesis of the correction.
+        assert_eq!(1.0 / 0.8, 1.25);
+        // The sampling's range (u - 0.1 for u in [0, 1)) densely, then doubles of every
+        // exponent, both signs, and their neighbours, where the rounding is hardest.
+        let dense = (0..2_000_000).map(|i| -0.1 + i as f64 / 2_000_000.0);
+        let mut state = 0x9e37_79b9_7f4a_7c15_u64;
+        let random = core::iter::repeat_with(move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            f64::from_bits(state)
+        })
+        .filter(|x| x.is_finite() && x.abs() < 1e300 && x.abs() > 1e-300)
+        .take(1_000_000);
+        let edges = (-60..60).flat_map(|e| {
+            let x = 2f64.powi(e);
+            [x, x.next_up(), x.next_down(), 0.8 * x, (0.8 * x).next_up(), -x]
+        });
+        for x in dense.chain(random).chain(edges).chain([0.0, -0.0, -0.1, 0.9]) {
+            assert_eq!(div_08(x).to_bits(), (x / 0.8).to_bits(), "{x:e}");
         }
     }
 
