@@ -1,7 +1,9 @@
 //! Speed of actuated-arm's kernels and of the dexterity sweep beside its kernel (issue 12:
 //! the sweep's cost per rotation ≤ 3× rotation generation plus shoulder IK; a 2-core speed-up
 //! ≥ 1.8). Inputs vary across iterations; `black_box` on inputs and outputs. The calibration
-//! bench (six libm sin/cos pairs) lets readers rescale to their machine.
+//! bench (six libm sin/cos pairs) lets readers rescale to their machine, and the parallel
+//! ceiling gives this machine's 2-core speed-up on perfectly parallel work in the same run
+//! (`test_support::bench`).
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
@@ -16,20 +18,8 @@ const SWEEP: usize = 1_000_000;
 
 fn kernels(c: &mut Criterion) {
     let arm = Arm::new(&Design::default()).unwrap_or_else(|e| panic!("{e}"));
-    let xs: Vec<f64> = (0..1024).map(|i| 0.001 + i as f64 * 0.0061).collect();
     let mut i = 0usize;
-    c.bench_function("calibration_six_libm_sin_cos", |b| {
-        b.iter(|| {
-            let x = black_box(xs[i % xs.len()]);
-            i += 1;
-            let mut acc = 0.0;
-            for k in 0..6 {
-                let (s, co) = (x + k as f64).sin_cos();
-                acc += s * co;
-            }
-            black_box(acc)
-        })
-    });
+    test_support::bench::calibration(c);
     let rotations: Vec<Rotation3<f64>> =
         (0..1024).map(|k| random_rotation(7, k).to_rotation_matrix()).collect();
     c.bench_function("shoulder_ik_three_lengths", |b| {
@@ -109,5 +99,5 @@ fn sweep(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(arm_benches, kernels, sweep);
+criterion_group!(arm_benches, kernels, sweep, test_support::bench::parallel_ceiling);
 criterion_main!(arm_benches);

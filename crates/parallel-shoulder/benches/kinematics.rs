@@ -1,6 +1,8 @@
 //! Speed of parallel-shoulder's kernels, with two references in the same run (issue 12):
 //!
-//! * `calibration/libm_six_sin_cos`: six libm sine/cosine pairs, to rescale to another machine;
+//! * `calibration/libm_six_sin_cos`: six libm sine/cosine pairs, to rescale to another machine,
+//!   and `calibration/parallel_ceiling`: this machine's 2-core speed-up on perfectly parallel
+//!   work, the bound of the survey's (`test_support::bench`);
 //! * `ik_vs_fk/korayem_fk_end_pose`: serial-arm-dh's `SerialChain::end_pose` on Korayem's arm, the
 //!   peer of the goal "parallel-shoulder IK (four lengths) <= 1.0x the Korayem FK".
 //!
@@ -28,20 +30,7 @@ fn cycle<T: Copy>(items: &[T]) -> impl FnMut() -> T + '_ {
 
 fn calibration_and_peer(c: &mut Criterion, poses: &[PlatformAngles]) {
     let m = Design::default().build().unwrap();
-    let xs: Vec<[f64; 6]> =
-        (0..256).map(|i| core::array::from_fn(|j| 0.01 * (i * 6 + j) as f64 - 3.0)).collect();
-    let mut next_x = cycle(&xs);
-    c.bench_function("calibration/libm_six_sin_cos", |b| {
-        b.iter(|| {
-            let x = black_box(next_x());
-            let mut acc = 0.0;
-            for v in x {
-                let (s, co) = v.sin_cos();
-                acc += s * co;
-            }
-            black_box(acc)
-        })
-    });
+    test_support::bench::calibration(c);
     let arm = korayem::arm();
     let (lo, hi) = (arm.lower(), arm.upper());
     let qs: Vec<Joints> = (0..256)
@@ -118,6 +107,7 @@ fn benches(c: &mut Criterion) {
     let m = Design::default().build().unwrap();
     let poses: Vec<PlatformAngles> = (0..256).map(|i| random_pose(&m, 7, i)).collect();
     calibration_and_peer(c, &poses);
+    test_support::bench::parallel_ceiling(c);
     kernels(c, &poses);
     survey(c);
 }

@@ -2,11 +2,11 @@
 //! under 400 ns, mass matrix under 250 ns; Pinocchio takes about 850 ns and 460 ns; the
 //! composite-rigid-body mass matrix at most 0.8x the recursive Newton-Euler in the same run).
 //!
-//! Inputs vary across iterations: every benchmark but the fixed-input calibration cycles through
-//! the same table of 256 states (positions from Halton samples of the joint ranges, rates and
-//! accelerations from a fixed-seed SplitMix64), behind `black_box`, and returns its result to
-//! criterion (which `black_box`es it). `libm_six_sin_cos` and `libm_six_sin_cos_cycled` let a
-//! reader rescale for the machine's load.
+//! Inputs vary across iterations: every benchmark cycles through the same table of 256 states
+//! (positions from Halton samples of the joint ranges, rates and accelerations from a
+//! fixed-seed SplitMix64), behind `black_box`, and returns its result to criterion (which
+//! `black_box`es it). `calibration/libm_six_sin_cos` (`test_support::bench`) lets a reader
+//! rescale for the machine's load.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use nalgebra::SVector;
@@ -63,19 +63,7 @@ fn bench(c: &mut Criterion) {
         k = (k + 1) & 255;
         black_box(&states[k])
     };
-    // Calibration of the machine's load: six libm sine/cosine pairs (issue 5 quotes ~97 ns), on
-    // one fixed input and on the cycled table.
-    let q0 = states[0].q;
-    let six_sin_cos = |x: &V6| {
-        let mut acc = 0.0;
-        for i in 0..6 {
-            let (s, co) = x[i].sin_cos();
-            acc += s * co;
-        }
-        acc
-    };
-    c.bench_function("libm_six_sin_cos", |b| b.iter(|| six_sin_cos(black_box(&q0))));
-    c.bench_function("libm_six_sin_cos_cycled", |b| b.iter(|| six_sin_cos(&next().q)));
+    test_support::bench::calibration(c);
     c.bench_function("rnea_korayem", |b| {
         b.iter(|| {
             let s = next();

@@ -7,7 +7,9 @@
 //! kernel, so the `workspace` group times the pieces of a sample side by side over the same
 //! 10^6 Halton samples through the same `reduce` (sampling alone, + FK, + torso test, the whole
 //! sweep) and the sweep on 1 and on 2 threads. Inputs vary across iterations (a table of 256
-//! configurations cycled), and `calibration/libm_six_sin_cos` lets a reader rescale.
+//! configurations cycled). `calibration/libm_six_sin_cos` lets a reader rescale, and
+//! `calibration/parallel_ceiling` gives this machine's 2-core speed-up on perfectly parallel work
+//! in the same run, the bound of the sweep's (`test_support::bench`).
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use k::nalgebra as kna;
@@ -87,17 +89,8 @@ fn benches(c: &mut Criterion) {
         k = (k + 1) & 255;
         black_box(&qs[k])
     };
-    c.bench_function("calibration/libm_six_sin_cos", |b| {
-        b.iter(|| {
-            let x = next();
-            let mut acc = 0.0;
-            for i in 0..6 {
-                let (s, co) = x[i].sin_cos();
-                acc += s * co;
-            }
-            acc
-        })
-    });
+    test_support::bench::calibration(c);
+    test_support::bench::parallel_ceiling(c);
     let mut g = c.benchmark_group("fk_wrist_pose");
     g.bench_function("serial_arm_dh", |b| b.iter(|| arm.end_pose(next())));
     g.bench_function("k_crate", |b| {

@@ -11,6 +11,9 @@
 //!   takes longer than [`MAX_CALL`]. It returns a [`Report`] (cases, `Ok`s, errors) that tests
 //!   print, so the counts per entry point can be read off the test log.
 //!
+//! The benchmarks' shared references (the calibration kernel and the machine's parallel
+//! ceiling) are in [`bench`].
+//!
 //! CI runs [`CI_CASES`] cases per entry point; `HOSTILE_CASES=10000 cargo test` runs the full
 //! count.
 //!
@@ -27,6 +30,8 @@ use proptest::prelude::*;
 use proptest::test_runner::{Config, TestCaseError, TestRunner};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::time::{Duration, Instant};
+
+pub mod bench;
 
 /// Cases per entry point when `HOSTILE_CASES` is not set (CI).
 pub const CI_CASES: u32 = 1000;
