@@ -10,7 +10,7 @@ use workspace_sweep::figure::{DesignFile, Figure, FigureContext, FigureSpec, Mec
 
 use crate::error::{Result, XtaskError};
 use crate::output::StagedDir;
-use crate::progress::FigureProgress;
+use crate::progress::RunProgress;
 use crate::{plot, registry};
 
 /// What `cargo xtask figures` was asked for.
@@ -70,29 +70,76 @@ pub fn default_out(root: &Path, design: Option<&Path>) -> PathBuf {
 struct Computed {
     spec: FigureSpec,
     figure: Figure,
+    /// Its own wall time (s), overlapping the figures of other mechanisms.
     secs: f64,
+}
+
+/// What [`compute_all`] computed, with the wall time of the whole (s).
+struct Run {
+    computed: Vec<Computed>,
+    wall: f64,
 }
 
 /// Computes every figure of `specs`, checking each for non-finite numbers; prints the
 /// per-figure times and the total on standard error.
-fn compute_all(specs: &[FigureSpec], ctx: &FigureContext) -> Result<Vec<Computed>> {
-    let mut out = Vec::with_capacity(specs.len());
-    let mut total = 0.0;
+///
+/// The figures of one mechanism run one after another, in registry order (they share memos:
+/// the Korayem plan and volume figures grow one convergence ladder); the mechanisms run side by
+/// side, so that one's serial stretches (a reduction's last chunk, a figure's sequential part)
+/// overlap another's sweeps on the second core. Every figure is a pure function of its
+/// context, so the numbers do not depend on this schedule; the per-figure times overlap, and
+/// the total is the wall time of the whole computation.
+fn compute_all(specs: &[FigureSpec], ctx: &FigureContext) -> Result<Run> {
+    use rayon::prelude::*;
+    let start = Instant::now();
+    let progress = RunProgress::start(specs.len());
+    let mut groups: Vec<Vec<(usize, FigureSpec)>> = Vec::new();
     for (k, spec) in specs.iter().enumerate() {
-        crate::fail_point(spec.id)?;
-        let start = Instant::now();
-        let figure = {
-            let _progress = FigureProgress::start(spec.id, k + 1, specs.len());
-            (spec.run)(ctx).map_err(|source| XtaskError::Figure { id: spec.id, source })?
-        };
-        let secs = start.elapsed().as_secs_f64();
-        total += secs;
-        check_finite(spec.id, &figure)?;
-        eprintln!("{:<28} {:>8.2} s  {} rows", spec.id, secs, figure.table.rows.len());
-        out.push(Computed { spec: *spec, figure, secs });
+        match groups.iter_mut().find(|g| g[0].1.mechanism == spec.mechanism) {
+            Some(g) => g.push((k, *spec)),
+            None => groups.push(vec![(k, *spec)]),
+        }
     }
-    eprintln!("{:<28} {:>8.2} s  compute, {} figures", "total", total, specs.len());
-    Ok(out)
+    let one = |spec: &FigureSpec| -> Result<Computed> {
+        crate::fail_point(spec.id)?;
+        progress.started(spec.id);
+        let begin = Instant::now();
+        let figure = (spec.run)(ctx).map_err(|source| XtaskError::Figure { id: spec.id, source });
+        let secs = begin.elapsed().as_secs_f64();
+        progress.finished(spec.id);
+        let figure = figure?;
+        check_finite(spec.id, &figure)?;
+        progress.println(&format!("{:<28} {:>8.2} s  {} rows", spec.id, secs, figure.table.rows.len()));
+        Ok(Computed { spec: *spec, figure, secs })
+    };
+    // Each group stops at its first error; the first error in registry order is reported.
+    let mut done: Vec<(usize, Result<Computed>)> = groups
+        .par_iter()
+        .flat_map_iter(|g| {
+            let mut failed = false;
+            g.iter()
+                .map_while(move |(k, spec)| {
+                    (!failed).then(|| {
+                        let r = one(spec);
+                        failed = r.is_err();
+                        (*k, r)
+                    })
+                })
+                .collect::<Vec<_>>()
+        })
+        .collect();
+    done.sort_by_key(|(k, _)| *k);
+    let computed = done.into_iter().map(|(_, r)| r).collect::<Result<Vec<_>>>()?;
+    let wall = start.elapsed().as_secs_f64();
+    drop(progress);
+    let sum: f64 = computed.iter().map(|c| c.secs).sum();
+    eprintln!(
+        "{:<28} {:>8.2} s  compute (wall), {} figures; mechanisms side by side, figure times sum to {sum:.2} s",
+        "total",
+        wall,
+        specs.len()
+    );
+    Ok(Run { computed, wall })
 }
 
 /// An error naming the first NaN or infinite cell (figure, column, row) or headline.
@@ -173,15 +220,14 @@ pub fn figures(root: &Path, args: &FiguresArgs) -> Result<()> {
         resolution: if args.snapshot { Resolution::Snapshot } else { Resolution::Full },
         design: design.clone(),
     };
-    let computed = compute_all(&chosen, &ctx)?;
+    let Run { computed, wall } = compute_all(&chosen, &ctx)?;
     let mut stage = StagedDir::new(&out)?;
     stage_all(&mut stage, &computed, design.as_ref(), args.snapshot)?;
     stage.commit()?;
     if crate::output::interrupt::pending() {
         return Err(XtaskError::Interrupted);
     }
-    let secs: f64 = computed.iter().map(|c| c.secs).sum();
-    eprintln!("wrote {} figures to {} ({secs:.2} s of compute)", computed.len(), out.display());
+    eprintln!("wrote {} figures to {} ({wall:.2} s of compute)", computed.len(), out.display());
     let committed = root.join("docs/figures");
     let is_committed =
         out.canonicalize().ok().zip(committed.canonicalize().ok()).is_some_and(|(a, b)| a == b);
@@ -202,7 +248,7 @@ pub fn check(root: &Path, only: &[String]) -> Result<()> {
     let summary = read_summary(&committed);
     crate::spans::check(root, &summary)?;
     let chosen = select(only, false, None)?;
-    let computed = compute_all(&chosen, &FigureContext::paper(Resolution::Full))?;
+    let computed = compute_all(&chosen, &FigureContext::paper(Resolution::Full))?.computed;
     let mut diffs = Vec::new();
     for c in &computed {
         let name = format!("{}.csv", c.spec.id);
