@@ -12,7 +12,7 @@
 //!   print, so the counts per entry point can be read off the test log.
 //!
 //! The benchmarks' shared references (the calibration kernel and the machine's parallel
-//! ceiling) are in [`bench`].
+//! ceiling) are in [`bench`](mod@bench).
 //!
 //! CI runs [`CI_CASES`] cases per entry point; `HOSTILE_CASES=10000 cargo test` runs the full
 //! count.
