@@ -138,8 +138,14 @@ fn volume_figure<const N: usize>(
     counts: &[usize],
     resolution: Resolution,
 ) -> Result<Figure, FigureError> {
-    let rows = with_ladder(chain, spec, counts, |rows, _| rows.to_vec())?;
-    let mc = super::membership::survey(chain, spec, resolution)?;
+    // The ladder's sweeps and the membership survey are independent pure functions: side by
+    // side, the survey's few uneven chunks (a point outside tries every start) overlap the
+    // ladder's many even ones instead of idling a core at the end.
+    let (rows, mc) = rayon::join(
+        || with_ladder(chain, spec, counts, |rows, _| rows.to_vec()),
+        || super::membership::survey(chain, spec, resolution),
+    );
+    let (rows, mc) = (rows?, mc?);
     let mut table = Table::new(vec![
         Column::new("samples", "1", 0),
         Column::new("voxel", "m", 3),
