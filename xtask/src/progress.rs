@@ -19,7 +19,8 @@ struct Bar {
 
 impl Bar {
     fn show(&self) {
-        self.bar.set_prefix(format!("[{}/{}] {}", self.done, self.total, self.running.join(", ")));
+        let line = format!("[{}/{}] {}", self.done, self.total, self.running.join(", "));
+        self.bar.set_prefix(line.trim_end().to_string());
     }
 }
 
