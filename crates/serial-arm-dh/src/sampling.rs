@@ -201,13 +201,14 @@ pub(crate) fn halton_joints_towards_limits_unchecked<const N: usize>(
     })
 }
 
-/// `x / 0.8`, correctly rounded as the division is, by Markstein's correction (Muller et al.,
-/// *Handbook of Floating-Point Arithmetic*, Thm. 4.10 in the 2nd ed.): with `y = 1.25`, the
-/// correctly rounded reciprocal of the double 0.8 (1/0.8 lies 0.31 ulp below 1.25), the
-/// quotient `q = x y` lies within 1 ulp of `x / 0.8`, so the residual `x - 0.8 q` is exact in
-/// one fused multiply-add and `q + r y` rounds to `x / 0.8` exactly. A sweep computes six per
-/// sample, and the division was the largest single cost of the sampling (perf, issue 12);
-/// equality with `/` is tested bit for bit (NaN and infinities aside, which a sample never has).
+/// `x / 0.8`, correctly rounded as the division is, by Markstein's correction (P. Markstein,
+/// IBM J. Res. Dev. 34(1), 1990; the division chapter of Muller et al., *Handbook of
+/// Floating-Point Arithmetic*). `y = 1.25` is the correctly rounded reciprocal of the double 0.8
+/// (1/0.8 lies 0.31 ulp below 1.25), so the quotient `q = x y` lies within 1 ulp of `x / 0.8`,
+/// the residual `x - 0.8 q` is exact in one fused multiply-add, and `q + r y` rounds to
+/// `x / 0.8` exactly. A sweep computes six per sample, and the division was the largest single
+/// cost of the sampling (perf, issue 12); equality with `/` is tested bit for bit (NaN and
+/// infinities aside, which a sample never has).
 #[inline(always)]
 fn div_08(x: f64) -> f64 {
     let q = x * 1.25;

@@ -2,7 +2,8 @@
 //! that its goals read as ratios measured in the same run:
 //!
 //! * [`calibration`], `calibration/libm_six_sin_cos`: six libm sine/cosine pairs (the
-//!   trigonometry of one 6-joint forward kinematics) on inputs that change every iteration.
+//!   trigonometry of one 6-joint forward kinematics) on inputs that change every iteration
+//!   (256 sets in turn).
 //!   Divide another benchmark by it to rescale to another machine.
 //! * [`parallel_ceiling`], `calibration/parallel_ceiling/{1_thread,2_threads}`: the same kernel
 //!   [`CEILING_CALLS`] times on one thread, and split in two halves over two threads that share
@@ -13,50 +14,58 @@
 use criterion::Criterion;
 use std::hint::black_box;
 
-/// The calibration kernel: six libm `sin_cos` pairs of arguments derived from `k` (0 to 2π in
-/// 1024 steps, plus 0.377 rad per pair), summed.
+/// The arguments of the calibration: 256 sets of six angles, `0.01 (6 i + j) - 3` rad for set
+/// `i` and angle `j` (-3 to 12.35 rad), the table parallel-shoulder's benchmark used before
+/// this module, so that the calibration reads the same as in earlier runs.
+fn calibration_arguments() -> [[f64; 6]; 256] {
+    core::array::from_fn(|i| core::array::from_fn(|j| 0.01 * (i * 6 + j) as f64 - 3.0))
+}
+
+/// The calibration kernel: the six libm `sin_cos` pairs of one set of arguments, summed.
 #[inline]
-fn six_sin_cos(k: u64) -> f64 {
-    let base = (k % 1024) as f64 * 6.1359e-3;
+fn six_sin_cos(x: [f64; 6]) -> f64 {
     let mut acc = 0.0;
-    for j in 0..6 {
-        let (s, c) = black_box(base + j as f64 * 0.377).sin_cos();
+    for v in x {
+        let (s, c) = v.sin_cos();
         acc += s * c;
     }
     acc
 }
 
-/// Registers `calibration/libm_six_sin_cos` (see the module docs).
+/// Registers `calibration/libm_six_sin_cos` (see the module docs): the kernel on the argument
+/// sets in turn, each behind `black_box`.
 pub fn calibration(c: &mut Criterion) {
-    let mut k = 0u64;
+    let xs = calibration_arguments();
+    let mut k = 0usize;
     c.bench_function("calibration/libm_six_sin_cos", |b| {
         b.iter(|| {
-            k = k.wrapping_add(1);
-            black_box(six_sin_cos(black_box(k)))
+            k = (k + 1) % xs.len();
+            black_box(six_sin_cos(black_box(xs[k])))
         })
     });
 }
 
-/// Calls of the calibration kernel per iteration of [`parallel_ceiling`] (about 10 ms on one
-/// thread, so that a thread's start, tens of µs, weighs well under 1%).
+/// Calls of the calibration kernel per iteration of [`parallel_ceiling`] (about 10-20 ms on one
+/// thread here, so that a thread's start, tens of µs, weighs well under 1%).
 pub const CEILING_CALLS: u64 = 1 << 18;
 
-/// The calibration kernel over `range`, summed.
-fn kernel_sum(range: core::ops::Range<u64>) -> f64 {
-    range.map(six_sin_cos).sum()
+/// The calibration kernel over the argument sets `k % 256` for `k` in `range`, summed.
+fn kernel_sum(xs: &[[f64; 6]; 256], range: core::ops::Range<u64>) -> f64 {
+    range.map(|k| six_sin_cos(black_box(xs[(k % 256) as usize]))).sum()
 }
 
 /// Registers `calibration/parallel_ceiling/1_thread` and `.../2_threads` (see the module docs).
 pub fn parallel_ceiling(c: &mut Criterion) {
+    let xs = calibration_arguments();
     let mut g = c.benchmark_group("calibration/parallel_ceiling");
     g.sample_size(20);
-    g.bench_function("1_thread", |b| b.iter(|| black_box(kernel_sum(0..black_box(CEILING_CALLS)))));
+    g.bench_function("1_thread", |b| b.iter(|| black_box(kernel_sum(&xs, 0..black_box(CEILING_CALLS)))));
     g.bench_function("2_threads", |b| {
         b.iter(|| {
             let n = black_box(CEILING_CALLS);
             std::thread::scope(|s| {
-                let later = s.spawn(|| kernel_sum(n / 2..n));
-                let first = kernel_sum(0..n / 2);
+                let later = s.spawn(|| kernel_sum(&xs, n / 2..n));
+                let first = kernel_sum(&xs, 0..n / 2);
                 // A panic in the kernel would be a bug of this file; report it as the panic.
                 let second = later.join().unwrap_or_else(|p| std::panic::resume_unwind(p));
                 black_box(first + second)
