@@ -306,8 +306,11 @@ mod tests {
 
     #[test]
     fn markstein_division_by_0_8_equals_the_division() {
-        // 1/0.8 rounds to 1.25: the hypothesis of the correction.
+        // 1/0.8 rounds to 1.25: the hypothesis of the correction. The reciprocal's error, from
+        // the exact residual 1 - 0.8 * 1.25, is 0.3125 ulp of 1.25 (the doc's 0.31), below half.
         assert_eq!(1.0 / 0.8, 1.25);
+        let ulps = (-1.25f64).mul_add(0.8, 1.0) / 0.8 / f64::EPSILON;
+        assert!((ulps + 0.3125).abs() < 1e-12, "{ulps}");
         // The sampling's range (u - 0.1 for u in [0, 1)) densely, then doubles of every
         // exponent, both signs, and their neighbours, where the rounding is hardest.
         let dense = (0..2_000_000).map(|i| -0.1 + i as f64 / 2_000_000.0);
