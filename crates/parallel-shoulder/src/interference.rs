@@ -55,7 +55,13 @@ impl Mechanism {
         let c = legs.centre();
         let g = c + legs.rotation * Vector3::new(0.0, 0.0, self.a());
         LegSegments {
-            outer: [0, 1, 2].map(|i| [b[i], b[i] + legs.vectors[i]]),
+            // Array literals, not `[0, 1, 2].map`, here and below: the maps' closures were left
+            // out of line in the survey of Figs. 6-8 (perf, issue 12).
+            outer: [
+                [b[0], b[0] + legs.vectors[0]],
+                [b[1], b[1] + legs.vectors[1]],
+                [b[2], b[2] + legs.vectors[2]],
+            ],
             central_lower: [Vector3::zeros(), c],
             central_upper: [c, g],
         }
@@ -67,12 +73,17 @@ impl Mechanism {
     pub fn leg_distances(&self, legs: &Legs) -> LegDistances {
         let s = self.leg_segments(legs);
         let prepare = |seg: &[Vector3<f64>; 2]| collision::PreparedSegment::new(&seg[0], &seg[1]);
-        let outer = s.outer.each_ref().map(prepare);
+        let outer = [prepare(&s.outer[0]), prepare(&s.outer[1]), prepare(&s.outer[2])];
         let (lower, upper) = (prepare(&s.central_lower), prepare(&s.central_upper));
+        let pair = |(i, j): (usize, usize)| outer[i].distance_to(&outer[j]).distance;
+        let to = |central: &collision::PreparedSegment| {
+            let d = |i: usize| outer[i].distance_to(central).distance;
+            [d(0), d(1), d(2)]
+        };
         LegDistances {
-            outer: OUTER_PAIRS.map(|(i, j)| outer[i].distance_to(&outer[j]).distance),
-            central_lower: outer.each_ref().map(|o| o.distance_to(&lower).distance),
-            central_upper: outer.each_ref().map(|o| o.distance_to(&upper).distance),
+            outer: [pair(OUTER_PAIRS[0]), pair(OUTER_PAIRS[1]), pair(OUTER_PAIRS[2])],
+            central_lower: to(&lower),
+            central_upper: to(&upper),
         }
     }
 }

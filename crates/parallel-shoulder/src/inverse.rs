@@ -135,10 +135,12 @@ impl Mechanism {
         let l0 = self.central_length_unchecked(phi);
         let c = Vector3::new(0.0, 0.0, l0);
         let (b, p) = (self.base_points(), self.platform_points());
-        // Eq. (7).
-        let vectors = [0, 1, 2].map(|i| c + m * p[i] - b[i]);
+        // Eq. (7). Array literals, not `[0, 1, 2].map`: the map's closure was left out of line
+        // (three calls and a spill of the vectors, 9% of the inverse kinematics; perf, issue 12).
+        let leg = |i: usize| c + m * p[i] - b[i];
+        let vectors = [leg(0), leg(1), leg(2)];
         // Eq. (12).
-        let lengths = vectors.map(|v| v.norm());
+        let lengths = [vectors[0].norm(), vectors[1].norm(), vectors[2].norm()];
         Legs { rotation, phi, l0, vectors, lengths }
     }
 
@@ -157,7 +159,8 @@ impl Mechanism {
     pub(crate) fn outer_lengths_unchecked(&self, r: &Rotation3<f64>, l0: f64) -> [f64; 3] {
         let c = Vector3::new(0.0, 0.0, l0);
         let (b, p) = (self.base_points(), self.platform_points());
-        [0, 1, 2].map(|i| (c + r * p[i] - b[i]).norm())
+        let length = |i: usize| (c + r * p[i] - b[i]).norm();
+        [length(0), length(1), length(2)]
     }
 }
 
