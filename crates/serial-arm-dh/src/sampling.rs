@@ -161,11 +161,38 @@ pub(crate) fn halton_joints_unchecked<const N: usize>(
     limits: &[JointLimits; N],
     index: u64,
 ) -> SVector<f64, N> {
+    let u = halton_coordinates::<N>(index);
     SVector::from_fn(|i, _| {
         let (lo, hi) = finite_range(&limits[i]);
-        let u = if i < PRIMES.len() { radical_inverse_unchecked(index + 1, PRIMES[i]) } else { 0.5 };
-        lo + (hi - lo) * u
+        lo + (hi - lo) * u[i]
     })
+}
+
+/// The coordinates of Halton point `index + 1` in the unit cube (0.5 beyond the 12th), one
+/// statement per coordinate so that each base is a constant: no dispatch on the base per joint
+/// (perf, issue 12).
+#[inline(always)]
+fn halton_coordinates<const N: usize>(index: u64) -> [f64; N] {
+    let n = index + 1;
+    let mut u = [0.5; N];
+    let mut set = |k: usize, base: u64| {
+        if k < N {
+            u[k] = radical_inverse_unchecked(n, base);
+        }
+    };
+    set(0, PRIMES[0]);
+    set(1, PRIMES[1]);
+    set(2, PRIMES[2]);
+    set(3, PRIMES[3]);
+    set(4, PRIMES[4]);
+    set(5, PRIMES[5]);
+    set(6, PRIMES[6]);
+    set(7, PRIMES[7]);
+    set(8, PRIMES[8]);
+    set(9, PRIMES[9]);
+    set(10, PRIMES[10]);
+    set(11, PRIMES[11]);
+    u
 }
 
 /// Sample `index` of a Halton sequence mapped to the joint box so that the limits are sampled
@@ -189,10 +216,12 @@ pub(crate) fn halton_joints_towards_limits_unchecked<const N: usize>(
     limits: &[JointLimits; N],
     index: u64,
 ) -> SVector<f64, N> {
-    let angle: [f64; N] = core::array::from_fn(|i| {
-        let u = if i < PRIMES.len() { radical_inverse_unchecked(index + 1, PRIMES[i]) } else { 0.5 };
-        core::f64::consts::PI * div_08(u - 0.1).clamp(0.0, 1.0)
-    });
+    // The angles in one branch-free pass (a loop: `core::array::from_fn`'s closure was left out
+    // of line; perf, issue 12).
+    let mut angle = halton_coordinates::<N>(index);
+    for a in &mut angle {
+        *a = core::f64::consts::PI * div_08(*a - 0.1).clamp(0.0, 1.0);
+    }
     // All the cosines in one branch-free pass (the same bits as the scalar `sin_cos`).
     let (_, cos) = crate::trig::sin_cos_array(&angle);
     SVector::from_fn(|i, _| {
@@ -201,20 +230,45 @@ pub(crate) fn halton_joints_towards_limits_unchecked<const N: usize>(
     })
 }
 
-/// `x / 0.8`, correctly rounded as the division is, by Markstein's correction (P. Markstein,
-/// IBM J. Res. Dev. 34(1), 1990; the division chapter of Muller et al., *Handbook of
-/// Floating-Point Arithmetic*). `y = 1.25` is the correctly rounded reciprocal of the double 0.8
-/// (1/0.8 lies 0.31 ulp below 1.25), so the quotient `q = x y` lies within 1 ulp of `x / 0.8`,
-/// the residual `x - 0.8 q` is exact in one fused multiply-add, and `q + r y` rounds to
-/// `x / 0.8` exactly. A sweep computes six per sample, and the division was the largest single
-/// cost of the sampling (perf, issue 12); equality with `/` is tested bit for bit (NaN and
-/// infinities aside, which a sample never has).
+/// `x / 0.8`, correctly rounded as the division is, without a division or a fused multiply-add
+/// (which, without the FMA target feature, is a libm call: 5% of a sweep; perf, issue 12). A
+/// sweep computes six per sample, and the division was the largest single cost of the
+/// sampling.
+///
+/// With `a = |x|`, `t = a / d` (`d` the double 0.8) and `q = RN(1.25 a)`: 1/d lies 0.31 ulp
+/// below 1.25, so `t = 1.25 a (1 - 2^-54)`, below `1.25 a` by at most half the gap below `q`.
+/// `1.25 a` lies within half a gap of `q`, so `q - (q - p) < t < q + gap/2` up to a hair below
+/// `p`, the predecessor of `q`: `RN(t)` is `q` or `p`, and it is `p` exactly when
+/// `t < q - (q - p) / 2`, that is when the residual `r = a - q d` is below `-d (q - p) / 2` (a
+/// power of two times `d`: exact). `r` is exact: `q d = ph + pl` by Dekker's product (Veltkamp's
+/// split), `a - ph` by Sterbenz's lemma, and `r` is representable, `q` being within an ulp of `t`
+/// (Boldo and Daumas: the remainder of a faithful quotient). No tie can occur: a midpoint times
+/// `d` has more significant bits than a double. Valid for `x` zero or of magnitude in
+/// [2^-900, 2^900] (the split must neither overflow nor lose bits below the normal range); a
+/// sample's `u - 0.1` is zero or at least 2^-56 in magnitude. Equality with `/` is tested bit for
+/// bit.
 #[inline(always)]
 fn div_08(x: f64) -> f64 {
-    let q = x * 1.25;
-    let r = (-q).mul_add(0.8, x);
-    // The sign of x, for -0 (the correction would give +0); a bit operation.
-    r.mul_add(1.25, q).copysign(x)
+    /// Veltkamp's split of a double into 26- and 27-bit halves (`hi + lo` exactly).
+    #[inline(always)]
+    fn split(v: f64) -> (f64, f64) {
+        let c = 134_217_729.0 * v; // 2^27 + 1
+        let hi = c - (c - v);
+        (hi, v - hi)
+    }
+    const D: f64 = 0.8;
+    let a = x.abs();
+    let q = a * 1.25;
+    let (qh, ql) = split(q);
+    let (dh, dl) = split(D);
+    let ph = q * D;
+    let pl = ((qh * dh - ph) + qh * dl + ql * dh) + ql * dl;
+    let r = (a - ph) - pl;
+    // For q = 0 the predecessor's bits wrap to a NaN, the comparison fails and 0 is kept.
+    let p = f64::from_bits(q.to_bits().wrapping_sub(1));
+    let half_gap_times_d = (q - p) * 0.5 * D;
+    let rounded = if r < -half_gap_times_d { p } else { q };
+    rounded.copysign(x)
 }
 
 /// The sampled range of a joint: its limits, or [-π, π] (from the finite limit, if one side
@@ -305,12 +359,14 @@ mod tests {
     }
 
     #[test]
-    fn markstein_division_by_0_8_equals_the_division() {
-        // 1/0.8 rounds to 1.25: the hypothesis of the correction. The reciprocal's error, from
-        // the exact residual 1 - 0.8 * 1.25, is 0.3125 ulp of 1.25 (the doc's 0.31), below half.
+    fn division_by_0_8_equals_the_division() {
+        // 1/0.8 rounds to 1.25, and from the exact residual 1 - 0.8 * 1.25 the reciprocal lies
+        // 0.3125 ulp of 1.25 below it (the doc's 0.31): the hypotheses of the proof.
         assert_eq!(1.0 / 0.8, 1.25);
         let ulps = (-1.25f64).mul_add(0.8, 1.0) / 0.8 / f64::EPSILON;
         assert!((ulps + 0.3125).abs() < 1e-12, "{ulps}");
+        // The domain the doc states: zero, or magnitudes in [2^-900, 2^900].
+        let (tiny, huge) = (2f64.powi(-900), 2f64.powi(900));
         // The sampling's range (u - 0.1 for u in [0, 1)) densely, then doubles of every
         // exponent, both signs, and their neighbours, where the rounding is hardest.
         let dense = (0..2_000_000).map(|i| -0.1 + i as f64 / 2_000_000.0);
@@ -321,9 +377,9 @@ mod tests {
             state ^= state << 17;
             f64::from_bits(state)
         })
-        .filter(|x| x.is_finite() && x.abs() < 1e300 && x.abs() > 1e-300)
+        .filter(move |x| x.abs() <= huge && x.abs() >= tiny)
         .take(1_000_000);
-        let edges = (-60..60).flat_map(|e| {
+        let edges = (-900..=899).flat_map(|e| {
             let x = 2f64.powi(e);
             [x, x.next_up(), x.next_down(), 0.8 * x, (0.8 * x).next_up(), -x]
         });
