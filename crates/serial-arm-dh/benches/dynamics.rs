@@ -5,7 +5,8 @@
 //! Inputs vary across iterations: every benchmark cycles through the same table of 256 states
 //! (positions from Halton samples of the joint ranges, rates and accelerations from a
 //! fixed-seed SplitMix64), behind `black_box`, and returns its result to criterion (which
-//! `black_box`es it). `calibration/libm_six_sin_cos` (`test_support::bench`) lets a reader
+//! `black_box`es it); the in-place mass matrix `black_box`es its output matrix by reference.
+//! `calibration/libm_six_sin_cos` (`test_support::bench`) lets a reader
 //! rescale for the machine's load.
 
 use criterion::{Criterion, criterion_group, criterion_main};
@@ -71,6 +72,16 @@ fn bench(c: &mut Criterion) {
         })
     });
     c.bench_function("crba_mass_matrix_korayem", |b| b.iter(|| arm.mass_matrix(&next().q)));
+    // In place, as Pinocchio's `crba` fills `data.M`: the 288-byte result is not moved to
+    // criterion's `black_box` each iteration (the matrix is, by reference).
+    let mut h = nalgebra::SMatrix::<f64, 6, 6>::zeros();
+    c.bench_function("crba_mass_matrix_into_korayem", |b| {
+        b.iter(|| {
+            let ok = arm.mass_matrix_into(&next().q, black_box(&mut h));
+            black_box(&h);
+            ok
+        })
+    });
     c.bench_function("forward_dynamics_korayem", |b| {
         b.iter(|| {
             let s = next();

@@ -27,125 +27,13 @@
 //! For six joints that is four full composite moves of about 85 operations and a partial one,
 //! six force carries of 32 and nine dot products of 11. The composite moves form a chain, one
 //! link after the other, so the dependency depth of a move matters as much as its operation
-//! count (see [`rotate_block`]).
+//! count (see [`super::elementary::rotate_block`]).
 
+use super::elementary::{PlaneRotation, Sym3, Twist, rx_sym, rx_t_vec, rx_vec, rz_sym, rz_t_vec, rz_vec};
 use super::error::Result;
-use super::model::{Body, DynamicChain, check_state};
+use super::model::{Body, DynamicChain, check_positions};
 use kin_core::dh::JointKind;
-use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
-
-/// A symmetric 3x3 matrix (a composite inertia) by its six distinct entries.
-#[derive(Debug, Clone, Copy, PartialEq)]
-struct Sym3 {
-    xx: f64,
-    yy: f64,
-    zz: f64,
-    xy: f64,
-    xz: f64,
-    yz: f64,
-}
-
-impl Sym3 {
-    /// The upper triangle of `m` (symmetric).
-    #[inline(always)]
-    fn from_matrix(m: &Matrix3<f64>) -> Self {
-        Self { xx: m[(0, 0)], yy: m[(1, 1)], zz: m[(2, 2)], xy: m[(0, 1)], xz: m[(0, 2)], yz: m[(1, 2)] }
-    }
-
-    #[cfg(test)]
-    fn to_matrix(self) -> Matrix3<f64> {
-        Matrix3::new(self.xx, self.xy, self.xz, self.xy, self.yy, self.yz, self.xz, self.yz, self.zz)
-    }
-
-    #[inline(always)]
-    fn add(&mut self, o: &Self) {
-        self.xx += o.xx;
-        self.yy += o.yy;
-        self.zz += o.zz;
-        self.xy += o.xy;
-        self.xz += o.xz;
-        self.yz += o.yz;
-    }
-}
-
-/// A plane rotation by an angle `φ`: `cos φ`, `sin φ` and the products that rotate a
-/// symmetric matrix (module doc).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) struct PlaneRotation {
-    c: f64,
-    s: f64,
-    /// `cos² φ`, `sin² φ`, `cos φ sin φ`, `sin 2φ = 2 cos φ sin φ`, `cos 2φ = cos² φ − sin² φ`.
-    cc: f64,
-    ss: f64,
-    cs: f64,
-    s2: f64,
-    c2: f64,
-}
-
-impl PlaneRotation {
-    /// The rotation with these cosine and sine.
-    #[inline(always)]
-    pub(crate) fn new(c: f64, s: f64) -> Self {
-        let (cc, ss, cs) = (c * c, s * s, c * s);
-        Self { c, s, cc, ss, cs, s2: 2.0 * cs, c2: cc - ss }
-    }
-
-    /// `(cos φ, sin φ)`.
-    #[cfg(test)]
-    pub(crate) fn cos_sin(&self) -> (f64, f64) {
-        (self.c, self.s)
-    }
-}
-
-/// `Rz(φ) v`, with `Rz` as [`kin_core::rotation::rot_z`] defines it (tested against it).
-#[inline(always)]
-fn rz_vec(r: &PlaneRotation, v: &Vector3<f64>) -> Vector3<f64> {
-    Vector3::new(r.c * v.x - r.s * v.y, r.s * v.x + r.c * v.y, v.z)
-}
-
-/// `Rx(φ) v`, with `Rx` as [`kin_core::rotation::rot_x`] defines it (tested against it).
-#[inline(always)]
-fn rx_vec(r: &PlaneRotation, v: &Vector3<f64>) -> Vector3<f64> {
-    Vector3::new(v.x, r.c * v.y - r.s * v.z, r.s * v.y + r.c * v.z)
-}
-
-/// `Rz(φ)ᵀ v` (tested against kin-core's `rot_z`).
-#[inline(always)]
-fn rz_t_vec(r: &PlaneRotation, v: &Vector3<f64>) -> Vector3<f64> {
-    Vector3::new(r.c * v.x + r.s * v.y, r.c * v.y - r.s * v.x, v.z)
-}
-
-/// `Rx(φ)ᵀ v` (tested against kin-core's `rot_x`).
-#[inline(always)]
-fn rx_t_vec(r: &PlaneRotation, v: &Vector3<f64>) -> Vector3<f64> {
-    Vector3::new(v.x, r.c * v.y + r.s * v.z, r.c * v.z - r.s * v.y)
-}
-
-/// The in-plane block `[[uu, uv], [uv, vv]]` of a symmetric matrix under the plane rotation
-/// `P = [[c, -s], [s, c]]`, `P B Pᵀ`, returned as `(uu', vv', uv')`, product by product. The
-/// composite inertias pass through two such blocks per link, one link after the other, so the
-/// depth of the dependent operations (a product and two sums here) counts as much as their
-/// number: the mean-and-deviator form (the deviator `((uu − vv)/2, uv)` turns by twice the
-/// angle) takes eleven operations instead of fourteen but one sum more in depth, and measured
-/// 4% slower over the whole algorithm.
-#[inline(always)]
-fn rotate_block(r: &PlaneRotation, uu: f64, vv: f64, uv: f64) -> (f64, f64, f64) {
-    ((r.cc * uu + r.ss * vv) - r.s2 * uv, (r.ss * uu + r.cc * vv) + r.s2 * uv, r.cs * (uu - vv) + r.c2 * uv)
-}
-
-/// `Rz(φ) I Rzᵀ` (module doc).
-#[inline(always)]
-fn rz_sym(r: &PlaneRotation, i: &Sym3) -> Sym3 {
-    let (xx, yy, xy) = rotate_block(r, i.xx, i.yy, i.xy);
-    Sym3 { xx, yy, zz: i.zz, xy, xz: r.c * i.xz - r.s * i.yz, yz: r.s * i.xz + r.c * i.yz }
-}
-
-/// `Rx(φ) I Rxᵀ` (module doc).
-#[inline(always)]
-fn rx_sym(r: &PlaneRotation, i: &Sym3) -> Sym3 {
-    let (yy, zz, yz) = rotate_block(r, i.yy, i.zz, i.yz);
-    Sym3 { xx: i.xx, yy, zz, xy: r.c * i.xy - r.s * i.xz, xz: r.s * i.xy + r.c * i.xz, yz }
-}
+use nalgebra::{SMatrix, SVector, Vector3};
 
 /// The step `J_{i-1} -> J_i` at the current joint value in elementary form,
 /// `x ↦ Rx(β) (Rz(θ) x + (a, 0, d))` (module doc): the joint's rotation and offset, and the
@@ -154,7 +42,7 @@ fn rx_sym(r: &PlaneRotation, i: &Sym3) -> Sym3 {
 struct ElementaryStep<'a> {
     z: PlaneRotation,
     d: f64,
-    x: &'a PlaneRotation,
+    x: &'a Twist,
     a: f64,
 }
 
@@ -213,6 +101,7 @@ impl ElementaryStep<'_> {
     #[inline(always)]
     fn parent_axis(&self, b: &Body) -> Axis {
         let (z, x) = (&self.z, self.x);
+        let x = x.rotation();
         let axis = rz_t_vec(z, &Vector3::new(0.0, x.s, x.c));
         match b.joint {
             JointKind::Revolute => {
@@ -253,22 +142,40 @@ impl<const N: usize> DynamicChain<N> {
     /// algorithm: symmetric, positive definite where every joint moves some inertia.
     /// Allocation-free; `O(N²)`.
     pub fn mass_matrix(&self, q: &SVector<f64, N>) -> Result<SMatrix<f64, N, N>> {
-        check_state(q, &SVector::zeros(), None)?;
-        // No output check is needed: H is finite for every chain that builds. Its entries are
-        // bounded by the composite inertias, at most N (I + m r²) with N <= 64, I <= 1e9,
-        // m <= 1e6 kg and r <= N (2 MAX_LENGTH_M + MAX_JOINT_VALUE) ~ 1.3e8 m, about 1e24,
-        // far below overflow (the hostile tests assert it). Checking 36 entries here cost a
-        // sixth of the algorithm (criterion: 365 against 310 ns).
-        //
         // H is written in place, in the returned value: built in a local and moved into `Ok`,
         // its 288 bytes (N = 6) took a copy that waits on the stores before it (criterion:
         // about 20 ns).
         let mut h = Ok(SMatrix::zeros());
         if let Ok(m) = &mut h {
-            self.crba_into(q, m);
-            debug_assert!(m.iter().all(|x| x.is_finite()), "mass matrix not finite");
+            self.mass_matrix_into(q, m)?;
         }
         h
+    }
+
+    /// [`Self::mass_matrix`] written into `out` (every entry), for a caller that keeps one
+    /// matrix across calls, as a controller does: no 288-byte result to move (N = 6). On an
+    /// error `out` is left as it was.
+    ///
+    /// ```
+    /// use serial_arm_dh::korayem::{self, anthropometry::{korayem_dynamic_chain, BodyParams}};
+    /// let arm = korayem_dynamic_chain(&BodyParams::default())?;
+    /// let q = korayem::Joints::repeat(0.3);
+    /// let mut h = nalgebra::SMatrix::<f64, 6, 6>::zeros();
+    /// arm.mass_matrix_into(&q, &mut h)?;
+    /// assert_eq!(h, arm.mass_matrix(&q)?);
+    /// assert!(arm.mass_matrix_into(&korayem::Joints::repeat(f64::NAN), &mut h).is_err());
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    pub fn mass_matrix_into(&self, q: &SVector<f64, N>, out: &mut SMatrix<f64, N, N>) -> Result<()> {
+        check_positions(q)?;
+        // No output check is needed: H is finite for every chain that builds. Its entries are
+        // bounded by the composite inertias, at most N (I + m r²) with N <= 64, I <= 1e9,
+        // m <= 1e6 kg and r <= N (2 MAX_LENGTH_M + MAX_JOINT_VALUE) ~ 1.3e8 m, about 1e24,
+        // far below overflow (the hostile tests assert it). Checking 36 entries here cost a
+        // sixth of the algorithm (criterion: 365 against 310 ns).
+        self.crba_into(q, out);
+        debug_assert!(out.iter().all(|x| x.is_finite()), "mass matrix not finite");
+        Ok(())
     }
 
     /// `H(q)` on checked input ([`Self::crba_into`] into a new matrix).
@@ -363,47 +270,22 @@ impl<const N: usize> DynamicChain<N> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::dynamics::elementary::tests::{rotation, sym, twist};
     use kin_core::rotation::{rot_x, rot_z};
-
-    fn sym(seed: u64) -> Sym3 {
-        let r = kin_core::so3::random_rotation(seed, 3).to_rotation_matrix().into_inner();
-        let d = Matrix3::from_diagonal(&Vector3::new(0.7, 1.3, 2.9));
-        let mut m = r * d * r.transpose();
-        m[(1, 0)] = m[(0, 1)];
-        m[(2, 0)] = m[(0, 2)];
-        m[(2, 1)] = m[(1, 2)];
-        Sym3::from_matrix(&m)
-    }
-
-    fn rotation(phi: f64) -> PlaneRotation {
-        let (s, c) = phi.sin_cos();
-        PlaneRotation::new(c, s)
-    }
-
-    /// The elementary rotations against kin-core's `rot_z` and `rot_x`.
-    #[test]
-    fn elementary_rotations_match_kin_core() {
-        let v = Vector3::new(0.3, -1.2, 0.8);
-        for (k, phi) in [0.0, 0.7, -2.1, 3.0, 1e-9].into_iter().enumerate() {
-            let r = rotation(phi);
-            let (rz, rx) = (rot_z(phi).into_inner(), rot_x(phi).into_inner());
-            assert!((rz_vec(&r, &v) - rz * v).amax() < 1e-15);
-            assert!((rx_vec(&r, &v) - rx * v).amax() < 1e-15);
-            assert!((rz_t_vec(&r, &v) - rz.transpose() * v).amax() < 1e-15);
-            assert!((rx_t_vec(&r, &v) - rx.transpose() * v).amax() < 1e-15);
-            let i = sym(k as u64);
-            let m = i.to_matrix();
-            assert!((rz_sym(&r, &i).to_matrix() - rz * m * rz.transpose()).amax() < 1e-14);
-            assert!((rx_sym(&r, &i).to_matrix() - rx * m * rx.transpose()).amax() < 1e-14);
-        }
-    }
+    use nalgebra::Matrix3;
 
     /// A step's composite move and force carry against the full-matrix forms of the module
     /// doc, with `R = Rx(β) Rz(θ)` and `p = p_f + Rx(β) (0, 0, d)` from kin-core's rotations.
     #[test]
     fn elementary_step_matches_full_matrices() {
-        let (beta, theta, a, d, m) = (1.1, -0.6, 0.27, -0.13, 1.7);
-        let step = ElementaryStep { z: rotation(theta), x: &rotation(beta), a, d };
+        for beta in [1.1, 0.0, core::f64::consts::FRAC_PI_2, -core::f64::consts::FRAC_PI_2] {
+            elementary_step_matches_full_matrices_at(beta);
+        }
+    }
+
+    fn elementary_step_matches_full_matrices_at(beta: f64) {
+        let (theta, a, d, m) = (-0.6, 0.27, -0.13, 1.7);
+        let step = ElementaryStep { z: rotation(theta), x: &twist(beta), a, d };
         let r = rot_x(beta).into_inner() * rot_z(theta).into_inner();
         let p = Vector3::new(a, 0.0, 0.0) + rot_x(beta).into_inner() * Vector3::new(0.0, 0.0, d);
         let h = Vector3::new(0.05, -0.11, 0.2);
@@ -423,7 +305,7 @@ mod tests {
         // projecting it there (the parent joint revolute or prismatic), and an axis carried
         // outward once more equals carrying the force one step further in.
         let chain = crate::dynamics::model::tests::test_chain(true);
-        let outer = ElementaryStep { z: rotation(0.4), x: &rotation(-0.8), a: 0.11, d: 0.07 };
+        let outer = ElementaryStep { z: rotation(0.4), x: &twist(-0.8), a: 0.11, d: 0.07 };
         let dot = |(u, w): &Axis, f: &Vector3<f64>, n: &Vector3<f64>| u.dot(n) + w.dot(f);
         for parent in [&chain.bodies[0], &chain.bodies[3]] {
             let axis = step.parent_axis(parent);

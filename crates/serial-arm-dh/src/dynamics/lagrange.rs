@@ -26,7 +26,7 @@
 
 use super::error::Result;
 use super::inertia::Wrench;
-use super::model::{DynamicChain, check_state, finite_or_overflow};
+use super::model::{DynamicChain, check_positions, check_state, finite_or_overflow};
 use kin_core::dh::{DhConvention, JointKind};
 use nalgebra::{Isometry3, Matrix3, SMatrix, SVector, Vector3};
 
@@ -119,7 +119,7 @@ impl<const N: usize> DynamicChain<N> {
     /// Every term of Korayem Eq. (5-1) at `q`, from the base-frame link Jacobians (see the
     /// module doc). `O(N³)`; the reference the fast recursions are tested against.
     pub fn lagrange_terms(&self, q: &SVector<f64, N>) -> Result<LagrangeTerms<N>> {
-        check_state(q, &SVector::zeros(), None)?;
+        check_positions(q)?;
         // Joint axes z_j and points o_j (before the joint's own screw, so they depend on
         // joints k < j only), link frames and centres of mass, all in the base frame.
         let mut z = [Vector3::zeros(); N];

@@ -16,6 +16,7 @@
 //! by a torque-free simulation. Every evaluation is allocation-free on stack types.
 
 mod crba;
+mod elementary;
 mod error;
 mod forward;
 mod inertia;

@@ -19,7 +19,7 @@
 //! algorithm uses that form (its elementary rotations are cheap); it is read off `R_f, p_f` at
 //! construction and checked there (debug assertion) and in the tests.
 
-use super::crba::PlaneRotation;
+use super::elementary::Twist;
 use super::error::{DynamicsError, Result};
 use super::inertia::LinkInertia;
 use kin_core::dh::{DhConvention, DhLink, DhParams, JointKind};
@@ -54,14 +54,14 @@ pub(crate) struct Body {
     /// Inertia about the origin of `J_i` (kg m²).
     pub(crate) inertia_origin: Matrix3<f64>,
     /// `R_f = Rx(β)` and `p_f = (a_f, 0, 0)` (module doc): the rotation by β.
-    pub(crate) rx_beta: PlaneRotation,
+    pub(crate) rx_beta: Twist,
     /// `a_f`, the x component of `p_f` (its others are zero).
     pub(crate) a_f: f64,
 }
 
 /// `(β, a_f)` of a constant transform `R_f = Rx(β)`, `p_f = (a_f, 0, 0)` (module doc), read off
 /// its matrix (`cos β = R_f[1][1]`, `sin β = R_f[2][1]`) and vector.
-fn x_axis_form(rf: &Matrix3<f64>, pf: &Vector3<f64>) -> (PlaneRotation, f64) {
+fn x_axis_form(rf: &Matrix3<f64>, pf: &Vector3<f64>) -> (Twist, f64) {
     let (c, s) = (rf[(1, 1)], rf[(2, 1)]);
     debug_assert!(
         (rf - kin_core::rotation::rot_x(s.atan2(c)).into_inner()).amax() < 1e-15
@@ -69,7 +69,7 @@ fn x_axis_form(rf: &Matrix3<f64>, pf: &Vector3<f64>) -> (PlaneRotation, f64) {
             && pf.z.abs() < 1e-15 * (1.0 + pf.x.abs()),
         "a DH joint-frame step is not Tx(a) Rx(beta): {rf} {pf}"
     );
-    (PlaneRotation::new(c, s), pf.x)
+    (Twist::new(c, s), pf.x)
 }
 
 /// The rotation and translation of `J_{i-1} -> J_i` at joint value `q`: `R = R_f Rz(θ)`,
@@ -131,9 +131,19 @@ impl<const N: usize> DynamicChain<N> {
     /// ([`kin_core::trig::sin_cos_array`], the same bits as the scalar form).
     #[inline(always)]
     pub(crate) fn steps(&self, q: &SVector<f64, N>) -> [LinkStep; N] {
-        let angles: [f64; N] = core::array::from_fn(|i| self.bodies[i].angle(q[i]));
+        // Loops over arrays, not `core::array::from_fn`, whose closures were left out of line
+        // (perf, issue 12).
+        let mut angles = [0.0; N];
+        for (i, a) in angles.iter_mut().enumerate() {
+            *a = self.bodies[i].angle(q[i]);
+        }
         let (s, c) = crate::trig::sin_cos_array(&angles);
-        core::array::from_fn(|i| self.bodies[i].step_with(q[i], (s[i], c[i])))
+        let zero = Vector3::new(0.0, 0.0, 0.0);
+        let mut steps = [LinkStep { r: Matrix3::from_columns(&[zero, zero, zero]), p: zero }; N];
+        for (i, step) in steps.iter_mut().enumerate() {
+            *step = self.bodies[i].step_with(q[i], (s[i], c[i]));
+        }
+        steps
     }
 }
 
@@ -200,7 +210,7 @@ impl<const N: usize> DynamicChain<N> {
             first_moment: Vector3::zeros(),
             inertia_com: Matrix3::zeros(),
             inertia_origin: Matrix3::zeros(),
-            rx_beta: PlaneRotation::new(1.0, 0.0),
+            rx_beta: Twist::new(1.0, 0.0),
             a_f: 0.0,
         }; N];
         let mut prev_post = Isometry3::identity();
@@ -313,11 +323,18 @@ pub(crate) fn check_state<const N: usize>(
     qdd: Option<&SVector<f64, N>>,
 ) -> Result<()> {
     use kin_core::input::bounded_all;
-    bounded_all("q (rad or m)", q.as_slice(), crate::chain::MAX_JOINT_VALUE)?;
+    check_positions(q)?;
     bounded_all("q_dot (rad/s or m/s)", qd.as_slice(), crate::chain::MAX_JOINT_RATE)?;
     if let Some(a) = qdd {
         bounded_all("q_ddot (rad/s^2 or m/s^2)", a.as_slice(), MAX_ACCELERATION)?;
     }
+    Ok(())
+}
+
+/// Checks that the joint positions are finite and within ±[`crate::chain::MAX_JOINT_VALUE`]
+/// (the position part of [`check_state`]).
+pub(crate) fn check_positions<const N: usize>(q: &SVector<f64, N>) -> Result<()> {
+    kin_core::input::bounded_all("q (rad or m)", q.as_slice(), crate::chain::MAX_JOINT_VALUE)?;
     Ok(())
 }
 
