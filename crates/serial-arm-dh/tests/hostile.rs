@@ -4,7 +4,7 @@
 //! hostile -- --nocapture` runs the full count and prints the counts per entry point.
 
 use kin_core::dh::{DhConvention, DhLink, DhParams, JointKind};
-use nalgebra::{Matrix3, SVector, Vector3};
+use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 use proptest::prelude::*;
 use serial_arm_dh::chain::{JointLimits, Pose, SerialChain};
 use serial_arm_dh::dynamics::{DynamicChain, JointState, LinkInertia, Wrench};
@@ -155,6 +155,13 @@ fn dynamics_entry_points() {
         Outcome::of(chain.inverse_dynamics_lagrange(&q, &qd, &qdd, None))
     });
     check("mass_matrix", joints(), |q| Outcome::of(chain.mass_matrix(&q)));
+    check("mass_matrix_into", joints(), |q| {
+        let mut h = SMatrix::<f64, 6, 6>::repeat(7.0);
+        let r = chain.mass_matrix_into(&q, &mut h);
+        // On an error the caller's matrix is left as it was.
+        assert!(r.is_ok() || h == SMatrix::<f64, 6, 6>::repeat(7.0), "{r:?}: matrix written");
+        Outcome::of(r.map(|()| h))
+    });
     check("energy", (joints(), rates()), |(q, qd)| Outcome::of(chain.energy(&q, &qd)));
     check("forward_dynamics", (joints(), rates(), rates()), |(q, qd, tau)| {
         Outcome::of(chain.forward_dynamics(&q, &qd, &tau, None))
