@@ -80,7 +80,11 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
 
 /// Sines and cosines of an array of angles: a branch-free vectorisable pass, then libm for the
 /// (rare) entries beyond [`FAST_LIMIT`] or not finite.
-#[inline]
+///
+/// Always inlined: out of line, its vector load of the angles that the caller had just stored
+/// one by one missed store forwarding, and the call spilled the caller's registers (perf of the
+/// mass matrix, issue 12: 17% of this function's time on that one load).
+#[inline(always)]
 pub fn sin_cos_array<const N: usize>(x: &[f64; N]) -> ([f64; N], [f64; N]) {
     let mut s = [0.0; N];
     let mut c = [0.0; N];

@@ -145,9 +145,12 @@ impl<const N: usize> DynamicChain<N> {
         // H is written in place, in the returned value: built in a local and moved into `Ok`,
         // its 288 bytes (N = 6) took a copy that waits on the stores before it (criterion:
         // about 20 ns).
+        // The check comes first, so that the one `Err` is returned before `h` exists: with it
+        // inside the `if`, the matrix was built aside and copied (criterion: 175 against 155 ns).
+        check_positions(q)?;
         let mut h = Ok(SMatrix::zeros());
         if let Ok(m) = &mut h {
-            self.mass_matrix_into(q, m)?;
+            self.fill_mass_matrix(q, m);
         }
         h
     }
@@ -168,14 +171,19 @@ impl<const N: usize> DynamicChain<N> {
     /// ```
     pub fn mass_matrix_into(&self, q: &SVector<f64, N>, out: &mut SMatrix<f64, N, N>) -> Result<()> {
         check_positions(q)?;
-        // No output check is needed: H is finite for every chain that builds. Its entries are
-        // bounded by the composite inertias, at most N (I + m r²) with N <= 64, I <= 1e9,
-        // m <= 1e6 kg and r <= N (2 MAX_LENGTH_M + MAX_JOINT_VALUE) ~ 1.3e8 m, about 1e24,
-        // far below overflow (the hostile tests assert it). Checking 36 entries here cost a
-        // sixth of the algorithm (criterion: 365 against 310 ns).
+        self.fill_mass_matrix(q, out);
+        Ok(())
+    }
+
+    /// [`Self::crba_into`] on checked input. No output check is needed: H is finite for every
+    /// chain that builds. Its entries are bounded by the composite inertias, at most
+    /// N (I + m r²) with N <= 64, I <= 1e9, m <= 1e6 kg and r <= N (2 MAX_LENGTH_M +
+    /// MAX_JOINT_VALUE) ~ 1.3e8 m, about 1e24, far below overflow (the hostile tests assert it).
+    /// Checking 36 entries here cost a sixth of the algorithm (criterion: 365 against 310 ns).
+    #[inline(always)]
+    fn fill_mass_matrix(&self, q: &SVector<f64, N>, out: &mut SMatrix<f64, N, N>) {
         self.crba_into(q, out);
         debug_assert!(out.iter().all(|x| x.is_finite()), "mass matrix not finite");
-        Ok(())
     }
 
     /// `H(q)` on checked input ([`Self::crba_into`] into a new matrix).
