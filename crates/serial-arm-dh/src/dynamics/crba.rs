@@ -144,9 +144,7 @@ impl<const N: usize> DynamicChain<N> {
     pub fn mass_matrix(&self, q: &SVector<f64, N>) -> Result<SMatrix<f64, N, N>> {
         // H is written in place, in the returned value: built in a local and moved into `Ok`,
         // its 288 bytes (N = 6) took a copy that waits on the stores before it (criterion:
-        // about 20 ns).
-        // The check comes first, so that the one `Err` is returned before `h` exists: with it
-        // inside the `if`, the matrix was built aside and copied (criterion: 175 against 155 ns).
+        // about 20 ns). The check comes first, before `h` exists.
         check_positions(q)?;
         let mut h = Ok(SMatrix::zeros());
         if let Ok(m) = &mut h {
