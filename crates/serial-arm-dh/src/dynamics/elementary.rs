@@ -125,8 +125,8 @@ pub(crate) fn rz_sym(r: &PlaneRotation, i: &Sym3) -> Sym3 {
     Sym3 { xx, yy, zz: i.zz, xy, xz: r.c * i.xz - r.s * i.yz, yz: r.s * i.xz + r.c * i.yz }
 }
 
-/// `Rx(φ) I Rxᵀ` (the module doc of [`super::crba`]), by kind as [`rx_vec`]: a quarter turn swaps yy and zz and
-/// negates yz.
+/// `Rx(φ) I Rxᵀ` (the module doc of [`super::crba`]), by kind as [`rx_vec`]: a quarter turn
+/// swaps yy and zz and negates yz.
 #[inline(always)]
 pub(crate) fn rx_sym(t: &Twist, i: &Sym3) -> Sym3 {
     let r = &t.r;
