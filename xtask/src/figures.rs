@@ -220,8 +220,10 @@ pub fn figures(root: &Path, args: &FiguresArgs) -> Result<()> {
         resolution: if args.snapshot { Resolution::Snapshot } else { Resolution::Full },
         design: design.clone(),
     };
-    let Run { computed, wall } = compute_all(&chosen, &ctx)?;
+    // The staging folder first: an output folder that cannot be created fails before the
+    // compute, not after it.
     let mut stage = StagedDir::new(&out)?;
+    let Run { computed, wall } = compute_all(&chosen, &ctx)?;
     stage_all(&mut stage, &computed, design.as_ref(), args.snapshot)?;
     stage.commit()?;
     if crate::output::interrupt::pending() {

@@ -175,3 +175,14 @@ fn design_files_are_capped_and_bad_ones_named() {
     assert!(err.contains("larger than"), "{err}");
     assert!(!std::env::temp_dir().join("xtask-never-written").exists());
 }
+
+/// An output folder that cannot be created is an error before any figure is computed (the
+/// staging folder is made first), so a long run does not fail only at its end.
+#[test]
+fn an_output_that_cannot_be_created_fails_before_the_compute() {
+    let o =
+        xtask().args(["figures", "--only", "lenarcic_fig6", "--out", "/dev/null/figures"]).output().unwrap();
+    assert_eq!(o.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("cannot create") && !err.contains("lenarcic_fig6"), "{err}");
+}
