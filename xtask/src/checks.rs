@@ -90,7 +90,7 @@ pub fn architecture(root: &Path) -> Result<()> {
             .map(|(a, b)| format!("  {a} -> {b}: in docs/ARCHITECTURE.md, not in Cargo.toml")),
     );
     if details.is_empty() {
-        eprintln!(
+        crate::diag!(
             "check-architecture: the {} documented crate edges are those of cargo metadata",
             actual.len()
         );
@@ -167,7 +167,7 @@ pub fn dependencies(root: &Path) -> Result<()> {
         }
     }
     if unused.is_empty() {
-        eprintln!("check-deps: every declared dependency is used");
+        crate::diag!("check-deps: every declared dependency is used");
         Ok(())
     } else {
         Err(XtaskError::Check { check: "check-deps", details: unused.join("\n") })
@@ -214,7 +214,7 @@ pub fn snapshots(root: &Path, references: &Path) -> Result<()> {
         }
     }
     if details.is_empty() {
-        eprintln!("check-snapshots: all {} snapshots are referenced, none pending", snaps.len());
+        crate::diag!("check-snapshots: all {} snapshots are referenced, none pending", snaps.len());
         Ok(())
     } else {
         Err(XtaskError::Check { check: "check-snapshots", details: details.join("\n") })

@@ -142,7 +142,7 @@ pub fn explore(space_path: &Path, out: &Path, shard: Shard, progress: bool) -> R
         output::write_journal(&stage, &name, &space.text, shard, &paper, &records)?;
     }
     output::commit(&stage, out)?;
-    eprintln!(
+    crate::diag!(
         "explore: {} designs of shard {shard} -> {}",
         shard.indices(space.file.designs).len(),
         out.display()
@@ -187,7 +187,11 @@ fn resume(journal_path: &Path, header: &str) -> Result<Vec<Record>, String> {
             .map_err(|e| format!("cannot repair {}: {e}", journal_path.display()))?;
     }
     if !j.records.is_empty() {
-        eprintln!("explore: resuming from {} designs already in {}", j.records.len(), journal_path.display());
+        crate::diag!(
+            "explore: resuming from {} designs already in {}",
+            j.records.len(),
+            journal_path.display()
+        );
     }
     Ok(j.records)
 }
@@ -226,6 +230,6 @@ pub fn merge_dirs(dirs: &[PathBuf], out: &Path) -> Result<(), String> {
     std::fs::create_dir_all(&stage).map_err(|e| format!("cannot create {}: {e}", stage.display()))?;
     write_result(&space, &name, paper, records, &stage)?;
     output::commit(&stage, out)?;
-    eprintln!("explore: merged {} shards -> {}", journals.len(), out.display());
+    crate::diag!("explore: merged {} shards -> {}", journals.len(), out.display());
     Ok(())
 }

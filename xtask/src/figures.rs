@@ -133,7 +133,7 @@ fn compute_all(specs: &[FigureSpec], ctx: &FigureContext) -> Result<Run> {
     let wall = start.elapsed().as_secs_f64();
     drop(progress);
     let sum: f64 = computed.iter().map(|c| c.secs).sum();
-    eprintln!(
+    crate::diag!(
         "{:<28} {:>8.2} s  compute (wall), {} figures; mechanisms side by side, figure times sum to {sum:.2} s",
         "total",
         wall,
@@ -229,13 +229,13 @@ pub fn figures(root: &Path, args: &FiguresArgs) -> Result<()> {
     if crate::output::interrupt::pending() {
         return Err(XtaskError::Interrupted);
     }
-    eprintln!("wrote {} figures to {} ({wall:.2} s of compute)", computed.len(), out.display());
+    crate::diag!("wrote {} figures to {} ({wall:.2} s of compute)", computed.len(), out.display());
     let committed = root.join("docs/figures");
     let is_committed =
         out.canonicalize().ok().zip(committed.canonicalize().ok()).is_some_and(|(a, b)| a == b);
     if is_committed && args.design.is_none() && !args.snapshot {
         let n = crate::spans::update(root, &read_summary(&committed))?;
-        eprintln!("rewrote the generated numbers of {n} doc file(s) from summary.json");
+        crate::diag!("rewrote the generated numbers of {n} doc file(s) from summary.json");
     }
     Ok(())
 }
@@ -267,7 +267,7 @@ pub fn check(root: &Path, only: &[String]) -> Result<()> {
         }
     }
     if diffs.is_empty() {
-        eprintln!("figures --check: {} figures agree with {}", computed.len(), committed.display());
+        crate::diag!("figures --check: {} figures agree with {}", computed.len(), committed.display());
         Ok(())
     } else {
         Err(XtaskError::FiguresDiffer { count: diffs.len(), details: diffs.join("\n") })

@@ -12,6 +12,16 @@
 //! assert!(xtask::figures::select(&["no_such_figure".into()], false, None).is_err());
 //! ```
 
+/// `eprintln!` that ignores a failed write: a closed or broken standard error (`2>&-`, a pipe
+/// into `head` that has exited) must not turn a run, or its error message, into a panic.
+#[macro_export]
+macro_rules! diag {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stderr(), $($arg)*);
+    }};
+}
+
 pub mod checks;
 pub mod design;
 pub mod error;

@@ -118,11 +118,11 @@ fn main() -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(XtaskError::Interrupted) => {
-            eprintln!("error: {}", XtaskError::Interrupted);
+            xtask::diag!("error: {}", XtaskError::Interrupted);
             ExitCode::from(130)
         }
         Err(e) => {
-            eprintln!("error: {e}");
+            xtask::diag!("error: {e}");
             ExitCode::FAILURE
         }
     }
@@ -150,13 +150,13 @@ fn mjcf(
     let export = xtask::mjcf::export(model, design.as_ref(), poses).map_err(XtaskError::Mjcf)?;
     let out = out.unwrap_or_else(|| root.join("target/mjcf").join(format!("{model}.xml")));
     xtask::output::write_file_atomic(&out, export.mjcf.as_bytes())?;
-    eprintln!("{model}: {}", out.display());
+    xtask::diag!("{model}: {}", out.display());
     if let Some(data) = export.reference {
         let path = reference.unwrap_or_else(|| out.with_extension("json"));
         let text =
             serde_json::to_string(&data).map_err(|e| XtaskError::Mjcf(format!("reference data: {e}")))?;
         xtask::output::write_file_atomic(&path, (text + "\n").as_bytes())?;
-        eprintln!("{model}: reference data -> {}", path.display());
+        xtask::diag!("{model}: reference data -> {}", path.display());
     }
     Ok(())
 }

@@ -44,7 +44,7 @@ pub mod interrupt {
                 return;
             }
             cleanup_all();
-            eprintln!("error: interrupted; the output is unchanged");
+            crate::diag!("error: interrupted; the output is unchanged");
             std::process::exit(130);
         });
     }

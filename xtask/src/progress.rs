@@ -91,7 +91,7 @@ impl RunProgress {
     pub fn println(&self, line: &str) {
         match BAR.lock().ok().as_ref().and_then(|slot| slot.as_ref()) {
             Some(b) => b.bar.println(line),
-            None => eprintln!("{line}"),
+            None => crate::diag!("{line}"),
         }
     }
 }

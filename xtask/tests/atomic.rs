@@ -186,3 +186,17 @@ fn an_output_that_cannot_be_created_fails_before_the_compute() {
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(err.contains("cannot create") && !err.contains("lenarcic_fig6"), "{err}");
 }
+
+/// A standard error whose reader has gone (a pipe into `head` that has exited) makes the
+/// messages fail to write: the command still ends with its own status, not a panic's 101.
+#[test]
+fn a_broken_standard_error_is_not_a_panic() {
+    let (reader, writer) = std::io::pipe().unwrap();
+    drop(reader);
+    let status = xtask().args(["figures", "--only", "no_such_figure"]).stderr(writer).status().unwrap();
+    assert_eq!(status.code(), Some(1));
+    let (reader, writer) = std::io::pipe().unwrap();
+    drop(reader);
+    let status = xtask().args(["figures", "--list"]).stdout(Stdio::null()).stderr(writer).status().unwrap();
+    assert_eq!(status.code(), Some(0));
+}

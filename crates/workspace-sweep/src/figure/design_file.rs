@@ -34,7 +34,10 @@ impl DesignFile {
     /// assert!(err.contains("d.toml") && err.contains("line 1") && err.contains("field h"), "{err}");
     /// ```
     pub fn parse<T: DeserializeOwned>(&self) -> Result<T, FigureError> {
-        let design_err = |message: String| FigureError::Design { path: self.path.clone(), message };
+        let design_err = |message: String| FigureError::Design {
+            path: self.path.clone(),
+            message: clip_long_lines(&message),
+        };
         if self.text.len() > MAX_DESIGN_BYTES {
             return Err(design_err(format!(
                 "{} bytes is more than the {MAX_DESIGN_BYTES} a design file may have",
@@ -63,6 +66,25 @@ impl DesignFile {
             Err(design_err("the file name must end in .toml or .json".into()))
         }
     }
+}
+
+/// Longest line of a parser's message kept whole: the TOML parser quotes the offending source
+/// line, and a one-line file of up to a mebibyte would otherwise be echoed in full.
+const MAX_MESSAGE_LINE: usize = 160;
+
+/// `message` with every line longer than [`MAX_MESSAGE_LINE`] characters cut to its start and
+/// its length (the header line still names the line and column of the error).
+fn clip_long_lines(message: &str) -> String {
+    let clip = |line: &str| {
+        let n = line.chars().count();
+        if n <= MAX_MESSAGE_LINE {
+            line.to_string()
+        } else {
+            let head: String = line.chars().take(MAX_MESSAGE_LINE / 2).collect();
+            format!("{head}... ({n} characters)")
+        }
+    };
+    message.lines().map(clip).collect::<Vec<_>>().join("\n")
 }
 
 /// The first NaN or infinite float of a TOML value (TOML has `nan` and `inf` literals; JSON has
@@ -97,5 +119,22 @@ mod tests {
         assert!(msg.contains("line 1"), "{msg}");
         let other = DesignFile { path: "a.yaml".into(), text: String::new() };
         assert!(other.parse::<D>().is_err());
+    }
+
+    /// A syntax error deep in a long one-line file is reported in a few hundred bytes, with its
+    /// line and column, not by echoing the whole line.
+    #[test]
+    fn errors_in_long_lines_are_clipped() {
+        #[derive(serde::Deserialize, Debug)]
+        #[allow(dead_code)]
+        struct D {
+            h: Vec<f64>,
+        }
+        let text = format!("h = [{}, x]", vec!["1.0"; 50_000].join(", "));
+        let msg = DesignFile { path: "a.toml".into(), text }.parse::<D>().unwrap_err().to_string();
+        assert!(msg.len() < 1000 && msg.contains("line 1") && msg.contains("column"), "{msg}");
+        assert!(msg.contains("characters)"), "{msg}");
+        // Short messages are kept whole.
+        assert_eq!(clip_long_lines("a\nb"), "a\nb");
     }
 }
