@@ -6,13 +6,17 @@
 //!   (256 sets in turn).
 //!   Divide another benchmark by it to rescale to another machine.
 //! * [`parallel_ceiling`], `calibration/parallel_ceiling/{1_thread,2_threads}`: the same kernel
-//!   [`CEILING_CALLS`] times on one thread, and split in two halves over two threads that share
-//!   nothing. Their ratio is the 2-core speed-up this machine gives perfectly parallel work at
-//!   that moment: the bound of a sweep's speed-up measured in the same run. On a virtual
-//!   machine whose two cores are shared with other guests it can fall well below 2.
+//!   [`CEILING_CALLS`] times on one thread, and split in 64 blocks that two threads sharing
+//!   nothing claim in turn (as the sweeps' work stealing balances their chunks). Their ratio is
+//!   the 2-core speed-up this machine gives perfectly parallel, balanced work at that moment:
+//!   the bound of a sweep's speed-up measured in the same run. On a virtual machine whose two
+//!   cores are shared with other guests it can fall well below 2. (Until issue 12's last stop
+//!   the two threads took fixed halves; a core slowed by the host then held up the other, and
+//!   the sweeps, which balance, measured above that "ceiling".)
 
 use criterion::Criterion;
 use std::hint::black_box;
+use std::sync::atomic::{AtomicU64, Ordering};
 
 /// The arguments of the calibration: 256 sets of six angles, `0.01 (6 i + j) - 3` rad for set
 /// `i` and angle `j` (-3 to 12.35 rad), the table parallel-shoulder's benchmark used before
@@ -49,6 +53,10 @@ pub fn calibration(c: &mut Criterion) {
 /// thread here, so that a thread's start, tens of µs, weighs well under 1%).
 pub const CEILING_CALLS: u64 = 1 << 18;
 
+/// Blocks of [`CEILING_CALLS`] / `CEILING_BLOCKS` calls that the two threads of
+/// `parallel_ceiling/2_threads` claim in turn (it divides [`CEILING_CALLS`]).
+const CEILING_BLOCKS: u64 = 64;
+
 /// The calibration kernel over the argument sets `k % 256` for `k` in `range`, summed.
 fn kernel_sum(xs: &[[f64; 6]; 256], range: core::ops::Range<u64>) -> f64 {
     range.map(|k| six_sin_cos(black_box(xs[(k % 256) as usize]))).sum()
@@ -63,9 +71,23 @@ pub fn parallel_ceiling(c: &mut Criterion) {
     g.bench_function("2_threads", |b| {
         b.iter(|| {
             let n = black_box(CEILING_CALLS);
+            let next = AtomicU64::new(0);
+            // Blocks claimed in turn, as a work-stealing sweep balances its chunks: a core that
+            // the host slows for a while takes fewer blocks instead of holding up the other.
+            let worker = || {
+                let mut sum = 0.0;
+                loop {
+                    let k = next.fetch_add(1, Ordering::Relaxed);
+                    if k >= CEILING_BLOCKS {
+                        return sum;
+                    }
+                    let block = n / CEILING_BLOCKS;
+                    sum += kernel_sum(&xs, k * block..(k + 1) * block);
+                }
+            };
             std::thread::scope(|s| {
-                let later = s.spawn(|| kernel_sum(&xs, n / 2..n));
-                let first = kernel_sum(&xs, 0..n / 2);
+                let later = s.spawn(worker);
+                let first = worker();
                 // A panic in the kernel would be a bug of this file; report it as the panic.
                 let second = later.join().unwrap_or_else(|p| std::panic::resume_unwind(p));
                 black_box(first + second)
