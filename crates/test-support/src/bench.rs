@@ -10,9 +10,9 @@
 //!   nothing claim in turn (as the sweeps' work stealing balances their chunks). Their ratio is
 //!   the 2-core speed-up this machine gives perfectly parallel, balanced work at that moment:
 //!   the bound of a sweep's speed-up measured in the same run. On a virtual machine whose two
-//!   cores are shared with other guests it can fall well below 2. (Until issue 12's last stop
-//!   the two threads took fixed halves; a core slowed by the host then held up the other, and
-//!   the sweeps, which balance, measured above that "ceiling".)
+//!   cores are shared with other guests it can fall well below 2. (The two threads once took
+//!   fixed halves: a core slowed by the host then held up the other, and the sweeps, which
+//!   balance, measured above that "ceiling".)
 
 use criterion::Criterion;
 use std::hint::black_box;
