@@ -19,7 +19,7 @@
 //!
 //! | module | what |
 //! |---|---|
-//! | [`segment`] | the closed forms above (about 12 ns per segment pair, on-CPU) |
+//! | [`segment`] | the closed forms above (timed beside parry3d's in `cargo bench -p collision --bench distance`) |
 //! | [`shape`] | [`Shape`]: ball, capsule, cylinder (axis z), cuboid, convex hull, and Korayem's elliptical-cylinder body as an exact support map ([`EllipticCylinder`]) |
 //! | [`query`] | distance, contact flag and closest points of two shapes at two poses: the closed form for balls and capsules, exact foot points for capsules against (elliptical) cylinders, parry3d's GJK otherwise |
 //! | [`disc`] | distances to a flat disc (Suh et al.'s plates): point in closed form, segment by the root of its convex distance's slope |

@@ -1,5 +1,5 @@
 //! Fast, accurate `sin_cos` for joint angles, so that forward kinematics is not dominated by six
-//! libm calls (about 97 ns on this machine class).
+//! libm calls (`calibration/libm_six_sin_cos` in every benchmark file times those six).
 //!
 //! Cody-Waite reduction by π/2 (the 33-bit split of FreeBSD msun `e_rem_pio2.c`) followed by the
 //! minimax kernels of FreeBSD msun `k_sin.c` and `k_cos.c` on [-π/4, π/4]. The reduction is exact
