@@ -138,8 +138,7 @@ impl<const N: usize> DynamicChain<N> {
             *a = self.bodies[i].angle(q[i]);
         }
         let (s, c) = crate::trig::sin_cos_array(&angles);
-        let zero = Vector3::new(0.0, 0.0, 0.0);
-        let mut steps = [LinkStep { r: Matrix3::from_columns(&[zero, zero, zero]), p: zero }; N];
+        let mut steps = [LinkStep { r: Matrix3::zeros(), p: Vector3::zeros() }; N];
         for (i, step) in steps.iter_mut().enumerate() {
             *step = self.bodies[i].step_with(q[i], (s[i], c[i]));
         }
