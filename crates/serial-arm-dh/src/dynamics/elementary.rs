@@ -224,6 +224,9 @@ pub(crate) mod tests {
         assert_eq!(twist(FRAC_PI_2).kind, TwistKind::Quarter);
         assert_eq!(twist(-FRAC_PI_2).kind, TwistKind::Quarter);
         assert_eq!(twist(-FRAC_PI_2).cos_sin(), (0.0, -1.0));
+        // The doc's "6e-17" (and ARCHITECTURE's 6.1e-17): the cosine of the double nearest π/2
+        // is π/2 minus that double, FreeBSD msun's `pio2_lo` = 6.123 233 995 736 766e-17.
+        assert!((FRAC_PI_2.cos() - 6.123_233_995_736_766e-17).abs() < 1e-31);
         for beta in [1e-9, FRAC_PI_2 + 1e-9, 3.0, core::f64::consts::PI, -0.7] {
             assert_eq!(twist(beta).kind, TwistKind::General, "{beta}");
         }
