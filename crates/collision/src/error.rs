@@ -34,46 +34,6 @@ pub enum CollisionError {
         /// The valid range in words (for example `">= 0 and finite"`).
         requirement: &'static str,
     },
-    /// A pair list, a pose map or a frame index names a body the model does not have.
-    #[error("unknown body `{name}` in {context}; the model has: {known}")]
-    UnknownBody {
-        /// The name given.
-        name: String,
-        /// Where it was found (for example `"ignored pair 2"`).
-        context: String,
-        /// The body names the model has, comma separated.
-        known: String,
-    },
-    /// A body is attached to a frame the model does not declare.
-    #[error("body `{body}` is attached to unknown frame `{frame}`; the model's frames are: {known}")]
-    UnknownFrame {
-        /// The body.
-        body: String,
-        /// The frame name given.
-        frame: String,
-        /// The declared frame names, comma separated.
-        known: String,
-    },
-    /// Two bodies (or two frames) share one name.
-    #[error("body name `{name}` is used twice")]
-    DuplicateBody {
-        /// The repeated name.
-        name: String,
-    },
-    /// The number of poses given does not match the number of frames the model uses.
-    #[error("{given} poses given, the model's bodies use frames 0..{needed}")]
-    PoseCount {
-        /// Poses given.
-        given: usize,
-        /// Poses needed (one past the largest frame index).
-        needed: usize,
-    },
-    /// A clearance must be finite and non-negative.
-    #[error("clearance = {} is invalid: must be >= 0 and finite", Sci(*value))]
-    InvalidClearance {
-        /// The value given.
-        value: f64,
-    },
     /// A convex shape could not be built (for example a hull of coplanar points).
     #[error("convex shape of body `{body}` could not be built: {reason}")]
     DegenerateShape {
@@ -82,9 +42,6 @@ pub enum CollisionError {
         /// Why.
         reason: String,
     },
-    /// A body description could not be parsed.
-    #[error("body description could not be parsed: {0}")]
-    Parse(String),
 }
 
 /// Result alias of the collision crate.

@@ -5,7 +5,7 @@ use kin_core::rotation::rotation_distance;
 use kin_core::so3::{So3Grid, random_rotation};
 use nalgebra::{Point3, Rotation3};
 use workspace_sweep::sweep::{Coverage, Extremum, Histogram, Stats, reduce};
-use workspace_sweep::voxel::VoxelLadder;
+use workspace_sweep::voxel::OccupancyGrid;
 
 fn on_threads<T: Send>(n: usize, f: impl FnOnce() -> T + Send) -> T {
     rayon::ThreadPoolBuilder::new().num_threads(n).build().unwrap().install(f)
@@ -24,7 +24,7 @@ fn sweep() -> String {
                     Stats::default(),
                     (
                         Histogram::new(0.0, 3.2, 16).unwrap(),
-                        (Extremum::<usize>::min(), VoxelLadder::halving(0.5, 3).unwrap()),
+                        (Extremum::<usize>::min(), OccupancyGrid::new(0.0625, 2.0).unwrap()),
                     ),
                 ),
             )
@@ -43,7 +43,7 @@ fn sweep() -> String {
         stats.sum.to_bits(),
         hist.bins().iter().map(|b| b.to_bits()).collect::<Vec<_>>(),
         (ext.value().map(f64::to_bits), ext.index(), ext.sample()),
-        vox.table(),
+        (vox.len(), vox.centres().iter().fold(0u64, |h, c| h.rotate_left(5) ^ c.x.to_bits() ^ c.y.to_bits() ^ c.z.to_bits())),
         stats.mean().to_bits()
     )
 }

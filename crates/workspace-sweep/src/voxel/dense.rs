@@ -340,11 +340,13 @@ mod tests {
             })
             .collect();
         let grid = reduce(pts.len(), || OccupancyGrid::new(0.1, 1.0).unwrap(), |i| Some(pts[i]));
-        let set = reduce(pts.len(), || super::super::VoxelSet::new(0.1).unwrap(), |i| Some(pts[i]));
-        // The grid's cells are offset by `half` = 10 cells: the same partition of space.
+        // The independent reference: the integer cells floor(p / 0.1) in a hash set. The grid's
+        // cells are offset by `half` = 10 cells: the same partition of space.
+        let cell = |p: &Point3<f64>| p.coords.map(|c| (c / 0.1).floor() as i64);
+        let set: std::collections::HashSet<_> = pts.iter().map(cell).collect();
         assert_eq!(grid.len(), set.len());
         for c in grid.centres() {
-            assert!(set.contains(&c));
+            assert!(set.contains(&cell(&c)));
         }
     }
 
