@@ -115,6 +115,98 @@ fn sources(dir: &Path, out: &mut Vec<(PathBuf, String)>) {
     }
 }
 
+/// `text` with its comments and its string and char literals blanked (every byte a space, the
+/// newlines kept), so that a crate named in prose or in a message is not taken for a use. With
+/// `keep_doc_tests`, the lines inside the fenced code blocks of doc comments (`///`, `//!`) stay:
+/// they are doc tests, which may use dev-dependencies.
+fn code_only(text: &str, keep_doc_tests: bool) -> String {
+    let b = text.as_bytes();
+    let mut out = b.to_vec();
+    let blank = |out: &mut Vec<u8>, from: usize, to: usize| {
+        for c in &mut out[from..to] {
+            if *c != b'\n' {
+                *c = b' ';
+            }
+        }
+    };
+    let ident = |c: u8| c.is_ascii_alphanumeric() || c == b'_';
+    let (mut i, mut in_fence) = (0, false);
+    while i < b.len() {
+        let rest = &b[i..];
+        if rest.starts_with(b"//") {
+            let end = b[i..].iter().position(|&c| c == b'\n').map_or(b.len(), |k| i + k);
+            let doc = (rest.starts_with(b"///") && !rest.starts_with(b"////")) || rest.starts_with(b"//!");
+            let body = &text[(i + 3).min(end)..end];
+            if doc && keep_doc_tests && body.trim_start().starts_with("```") {
+                in_fence = !in_fence;
+                blank(&mut out, i, end);
+            } else if !(doc && keep_doc_tests && in_fence) {
+                blank(&mut out, i, end);
+            } else {
+                blank(&mut out, i, i + 3);
+            }
+            i = end;
+        } else if rest.starts_with(b"/*") {
+            let (mut depth, mut k) = (1, i + 2);
+            while k < b.len() && depth > 0 {
+                if b[k..].starts_with(b"/*") {
+                    depth += 1;
+                    k += 2;
+                } else if b[k..].starts_with(b"*/") {
+                    depth -= 1;
+                    k += 2;
+                } else {
+                    k += 1;
+                }
+            }
+            blank(&mut out, i, k);
+            i = k;
+        } else if b[i] == b'r' && (i == 0 || !ident(b[i - 1])) && matches!(b.get(i + 1), Some(b'#' | b'"')) {
+            let hashes = b[i + 1..].iter().take_while(|&&c| c == b'#').count();
+            if b.get(i + 1 + hashes) != Some(&b'"') {
+                i += 1;
+                continue;
+            }
+            let close: Vec<u8> = std::iter::once(b'"').chain(std::iter::repeat_n(b'#', hashes)).collect();
+            let start = i + 2 + hashes;
+            let end = b[start..]
+                .windows(close.len())
+                .position(|w| w == close)
+                .map_or(b.len(), |k| start + k + close.len());
+            blank(&mut out, i, end);
+            i = end;
+        } else if b[i] == b'"' {
+            let mut k = i + 1;
+            while k < b.len() && b[k] != b'"' {
+                k += if b[k] == b'\\' { 2 } else { 1 };
+            }
+            let end = (k + 1).min(b.len());
+            blank(&mut out, i, end);
+            i = end;
+        } else if b[i] == b'\'' {
+            // A char literal ('x', '\n', '\u{..}', a multi-byte char) or a lifetime ('a).
+            let close = if b.get(i + 1) == Some(&b'\\') {
+                b[i + 2..].iter().position(|&c| c == b'\'').map(|k| i + 2 + k)
+            } else {
+                text[i + 1..].chars().next().and_then(|c| {
+                    let k = i + 1 + c.len_utf8();
+                    (b.get(k) == Some(&b'\'')).then_some(k)
+                })
+            };
+            match close {
+                Some(k) => {
+                    blank(&mut out, i, k + 1);
+                    i = k + 1;
+                }
+                None => i += 1,
+            }
+        } else {
+            i += 1;
+        }
+    }
+    String::from_utf8_lossy(&out).into_owned()
+}
+
 /// Whether `text` names the crate `ident` as code does (`ident::`, `use ident`, `ident!`).
 fn names_crate(text: &str, ident: &str) -> bool {
     text.match_indices(ident).any(|(i, _)| {
@@ -154,6 +246,9 @@ pub fn dependencies(root: &Path) -> Result<()> {
                 if let Ok(t) = std::fs::read_to_string(dir.join(f)) {
                     v.push((dir.join(f), t));
                 }
+            }
+            for (_, t) in v.iter_mut() {
+                *t = code_only(t, kind == "dev");
             }
         }
         for d in p["dependencies"].as_array().into_iter().flatten() {
@@ -218,5 +313,36 @@ pub fn snapshots(root: &Path, references: &Path) -> Result<()> {
         Ok(())
     } else {
         Err(XtaskError::Check { check: "check-snapshots", details: details.join("\n") })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{code_only, names_crate};
+
+    #[test]
+    fn a_mention_in_a_comment_or_a_string_is_not_a_use() {
+        for text in [
+            "// see faer::Mat for the reference\nfn f() {}",
+            "/* faer::Mat /* nested */ faer::Mat */ fn f() {}",
+            "fn f() -> &'static str { \"faer::Mat\" }",
+            "fn f() -> &'static str { r#\"a \"quoted\" faer::Mat\"# }",
+            "/// Compared with faer::Mat in the tests.\nfn f() {}",
+            "fn f() { let c = '\"'; let s = \"faer::x\"; }",
+        ] {
+            assert!(!names_crate(&code_only(text, false), "faer"), "{text}");
+            assert!(!names_crate(&code_only(text, true), "faer"), "{text}");
+        }
+    }
+
+    #[test]
+    fn code_and_doc_tests_are_uses() {
+        let code = "fn f<'a>(x: &'a u8) -> faer::Mat<f64> { todo!() }";
+        assert!(names_crate(&code_only(code, false), "faer"));
+        let doc = "/// ```\n/// use approx::assert_relative_eq;\n/// ```\nfn f() {}";
+        assert!(names_crate(&code_only(doc, true), "approx"));
+        assert!(!names_crate(&code_only(doc, false), "approx"));
+        // Blanking keeps every line where it was.
+        assert_eq!(code_only("a // b\nc", false), "a     \nc");
     }
 }

@@ -4,7 +4,7 @@
 use std::path::PathBuf;
 
 use thiserror::Error;
-use workspace_sweep::figure::{FigureError, UnknownMechanism};
+use workspace_sweep::figure::FigureError;
 
 /// Why a command failed (printed as `error: ...`, exit code 1).
 #[derive(Debug, Error)]
@@ -13,12 +13,19 @@ pub enum XtaskError {
     /// `--only` names a figure that is not registered.
     #[error("unknown figure id `{0}`; `cargo xtask figures --list` shows them")]
     UnknownFigure(String),
-    /// `--mechanism` names no mechanism.
-    #[error(transparent)]
-    UnknownMechanism(#[from] UnknownMechanism),
+    /// A mechanism name (`--mechanism`, `urdf`/`mjcf MODEL`) that is neither a canonical name
+    /// nor an alias.
+    #[error("unknown mechanism `{name}`; the mechanisms are: {known}")]
+    UnknownMechanism {
+        /// The name given.
+        name: String,
+        /// The valid names ([`crate::registry::known`]).
+        known: String,
+    },
     /// `--design` without a way to tell which mechanism the file describes.
     #[error(
-        "--design needs --mechanism NAME (or --only ids of one mechanism) to know which figures the design is for"
+        "--design needs --mechanism NAME (or --only ids of one mechanism) to know which figures the design is for; the mechanisms are: {}",
+        crate::registry::known()
     )]
     DesignNeedsMechanism,
     /// `--design` and `--mechanism` select no figure.
@@ -83,8 +90,10 @@ pub enum XtaskError {
     /// A failure injected by the hidden test hook `XTASK_FAIL_AT` (for the atomicity tests).
     #[error("injected failure at {0} (XTASK_FAIL_AT)")]
     Injected(String),
-    /// `cargo xtask urdf` was given a model it does not know.
-    #[error("unknown model `{0}`; the models are: korayem, chain (with --design FILE)")]
+    /// `cargo xtask urdf` was given a mechanism that is not a tree.
+    #[error(
+        "mechanism `{0}` has no URDF (a closed loop); the URDF models are: serial-arm-dh (or korayem), chain (with --design FILE); `cargo xtask mjcf` exports every mechanism"
+    )]
     UnknownModel(String),
     /// `cargo xtask urdf chain` without `--design`.
     #[error("model \"chain\" needs --design FILE (a chain file with [chain] and [[inertia]])")]

@@ -6,7 +6,9 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use workspace_sweep::figure::{DesignFile, Figure, FigureContext, FigureSpec, Mechanism, Resolution, Value};
+use workspace_sweep::figure::{
+    DesignFile, Figure, FigureContext, FigureError, FigureSpec, Mechanism, Resolution, Value,
+};
 
 use crate::error::{Result, XtaskError};
 use crate::output::StagedDir;
@@ -38,7 +40,7 @@ pub fn select(only: &[String], design: bool, mechanism: Option<&str>) -> Result<
         all.into_iter().filter(|f| only.is_empty() || only.iter().any(|o| o == f.id)).collect();
     if design {
         let mech: Mechanism = match mechanism {
-            Some(m) => m.parse()?,
+            Some(m) => registry::figure_mechanism(m)?,
             None => {
                 let mut ms: Vec<Mechanism> = chosen.iter().map(|f| f.mechanism).collect();
                 ms.sort_unstable();
@@ -77,7 +79,15 @@ struct Computed {
 /// What [`compute_all`] computed, with the wall time of the whole (s).
 struct Run {
     computed: Vec<Computed>,
+    /// The figures that do not apply to the design ([`FigureError::NotApplicable`]), with why.
+    skipped: Vec<(FigureSpec, String)>,
     wall: f64,
+}
+
+/// One figure's outcome: computed, or skipped because it does not apply to the design.
+enum Outcome {
+    Computed(Computed),
+    Skipped(FigureSpec, String),
 }
 
 /// Computes every figure of `specs`, checking each for non-finite numbers; prints the
@@ -100,20 +110,26 @@ fn compute_all(specs: &[FigureSpec], ctx: &FigureContext) -> Result<Run> {
             None => groups.push(vec![(k, *spec)]),
         }
     }
-    let one = |spec: &FigureSpec| -> Result<Computed> {
+    let one = |spec: &FigureSpec| -> Result<Outcome> {
         crate::fail_point(spec.id)?;
         progress.started(spec.id);
         let begin = Instant::now();
-        let figure = (spec.run)(ctx).map_err(|source| XtaskError::Figure { id: spec.id, source });
+        let figure = (spec.run)(ctx);
         let secs = begin.elapsed().as_secs_f64();
         progress.finished(spec.id);
-        let figure = figure?;
+        let figure = match figure {
+            Err(FigureError::NotApplicable(why)) => {
+                progress.println(&format!("{:<28} skipped: does not apply to this design: {why}", spec.id));
+                return Ok(Outcome::Skipped(*spec, why));
+            }
+            other => other.map_err(|source| XtaskError::Figure { id: spec.id, source })?,
+        };
         check_finite(spec.id, &figure)?;
         progress.println(&format!("{:<28} {:>8.2} s  {} rows", spec.id, secs, figure.table.rows.len()));
-        Ok(Computed { spec: *spec, figure, secs })
+        Ok(Outcome::Computed(Computed { spec: *spec, figure, secs }))
     };
     // Each group stops at its first error; the first error in registry order is reported.
-    let mut done: Vec<(usize, Result<Computed>)> = groups
+    let mut done: Vec<(usize, Result<Outcome>)> = groups
         .par_iter()
         .flat_map_iter(|g| {
             let mut failed = false;
@@ -129,7 +145,13 @@ fn compute_all(specs: &[FigureSpec], ctx: &FigureContext) -> Result<Run> {
         })
         .collect();
     done.sort_by_key(|(k, _)| *k);
-    let computed = done.into_iter().map(|(_, r)| r).collect::<Result<Vec<_>>>()?;
+    let (mut computed, mut skipped) = (Vec::new(), Vec::new());
+    for (_, outcome) in done {
+        match outcome? {
+            Outcome::Computed(c) => computed.push(c),
+            Outcome::Skipped(spec, why) => skipped.push((spec, why)),
+        }
+    }
     let wall = start.elapsed().as_secs_f64();
     drop(progress);
     let sum: f64 = computed.iter().map(|c| c.secs).sum();
@@ -139,7 +161,7 @@ fn compute_all(specs: &[FigureSpec], ctx: &FigureContext) -> Result<Run> {
         wall,
         specs.len()
     );
-    Ok(Run { computed, wall })
+    Ok(Run { computed, skipped, wall })
 }
 
 /// An error naming the first NaN or infinite cell (figure, column, row) or headline.
@@ -185,13 +207,10 @@ fn summary_entry(c: &Computed, design: Option<&DesignFile>, snapshot: bool) -> s
     })
 }
 
-/// Writes the CSV and SVG of every figure and the merged `summary.json` into `stage`.
-fn stage_all(
-    stage: &mut StagedDir,
-    computed: &[Computed],
-    design: Option<&DesignFile>,
-    snapshot: bool,
-) -> Result<()> {
+/// Writes the CSV and SVG of every figure and the merged `summary.json` into `stage`; a
+/// skipped figure gets a `skipped` entry with its reason, and loses any earlier run's files.
+fn stage_all(stage: &mut StagedDir, run: &Run, design: Option<&DesignFile>, snapshot: bool) -> Result<()> {
+    let computed = &run.computed;
     let mut summary: BTreeMap<String, serde_json::Value> = stage
         .read("summary.json")
         .and_then(|s| serde_json::from_str::<serde_json::Value>(&s).ok())
@@ -205,6 +224,20 @@ fn stage_all(
             stage.write(&format!("{}.svg", c.spec.id), svg.as_bytes())?;
         }
         summary.insert(c.spec.id.to_string(), summary_entry(c, design, snapshot));
+    }
+    for (spec, why) in &run.skipped {
+        for ext in ["csv", "svg"] {
+            stage.remove(&format!("{}.{ext}", spec.id))?;
+        }
+        let entry = serde_json::json!({
+            "paper": spec.paper,
+            "description": spec.description,
+            "mechanism": spec.mechanism,
+            "design": design.map(|d| d.path.clone()).unwrap_or_else(|| "paper".into()),
+            "resolution": if snapshot { "snapshot" } else { "full" },
+            "skipped": format!("does not apply to this design: {why}"),
+        });
+        summary.insert(spec.id.to_string(), entry);
     }
     let json = serde_json::to_string_pretty(&serde_json::json!({ "figures": summary }))
         .map_err(|e| XtaskError::Check { check: "summary.json", details: e.to_string() })?;
@@ -223,13 +256,22 @@ pub fn figures(root: &Path, args: &FiguresArgs) -> Result<()> {
     // The staging folder first: an output folder that cannot be created fails before the
     // compute, not after it.
     let mut stage = StagedDir::new(&out)?;
-    let Run { computed, wall } = compute_all(&chosen, &ctx)?;
-    stage_all(&mut stage, &computed, design.as_ref(), args.snapshot)?;
+    let run = compute_all(&chosen, &ctx)?;
+    stage_all(&mut stage, &run, design.as_ref(), args.snapshot)?;
     stage.commit()?;
     if crate::output::interrupt::pending() {
         return Err(XtaskError::Interrupted);
     }
-    crate::diag!("wrote {} figures to {} ({wall:.2} s of compute)", computed.len(), out.display());
+    let skipped = match run.skipped.len() {
+        0 => String::new(),
+        n => format!(", {n} skipped (not applicable to the design; see summary.json)"),
+    };
+    crate::diag!(
+        "wrote {} figures to {}{skipped} ({:.2} s of compute)",
+        run.computed.len(),
+        out.display(),
+        run.wall
+    );
     let committed = root.join("docs/figures");
     let is_committed =
         out.canonicalize().ok().zip(committed.canonicalize().ok()).is_some_and(|(a, b)| a == b);
@@ -250,8 +292,14 @@ pub fn check(root: &Path, only: &[String]) -> Result<()> {
     let summary = read_summary(&committed);
     crate::spans::check(root, &summary)?;
     let chosen = select(only, false, None)?;
-    let computed = compute_all(&chosen, &FigureContext::paper(Resolution::Full))?.computed;
-    let mut diffs = Vec::new();
+    let run = compute_all(&chosen, &FigureContext::paper(Resolution::Full))?;
+    let computed = run.computed;
+    // Every figure applies to the paper's design.
+    let mut diffs: Vec<String> = run
+        .skipped
+        .iter()
+        .map(|(spec, why)| format!("  {}: skipped on the paper's design: {why}", spec.id))
+        .collect();
     for c in &computed {
         let name = format!("{}.csv", c.spec.id);
         let fresh = c.figure.table.to_csv();

@@ -48,7 +48,8 @@ enum Command {
         /// A user's design (TOML or JSON) instead of the paper's.
         #[arg(long)]
         design: Option<PathBuf>,
-        /// With --design: the mechanism it describes (parallel-shoulder, serial-arm-dh, actuated-arm).
+        /// With --design: the mechanism it describes (parallel-shoulder, serial-arm-dh,
+        /// actuated-arm, or their aliases lenarcic, korayem, suh).
         #[arg(long)]
         mechanism: Option<String>,
         /// Compute at the snapshot tests' reduced resolution (fast).
@@ -59,7 +60,7 @@ enum Command {
     Explore(xtask::explore::ExploreArgs),
     /// Print the URDF of a serial chain (with its inertias), or write it to --out.
     Urdf {
-        /// The model: `korayem` (the paper's arm), or `chain` with --design.
+        /// The mechanism: `serial-arm-dh` (or `korayem`, the paper's arm), or `chain` with --design.
         model: String,
         /// A user's chain (TOML or JSON).
         #[arg(long)]
@@ -68,9 +69,10 @@ enum Command {
         #[arg(long)]
         out: Option<PathBuf>,
     },
-    /// Write the MuJoCo MJCF model of a mechanism (`lenarcic`, `suh`, `korayem`).
+    /// Write the MuJoCo MJCF model of a mechanism.
     Mjcf {
-        /// The mechanism: `lenarcic`, `suh` or `korayem`.
+        /// The mechanism: `parallel-shoulder`, `actuated-arm`, `serial-arm-dh`, or their aliases
+        /// `lenarcic`, `suh`, `korayem`.
         model: String,
         /// A user's design (TOML or JSON) of that mechanism instead of the paper's.
         #[arg(long)]

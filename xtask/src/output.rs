@@ -163,6 +163,18 @@ impl StagedDir {
         std::fs::read_to_string(self.staging.join(name)).ok()
     }
 
+    /// Removes `name` from the staging folder if a previous run left it there (a figure this
+    /// run skipped must not keep an earlier run's table beside its "skipped" entry).
+    pub fn remove(&mut self, name: &str) -> Result<()> {
+        let path = self.staging.join(name);
+        guarded(|_| match std::fs::remove_file(&path) {
+            Err(e) if e.kind() != std::io::ErrorKind::NotFound => {
+                Err(XtaskError::io("cannot remove", &path)(e))
+            }
+            _ => Ok(()),
+        })
+    }
+
     /// Puts the whole set into place, then deletes the staging folder.
     pub fn commit(mut self) -> Result<()> {
         crate::fail_point("commit")?;

@@ -6,14 +6,14 @@ use std::path::Path;
 
 use crate::error::{Result, XtaskError};
 
-/// The models `urdf` knows.
-pub const MODELS: [&str; 2] = ["korayem", "chain"];
-
-/// The URDF text of `model` (`korayem`, optionally with a design; `chain`, with one).
+/// The URDF text of `model`: `serial-arm-dh` (or `korayem`), optionally with a design, or
+/// `chain`, with one; the closed-loop mechanisms have none.
 pub fn urdf_text(model: &str, design: Option<&Path>) -> Result<String> {
-    if !MODELS.contains(&model) {
-        return Err(XtaskError::UnknownModel(model.to_string()));
-    }
+    let model = match crate::registry::resolve(model)?.canonical {
+        "serial-arm-dh" => "korayem",
+        "chain" => "chain",
+        other => return Err(XtaskError::UnknownModel(other.to_string())),
+    };
     if model == "chain" && design.is_none() {
         return Err(XtaskError::ChainNeedsDesign);
     }
@@ -21,7 +21,7 @@ pub fn urdf_text(model: &str, design: Option<&Path>) -> Result<String> {
     let parse_err = |e: workspace_sweep::figure::FigureError| XtaskError::Urdf(e.to_string());
     let text = match (model, design) {
         ("korayem", design) => {
-            let d: serial_arm_dh::korayem::urdf::KorayemDesign = match design {
+            let d: serial_arm_dh::korayem::Design = match design {
                 Some(f) => f.parse().map_err(parse_err)?,
                 None => Default::default(),
             };

@@ -3,8 +3,9 @@
 
 use kin_core::rotation::EulerZyx;
 use nalgebra::{Isometry3, Point3, SVector, Translation3, UnitQuaternion, Vector3};
+use serial_arm_dh::korayem::Design;
 use serial_arm_dh::korayem::anthropometry::{BodyParams, korayem_dynamic_chain};
-use serial_arm_dh::korayem::urdf::{KorayemDesign, korayem_urdf};
+use serial_arm_dh::korayem::urdf::korayem_urdf;
 use serial_arm_dh::urdf::{ChainDesign, chain_design_urdf, to_urdf};
 
 /// One XML element's attributes, by a minimal scan (no XML crate in the workspace): enough
@@ -93,7 +94,7 @@ fn urdf_fk(text: &str, q: &[f64]) -> std::collections::BTreeMap<String, Isometry
 
 #[test]
 fn urdf_of_korayem_arm_reads_back_to_the_dh_forward_kinematics() {
-    let text = korayem_urdf(&KorayemDesign::default()).unwrap();
+    let text = korayem_urdf(&Design::default()).unwrap();
     let arm = korayem_dynamic_chain(&BodyParams::default()).unwrap();
     for seed in 0..20u64 {
         let q = SVector::<f64, 6>::from_fn(|i, _| ((seed * 7 + i as u64 * 13) % 17) as f64 * 0.37 - 3.0);

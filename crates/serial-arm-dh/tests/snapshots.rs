@@ -1,8 +1,9 @@
 //! Snapshots of every figure of this crate at the reduced (snapshot) resolution, and the
 //! `--design FILE` path: a user's chain runs through the same figures.
 
-use serial_arm_dh::korayem::figures::{KinematicsDesign, figures};
-use workspace_sweep::figure::{DesignFile, FigureContext, Resolution};
+use serial_arm_dh::korayem::Design;
+use serial_arm_dh::korayem::figures::figures;
+use workspace_sweep::figure::{DesignFile, FigureContext, FigureError, Resolution};
 
 #[test]
 fn figure_tables() {
@@ -62,11 +63,15 @@ range_deg = [-120.0, 120.0]
         resolution: Resolution::Snapshot,
         design: Some(DesignFile { path: "user.toml".into(), text: text.into() }),
     };
-    // The torque figures take a torque design (Korayem's arm only), not a chain.
-    for spec in figures().into_iter().filter(|s| !matches!(s.id, "korayem_fig7_torques" | "korayem_time_law"))
-    {
+    for spec in figures() {
         match (spec.run)(&ctx) {
             Ok(fig) => assert!(!fig.table.rows.is_empty(), "{}", spec.id),
+            // The torque figures need Korayem's arm: with a general chain they do not apply.
+            Err(FigureError::NotApplicable(why)) => assert!(
+                matches!(spec.id, "korayem_fig7_torques" | "korayem_time_law") && why.contains("chain"),
+                "{}: {why}",
+                spec.id
+            ),
             // The paper's arc need not be reachable by a user's arm: then the error says how far.
             Err(e) => assert!(
                 spec.id == "korayem_fig5_joints" && e.to_string().contains("no inverse-kinematics solution"),
@@ -76,9 +81,10 @@ range_deg = [-120.0, 120.0]
         }
     }
     // The default design round-trips through TOML.
-    let d = KinematicsDesign::default();
-    let back: KinematicsDesign = toml::from_str(&toml::to_string(&d).unwrap()).unwrap();
-    assert_eq!(back.chain.dof(), 6);
+    let d = Design::default();
+    let back: Design = toml::from_str(&toml::to_string(&d).unwrap()).unwrap();
+    assert_eq!(back, d);
+    assert_eq!(back.kinematic_chain().unwrap().dof(), 6);
     // A bad design names the problem.
     let bad = FigureContext {
         resolution: Resolution::Snapshot,

@@ -43,7 +43,12 @@ fn sweep() -> String {
         stats.sum.to_bits(),
         hist.bins().iter().map(|b| b.to_bits()).collect::<Vec<_>>(),
         (ext.value().map(f64::to_bits), ext.index(), ext.sample()),
-        (vox.len(), vox.centres().iter().fold(0u64, |h, c| h.rotate_left(5) ^ c.x.to_bits() ^ c.y.to_bits() ^ c.z.to_bits())),
+        (
+            vox.len(),
+            vox.centres()
+                .iter()
+                .fold(0u64, |h, c| h.rotate_left(5) ^ c.x.to_bits() ^ c.y.to_bits() ^ c.z.to_bits())
+        ),
         stats.mean().to_bits()
     )
 }

@@ -21,8 +21,8 @@
 use nalgebra::{Isometry3, SMatrix, SVector, Vector3};
 use serde_json::{Value, json};
 use serial_arm_dh::dynamics::{DynamicChain, split_dh_link};
+use serial_arm_dh::korayem::Design as KorayemDesign;
 use serial_arm_dh::korayem::anthropometry::korayem_dynamic_chain_with;
-use serial_arm_dh::korayem::urdf::KorayemDesign;
 use serial_arm_dh::workspace::Torso;
 use workspace_sweep::figure::DesignFile;
 
@@ -46,11 +46,15 @@ pub struct Arm {
 }
 
 impl Arm {
-    /// Korayem's arm for a [`KorayemDesign`] (lengths and subject).
+    /// Korayem's arm for a [`KorayemDesign`] (its lengths, subject and torso; a general
+    /// `chain` is refused: the model hangs de Leva's segments on Korayem's links).
     pub fn new(d: &KorayemDesign) -> Result<Self, String> {
+        if !d.is_korayem_arm() {
+            return Err(format!("the Korayem MJCF {}", serial_arm_dh::korayem::design::NEEDS_KORAYEM_ARM));
+        }
         let chain = korayem_dynamic_chain_with(&d.geometry, &d.body).map_err(|e| e.to_string())?;
         let limits = serial_arm_dh::korayem::limits().map(|l| (l.lower, l.upper));
-        Ok(Self { chain, limits, torso: serial_arm_dh::korayem::torso() })
+        Ok(Self { chain, limits, torso: d.torso })
     }
 
     /// Joint frames J_k(q) in the base frame, and post_k (J_k to F_k), for k = 1..6.

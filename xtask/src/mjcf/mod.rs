@@ -36,7 +36,7 @@ pub struct Export {
 }
 
 /// The models `cargo xtask mjcf` knows.
-pub const MODELS: &str = "lenarcic, suh, korayem";
+pub const MODELS: &str = "parallel-shoulder (or lenarcic), actuated-arm (or suh), serial-arm-dh (or korayem)";
 
 /// The largest number of reference poses or states one call writes.
 pub const MAX_POSES: usize = 10_000;
@@ -59,11 +59,11 @@ pub fn export(model: &str, design: Option<&DesignFile>, poses: usize) -> Result<
     if poses > MAX_POSES {
         return Err(format!("--poses {poses} is above the limit {MAX_POSES}"));
     }
-    let out = match model {
-        "lenarcic" => lenarcic::export(design, poses),
-        "suh" => suh::export(design, poses),
-        "korayem" => korayem::export(design, poses),
-        other => Err(format!("unknown model {other:?} for mjcf; known: {MODELS}")),
+    let out = match crate::registry::resolve(model).map_err(|e| e.to_string())?.canonical {
+        "parallel-shoulder" => lenarcic::export(design, poses),
+        "actuated-arm" => suh::export(design, poses),
+        "serial-arm-dh" => korayem::export(design, poses),
+        other => Err(format!("mechanism {other:?} has no MJCF model; the models are: {MODELS}")),
     }?;
     // A design can build and still overflow somewhere (a huge size squared in an inertia):
     // `Ok` means every number written is finite.

@@ -1,5 +1,5 @@
 //! The metrics `cargo xtask explore` searches Korayem's arm by, each a function of a
-//! [`TorqueDesign`] (link lengths, body mass and stature through de Leva's anthropometry, the
+//! [`Design`] (link lengths, body mass and stature through de Leva's anthropometry, the
 //! hand-rim path with its centre relative to the shoulder, the rim force) at a stated
 //! resolution, computed with this crate's own machinery:
 //!
@@ -39,10 +39,10 @@ use workspace_sweep::explore::metric::{
 };
 
 use super::anthropometry::korayem_dynamic_chain_with;
-use super::figures::TorqueDesign;
+use super::design::{Design, NEEDS_KORAYEM_ARM};
 use super::path::JointTrajectory;
 use super::torques::{PropulsionSample, propulsion_torques, spline_states};
-use super::{arm_with, base_position, torso};
+use super::{arm_with, base_position};
 use crate::workspace::{WorkspaceSpec, close, sweep};
 
 /// The voxel side (m) of the volume metrics: twice the coarsest of `korayem_fig4_volume`'s ladder.
@@ -54,10 +54,12 @@ pub const DEFAULT_CLOSURE_STARTS: usize = 16;
 /// Time samples of the default torques.
 pub const DEFAULT_TIME_SAMPLES: usize = 101;
 
-fn valid(v: &serde_json::Value) -> Result<TorqueDesign, DesignError> {
-    let d: TorqueDesign = design_from_value(v)?;
-    korayem_dynamic_chain_with(&d.geometry, &d.body)?;
-    d.path.validate()?;
+fn valid(v: &serde_json::Value) -> Result<Design, DesignError> {
+    let d: Design = design_from_value(v)?;
+    if !d.is_korayem_arm() {
+        return Err(format!("the exploration metrics {NEEDS_KORAYEM_ARM}").into());
+    }
+    d.validate()?;
     Ok(d)
 }
 
@@ -81,7 +83,7 @@ fn workspace_values(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<
         samples: res.pick(2_000, DEFAULT_WORKSPACE_SAMPLES, 1_000_000),
         coarsest_voxel_m: VOXEL_M,
         levels: 1,
-        torso: torso(),
+        torso: d.torso,
         section_z_m: 0.0,
     };
     let w = sweep(&arm, &spec)?;
@@ -115,8 +117,8 @@ fn path_values(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<f64>,
 pub fn mechanism() -> MechanismSpec {
     MechanismSpec {
         name: "serial-arm-dh",
-        design_type: "serial_arm_dh::korayem::figures::TorqueDesign",
-        paper_design: || design_to_value(&TorqueDesign::default()),
+        design_type: "serial_arm_dh::korayem::Design",
+        paper_design: || design_to_value(&Design::default()),
         check: |v| valid(v).map(|_| ()),
         groups: vec![
             MetricGroup {

@@ -3,6 +3,7 @@
 //!
 //! | module | paper | what |
 //! |---|---|---|
+//! | [`design`] | — | the one design: geometry or a general chain, torso, body, path, rim force, seed |
 //! | [`model`] | Table 1, Eqs. (3-1), (4-1), Table 2 | link lengths, the arm, joint ranges, base position, the assumed torso |
 //! | [`closed_form`] | Eqs. (3-3)-(3-11) | the geometric inverse kinematics, all branches |
 //! | [`path`] | Sec. "Simulation", Fig. 5 | the hand-rim arc, its time law and joint trajectory |
@@ -15,6 +16,7 @@
 pub mod anthropometry;
 pub mod branch;
 pub mod closed_form;
+pub mod design;
 pub mod figures;
 pub mod metrics;
 pub mod model;
@@ -22,6 +24,7 @@ pub mod path;
 pub mod torques;
 pub mod urdf;
 
+pub use design::Design;
 pub use model::{
     BASE_POSITION_DEG, Joints, KorayemArm, KorayemGeometry, RANGES_DEG, arm, arm_with, base_position, limits,
     link_vectors, torso,

@@ -71,6 +71,10 @@ pub enum FigureError {
     /// The computation failed (an error of the mechanism crate, as text).
     #[error("{0}")]
     Compute(String),
+    /// The figure does not apply to this (valid) design, for the reason given: the run skips
+    /// it and says why, in its output and in `summary.json`, instead of failing.
+    #[error("does not apply to this design: {0}")]
+    NotApplicable(String),
 }
 
 /// One table column: a name and its unit (shown in the CSV header as `name (unit)`), and how

@@ -8,7 +8,7 @@ use workspace_sweep::figure::{
     Column, Figure, FigureContext, FigureError, Headline, Plot, Series, SeriesStyle, Table, Value,
 };
 
-use super::{KinematicsDesign, compute_err, design};
+use super::{Design, compute_err, design};
 use crate::chain::SerialChain;
 use crate::korayem::branch::{search_params, smoothest_knots};
 use crate::korayem::path::JointTrajectory;
@@ -21,10 +21,10 @@ pub(super) fn run_joints(ctx: &FigureContext) -> Result<Figure, FigureError> {
 
 fn joints_figure<const N: usize>(
     chain: &SerialChain<N>,
-    d: &KinematicsDesign,
+    d: &Design,
     ctx: &FigureContext,
 ) -> Result<Figure, FigureError> {
-    let seed: SVector<f64, N> = match &d.seed {
+    let seed: SVector<f64, N> = match &d.seed() {
         Some(v) if v.len() == N => SVector::from_fn(|i, _| match chain.links()[i].joint {
             JointKind::Revolute => v[i].to_radians(),
             JointKind::Prismatic => v[i],
@@ -121,8 +121,8 @@ fn joints_figure<const N: usize>(
 
 /// The label of the continuation branch: from Table 2's base position (the paper's design) or
 /// from the design's own seed.
-pub(super) fn continuation_label(d: &KinematicsDesign) -> &'static str {
-    match &d.seed {
+pub(super) fn continuation_label(d: &Design) -> &'static str {
+    match &d.seed() {
         Some(v) if v.as_slice() == crate::korayem::model::BASE_POSITION_DEG.as_slice() => {
             "continuation branch from Table 2's base position"
         }

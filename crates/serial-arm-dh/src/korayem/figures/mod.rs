@@ -9,48 +9,15 @@
 //! | `korayem_fig7_torques` | Fig. 7 | joint torques along the path ([`super::torques`]), on both IK branches |
 //! | `korayem_time_law` | Fig. 7's experiment | peak torques against the push duration (the time law is assumed) |
 //!
-//! `--design FILE` takes a [`KinematicsDesign`] (TOML or JSON): any DH chain of 1 to 8 joints
-//! (`[chain]`, see [`crate::chain::ChainSpec`]), optionally the torso, the workspace settings,
-//! the path and the IK seed of its first point.
+//! `--design FILE` takes the mechanism's one [`Design`] (TOML or JSON): every part optional.
+//! With a general `chain` (a DH chain of 1 to 8 joints, [`crate::chain::ChainSpec`]) the
+//! kinematic figures run on it and the two torque figures report that they do not apply
+//! ([`FigureError::NotApplicable`]).
 
-use serde::{Deserialize, Serialize};
 use workspace_sweep::figure::{FigureContext, FigureError, FigureSpec};
 
-use super::model;
-use super::path::PropulsionPath;
-use crate::chain::ChainSpec;
+pub use super::design::Design;
 use crate::error::ArmError;
-use crate::workspace::Torso;
-
-/// A user's design for the kinematic figures.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct KinematicsDesign {
-    /// The chain.
-    pub chain: ChainSpec,
-    /// The body (default: [`model::torso`], the assumed torso).
-    #[serde(default = "model::torso")]
-    pub torso: Torso,
-    /// The path (default: the paper's).
-    #[serde(default)]
-    pub path: PropulsionPath,
-    /// Seed of the first path point's inverse kinematics, one value per joint (deg for a
-    /// revolute joint, m for a prismatic one); default: mid-range.
-    #[serde(default)]
-    pub seed: Option<Vec<f64>>,
-}
-
-impl Default for KinematicsDesign {
-    /// Korayem's arm, the default torso and path, seeded from the base position of Table 2.
-    fn default() -> Self {
-        Self {
-            chain: model::arm().to_spec(),
-            torso: model::torso(),
-            path: PropulsionPath::default(),
-            seed: Some(model::BASE_POSITION_DEG.to_vec()),
-        }
-    }
-}
 
 /// Every figure of this crate, in the order `cargo xtask figures --list` shows them.
 pub fn figures() -> Vec<FigureSpec> {
@@ -95,7 +62,7 @@ pub(crate) fn compute_err(e: ArmError) -> FigureError {
 /// Runs `$body` with `$chain: SerialChain<N>` built from the design for its joint count.
 macro_rules! with_chain {
     ($design:expr, |$chain:ident| $body:expr) => {{
-        let spec = &$design.chain;
+        let spec = $design.kinematic_chain().map_err(compute_err)?;
         match spec.dof() {
             1 => {
                 let $chain = spec.build::<1>().map_err(compute_err)?;
@@ -137,8 +104,19 @@ macro_rules! with_chain {
     }};
 }
 
-pub(crate) fn design(ctx: &FigureContext) -> Result<KinematicsDesign, FigureError> {
-    ctx.design_or(KinematicsDesign::default)
+/// The design of `ctx` (the paper's without one).
+pub(crate) fn design(ctx: &FigureContext) -> Result<Design, FigureError> {
+    ctx.design_or(Design::default)
+}
+
+/// The design of `ctx` for a figure that needs Korayem's arm: a general chain does not apply.
+pub(crate) fn korayem_design(ctx: &FigureContext) -> Result<Design, FigureError> {
+    let d = design(ctx)?;
+    if d.is_korayem_arm() {
+        Ok(d)
+    } else {
+        Err(FigureError::NotApplicable(super::design::NEEDS_KORAYEM_ARM.into()))
+    }
 }
 
 mod joints;
@@ -148,4 +126,4 @@ mod torques;
 mod workspace;
 
 pub use time_law::time_law_figure_spec;
-pub use torques::{TorqueDesign, torque_figure_spec};
+pub use torques::torque_figure_spec;

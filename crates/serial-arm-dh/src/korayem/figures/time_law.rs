@@ -10,14 +10,15 @@
 
 use workspace_sweep::figure::{Column, Figure, FigureContext, FigureError, FigureSpec, Headline, Table};
 
-use super::torques::{CONTINUATION, TorqueDesign, branch_knots, peaks, push_torques};
+use super::torques::{CONTINUATION, branch_knots, peaks, push_torques};
+use super::{Design, korayem_design};
 use crate::korayem::torques::PropulsionSample;
 
 /// The push durations shown (s), with the design's own added if it is not among them.
 pub const DURATIONS_S: [f64; 4] = [0.25, 0.5, 1.0, 2.0];
 
 /// Peak over a push of the inertial torque `|τ_free − G|` (N m).
-fn inertial_peak(design: &TorqueDesign, rows: &[PropulsionSample<6>]) -> Result<f64, FigureError> {
+fn inertial_peak(design: &Design, rows: &[PropulsionSample<6>]) -> Result<f64, FigureError> {
     let chain = crate::korayem::anthropometry::korayem_dynamic_chain_with(&design.geometry, &design.body)
         .map_err(|e| FigureError::Compute(e.to_string()))?;
     rows.iter().try_fold(0.0f64, |m, r| {
@@ -27,7 +28,7 @@ fn inertial_peak(design: &TorqueDesign, rows: &[PropulsionSample<6>]) -> Result<
 }
 
 fn compute(ctx: &FigureContext) -> Result<Figure, FigureError> {
-    let design: TorqueDesign = ctx.design_or(TorqueDesign::default)?;
+    let design = korayem_design(ctx)?;
     let knots = branch_knots(&design, ctx.resolution)?;
     let samples = ctx.resolution.pick(11, 101);
     let mut durations = DURATIONS_S.to_vec();
@@ -80,7 +81,7 @@ fn compute(ctx: &FigureContext) -> Result<Figure, FigureError> {
 }
 
 /// The time-law figure, id `korayem_time_law`: peak torques of the propulsion experiment
-/// against the push duration. Honours `ctx.design` as a [`TorqueDesign`].
+/// against the push duration. Honours `ctx.design` as a [`Design`].
 pub fn time_law_figure_spec() -> FigureSpec {
     FigureSpec {
         id: "korayem_time_law",
@@ -102,7 +103,7 @@ mod tests {
     /// with `G` from the Lagrangian form (independent of the Newton-Euler torques).
     #[test]
     fn inertial_torques_scale_with_the_inverse_square_of_the_duration() {
-        let design = TorqueDesign::default();
+        let design = Design::default();
         let chain = korayem_dynamic_chain_with(&design.geometry, &design.body).unwrap();
         let knots = branch_knots(&design, Resolution::Snapshot).unwrap();
         for k in &knots {

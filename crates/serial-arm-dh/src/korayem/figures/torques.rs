@@ -4,33 +4,17 @@
 //! ([`crate::korayem::branch`]) and, for comparison, on the continuation branch from Table 2's
 //! base position.
 
-use crate::korayem::anthropometry::{BodyParams, korayem_dynamic_chain_with};
+use super::{Design, korayem_design};
+use crate::korayem::anthropometry::korayem_dynamic_chain_with;
 use crate::korayem::branch::{search_params, smoothest_knots};
-use crate::korayem::model::{self, Joints, KorayemGeometry};
-use crate::korayem::path::{JointTrajectory, PropulsionPath};
-use crate::korayem::torques::{HandRimForce, PropulsionSample, propulsion_torques, spline_states};
+use crate::korayem::model::{self, Joints};
+use crate::korayem::path::JointTrajectory;
+use crate::korayem::torques::{PropulsionSample, propulsion_torques, spline_states};
 use crate::path_search::largest_step;
-use serde::{Deserialize, Serialize};
 use workspace_sweep::figure::{
     Column, Figure, FigureContext, FigureError, FigureSpec, Headline, Plot, Resolution, Series, SeriesStyle,
     Table,
 };
-
-/// The design a user's `--design FILE` gives the torque figure: every part optional (the
-/// paper's lengths, de Leva's reference male, the paper's path, the assumed rim force).
-/// Unknown keys are errors (a misspelled table must not silently fall back to the paper's).
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
-pub struct TorqueDesign {
-    /// Link lengths (m).
-    pub geometry: KorayemGeometry,
-    /// The subject (de Leva's tables).
-    pub body: BodyParams,
-    /// The hand-rim arc and the push duration.
-    pub path: PropulsionPath,
-    /// The assumed hand-rim force.
-    pub rim_force: HandRimForce,
-}
 
 /// Time samples of the push: few for snapshots, 1 per 5 ms at full resolution.
 fn samples(ctx: &FigureContext) -> usize {
@@ -39,10 +23,7 @@ fn samples(ctx: &FigureContext) -> usize {
 
 /// The joints at the digitised points on the two branches: `[smoothest, continuation from
 /// Table 2's base position]` ([`crate::korayem::branch`], [`JointTrajectory::new`]).
-pub(crate) fn branch_knots(
-    design: &TorqueDesign,
-    resolution: Resolution,
-) -> Result<[Vec<Joints>; 2], FigureError> {
+pub(crate) fn branch_knots(design: &Design, resolution: Resolution) -> Result<[Vec<Joints>; 2], FigureError> {
     let arm = model::arm_with(&design.geometry).map_err(|e| err(&e))?;
     let base = model::base_position();
     let smooth =
@@ -53,7 +34,7 @@ pub(crate) fn branch_knots(
 
 /// The torques of a push of `duration_s` through `knots` at `samples` instants.
 pub(crate) fn push_torques(
-    design: &TorqueDesign,
+    design: &Design,
     knots: &[Joints],
     duration_s: f64,
     samples: usize,
@@ -79,7 +60,7 @@ pub(crate) fn peaks(rows: &[PropulsionSample<6>]) -> (f64, f64) {
 pub(crate) const CONTINUATION: &str = "continuation branch from Table 2's base position";
 
 fn compute(ctx: &FigureContext) -> Result<Figure, FigureError> {
-    let design: TorqueDesign = ctx.design_or(TorqueDesign::default)?;
+    let design = korayem_design(ctx)?;
     let knots = branch_knots(&design, ctx.resolution)?;
     let [rows, alt] =
         [&knots[0], &knots[1]].map(|k| push_torques(&design, k, design.path.duration_s, samples(ctx)));
@@ -188,7 +169,7 @@ fn compute(ctx: &FigureContext) -> Result<Figure, FigureError> {
 
 /// The torque figure, id `korayem_fig7_torques`: the joint torques of Eq. (5-1) along the
 /// propulsion path of Fig. 5, without and with a hand-rim force. Honours `ctx.design` as a
-/// [`TorqueDesign`] and `ctx.resolution` (11 time samples for snapshots, 101 in full).
+/// [`Design`] and `ctx.resolution` (11 time samples for snapshots, 101 in full).
 pub fn torque_figure_spec() -> FigureSpec {
     FigureSpec {
         id: "korayem_fig7_torques",
