@@ -2,11 +2,11 @@
 //!
 //! PyO3 bindings, built by maturin into the `shoulder_kinematics` package (`pip install
 //! ./python`). The library crates are bound as they are: each mechanism's design type and
-//! kinematics ([`shoulder`], [`arm`]), the general DH chain and its dynamics ([`chain`]), and
-//! design exploration through each crate's metric registration ([`explore`]). numpy arrays go
-//! in and out ([`arrays`]); batch calls release the GIL and run on rayon; every library error
+//! kinematics (`shoulder`, `arm`), the general DH chain and its dynamics (`chain`), and
+//! design exploration through each crate's metric registration (`explore`). numpy arrays go
+//! in and out (`arrays`); batch calls release the GIL and run on rayon; every library error
 //! becomes a Python exception with the library's message, and a panic an `InternalError`
-//! ([`errors`]).
+//! (`errors`).
 
 mod arm;
 mod arrays;
