@@ -24,7 +24,8 @@ fn inputs_vec(x: &ActuatorInputs) -> Vec<f64> {
 
 fn joints_of(shoulder: &Matrix<'_>, theta: &Vector<'_>) -> PyResult<JointAngles> {
     let r = arrays::rotation("shoulder", &shoulder.as_array())?;
-    let [theta1, theta2, theta3] = arrays::fixed::<3>("theta (theta_1, theta_2, theta_3)", &theta.as_array())?;
+    let [theta1, theta2, theta3] =
+        arrays::fixed::<3>("theta (theta_1, theta_2, theta_3)", &theta.as_array())?;
     Ok(JointAngles { shoulder: Rotation3::from_matrix_unchecked(r), theta1, theta2, theta3 })
 }
 
@@ -91,30 +92,51 @@ impl ActuatedArm {
     }
 
     /// The inputs (6,) of a joint configuration, checked against the strokes and ranges.
-    fn actuators_of<'py>(&self, py: Python<'py>, shoulder: Matrix<'_>, theta: Vector<'_>) -> PyResult<Bound<'py, numpy::PyArray1<f64>>> {
+    fn actuators_of<'py>(
+        &self,
+        py: Python<'py>,
+        shoulder: Matrix<'_>,
+        theta: Vector<'_>,
+    ) -> PyResult<Bound<'py, numpy::PyArray1<f64>>> {
         let q = joints_of(&shoulder, &theta)?;
         Ok(arrays::vec1(py, inputs_vec(&self.arm.actuators_of(&q).py()?)))
     }
 
     /// The tool pose g_T^s (4, 4, mm) of a joint configuration.
-    fn tool<'py>(&self, py: Python<'py>, shoulder: Matrix<'_>, theta: Vector<'_>) -> PyResult<Bound<'py, numpy::PyArray2<f64>>> {
+    fn tool<'py>(
+        &self,
+        py: Python<'py>,
+        shoulder: Matrix<'_>,
+        theta: Vector<'_>,
+    ) -> PyResult<Bound<'py, numpy::PyArray2<f64>>> {
         let q = joints_of(&shoulder, &theta)?;
         arrays::mat(py, arrays::iso16(&self.arm.chain().tool(&q).py()?).to_vec(), 4, 4)
     }
 
     /// Every frame (6, 4, 4) of a joint configuration, in the order of `frame_names`: the
     /// scene data of the arm's serial chain.
-    fn frames<'py>(&self, py: Python<'py>, shoulder: Matrix<'_>, theta: Vector<'_>) -> PyResult<Bound<'py, numpy::PyArrayDyn<f64>>> {
+    fn frames<'py>(
+        &self,
+        py: Python<'py>,
+        shoulder: Matrix<'_>,
+        theta: Vector<'_>,
+    ) -> PyResult<Bound<'py, numpy::PyArrayDyn<f64>>> {
         let q = joints_of(&shoulder, &theta)?;
         let f = self.arm.chain().frames(&q).py()?;
         arrays::shaped(py, f.iter().flat_map(arrays::iso16).collect(), &[6, 4, 4])
     }
 
     /// The shoulder's leg Jacobian ∂(d_S1, d_S2, d_S3)/∂ω (3, 3, mm/rad) at rotation R_e^s.
-    fn shoulder_jacobian<'py>(&self, py: Python<'py>, shoulder: Matrix<'_>) -> PyResult<Bound<'py, numpy::PyArray2<f64>>> {
+    fn shoulder_jacobian<'py>(
+        &self,
+        py: Python<'py>,
+        shoulder: Matrix<'_>,
+    ) -> PyResult<Bound<'py, numpy::PyArray2<f64>>> {
         let r = arrays::rotation("shoulder", &shoulder.as_array())?;
         // The rotation check of a configuration (finite, orthonormal to 1e-9, det +1).
-        JointAngles { shoulder: Rotation3::from_matrix_unchecked(r), theta1: 0.0, theta2: 0.0, theta3: 0.0 }.check().py()?;
+        JointAngles { shoulder: Rotation3::from_matrix_unchecked(r), theta1: 0.0, theta2: 0.0, theta3: 0.0 }
+            .check()
+            .py()?;
         let j = self.arm.shoulder().legs().jacobian(&Rotation3::from_matrix_unchecked(r));
         arrays::mat(py, arrays::m3(&j), 3, 3)
     }
@@ -133,7 +155,12 @@ impl ActuatedArm {
 
     /// The design's metrics at a resolution ('test', 'default', 'full'): a dict name -> value.
     #[pyo3(signature = (resolution="default", groups=None))]
-    fn metrics<'py>(&self, py: Python<'py>, resolution: &str, groups: Option<Vec<String>>) -> PyResult<Bound<'py, PyDict>> {
+    fn metrics<'py>(
+        &self,
+        py: Python<'py>,
+        resolution: &str,
+        groups: Option<Vec<String>>,
+    ) -> PyResult<Bound<'py, PyDict>> {
         let v = workspace_sweep::explore::metric::design_to_value(self.arm.design());
         crate::explore::metrics_of(py, "actuated-arm", &v, resolution, groups)
     }

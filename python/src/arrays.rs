@@ -3,7 +3,9 @@
 //! copied), its shape checked, and its size capped before anything is allocated.
 
 use numpy::ndarray::{ArrayView1, ArrayView2, ArrayViewD};
-use numpy::{AllowTypeChange, IntoPyArray, PyArray1, PyArray2, PyArrayDyn, PyArrayLike1, PyArrayLike2, PyArrayLikeDyn};
+use numpy::{
+    AllowTypeChange, IntoPyArray, PyArray1, PyArray2, PyArrayDyn, PyArrayLike1, PyArrayLike2, PyArrayLikeDyn,
+};
 use pyo3::prelude::*;
 
 use crate::errors::input;
@@ -15,6 +17,8 @@ pub const MAX_BATCH: usize = 1 << 26;
 pub type Vector<'py> = PyArrayLike1<'py, f64, AllowTypeChange>;
 /// A 2-D float array argument.
 pub type Matrix<'py> = PyArrayLike2<'py, f64, AllowTypeChange>;
+/// Two results (a batch's values and its errors).
+pub type ArrayPair<'py> = (Bound<'py, PyArrayDyn<f64>>, Bound<'py, PyArrayDyn<f64>>);
 /// A float array argument of any dimension.
 pub type Tensor<'py> = PyArrayLikeDyn<'py, f64, AllowTypeChange>;
 
@@ -56,7 +60,9 @@ pub fn transform(name: &str, a: &ArrayView2<'_, f64>) -> PyResult<([[f64; 3]; 3]
     if r == 4 {
         let last = [a[(3, 0)], a[(3, 1)], a[(3, 2)], a[(3, 3)]];
         if last != [0.0, 0.0, 0.0, 1.0] {
-            return Err(input(format!("{name}: the last row of a homogeneous transform must be [0, 0, 0, 1], got {last:?}")));
+            return Err(input(format!(
+                "{name}: the last row of a homogeneous transform must be [0, 0, 0, 1], got {last:?}"
+            )));
         }
     }
     Ok((core::array::from_fn(|i| core::array::from_fn(|j| a[(i, j)])), core::array::from_fn(|i| a[(i, 3)])))
@@ -97,10 +103,22 @@ pub fn mat<'py>(py: Python<'py>, v: Vec<f64>, r: usize, c: usize) -> PyResult<Bo
 /// A 4x4 homogeneous matrix, row-major, from a rotation (row-major) and a translation.
 pub fn homogeneous(r: &nalgebra::Matrix3<f64>, p: &nalgebra::Vector3<f64>) -> [f64; 16] {
     [
-        r[(0, 0)], r[(0, 1)], r[(0, 2)], p[0],
-        r[(1, 0)], r[(1, 1)], r[(1, 2)], p[1],
-        r[(2, 0)], r[(2, 1)], r[(2, 2)], p[2],
-        0.0, 0.0, 0.0, 1.0,
+        r[(0, 0)],
+        r[(0, 1)],
+        r[(0, 2)],
+        p[0],
+        r[(1, 0)],
+        r[(1, 1)],
+        r[(1, 2)],
+        p[1],
+        r[(2, 0)],
+        r[(2, 1)],
+        r[(2, 2)],
+        p[2],
+        0.0,
+        0.0,
+        0.0,
+        1.0,
     ]
 }
 

@@ -44,7 +44,8 @@ impl Kind {
 static ERRORS_MODULE: PyOnceLock<Py<PyModule>> = PyOnceLock::new();
 
 fn class(py: Python<'_>, kind: Kind) -> PyResult<Bound<'_, PyType>> {
-    let module = ERRORS_MODULE.get_or_try_init(py, || py.import("shoulder_kinematics.errors").map(Bound::unbind))?;
+    let module =
+        ERRORS_MODULE.get_or_try_init(py, || py.import("shoulder_kinematics.errors").map(Bound::unbind))?;
     Ok(module.bind(py).getattr(kind.class_name())?.cast_into::<PyType>()?)
 }
 
@@ -141,9 +142,11 @@ impl Classify for serial_arm_dh::dynamics::DynamicsError {
     fn kind(&self) -> Kind {
         use serial_arm_dh::dynamics::DynamicsError as E;
         match self {
-            E::Input(_) | E::BadMass { .. } | E::BadInertia { .. } | E::LengthMismatch { .. } | E::Segment { .. } => {
-                Kind::Input
-            }
+            E::Input(_)
+            | E::BadMass { .. }
+            | E::BadInertia { .. }
+            | E::LengthMismatch { .. }
+            | E::Segment { .. } => Kind::Input,
             E::SingularMassMatrix { .. } => Kind::Singular,
             E::Kinematics(a) => a.kind(),
             _ => Kind::Computation,
@@ -162,7 +165,9 @@ impl Classify for actuated_arm::ArmError {
             | E::AmbiguousAngle { .. }
             | E::AngleOutOfRange { .. }
             | E::ElbowMismatch { .. } => Kind::Input,
-            E::NotAssemblable { .. } | E::Unreachable { .. } | E::NoInverseSolution { .. } => Kind::Unreachable,
+            E::NotAssemblable { .. } | E::Unreachable { .. } | E::NoInverseSolution { .. } => {
+                Kind::Unreachable
+            }
             E::NotConverged { .. } => Kind::Convergence,
             E::Kin(k) => k.kind(),
             _ => Kind::Computation,
@@ -204,7 +209,10 @@ pub fn detached<T: Send>(py: Python<'_>, f: impl FnOnce() -> Result<T, Fault> + 
         Ok(Err(fault)) => Err(py_err(fault.kind, fault.message)),
         Err(payload) => Err(py_err(
             Kind::Internal,
-            format!("internal error (a panic in the Rust library, please report it): {}", panic_message(&*payload)),
+            format!(
+                "internal error (a panic in the Rust library, please report it): {}",
+                panic_message(&*payload)
+            ),
         )),
     }
 }

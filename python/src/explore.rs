@@ -68,7 +68,12 @@ fn group_indices(spec: &MechanismSpec, groups: Option<Vec<String>>) -> PyResult<
 }
 
 /// The metrics of the groups of one design: (name, value) in registry order.
-fn evaluate_design(spec: &MechanismSpec, design: &Value, res: MetricResolution, groups: &[usize]) -> Result<Vec<(&'static str, f64)>, String> {
+fn evaluate_design(
+    spec: &MechanismSpec,
+    design: &Value,
+    res: MetricResolution,
+    groups: &[usize],
+) -> Result<Vec<(&'static str, f64)>, String> {
     (spec.check)(design).map_err(|e| format!("design validation: {e}"))?;
     let mut out = Vec::new();
     for &g in groups {
@@ -80,7 +85,13 @@ fn evaluate_design(spec: &MechanismSpec, design: &Value, res: MetricResolution, 
 }
 
 /// One design's metrics as a dict (the `metrics` method of each mechanism class).
-pub fn metrics_of<'py>(py: Python<'py>, mech: &str, design: &Value, res: &str, groups: Option<Vec<String>>) -> PyResult<Bound<'py, PyDict>> {
+pub fn metrics_of<'py>(
+    py: Python<'py>,
+    mech: &str,
+    design: &Value,
+    res: &str,
+    groups: Option<Vec<String>>,
+) -> PyResult<Bound<'py, PyDict>> {
     let spec = mechanism(mech)?;
     let res = resolution(res)?;
     let groups = group_indices(&spec, groups)?;
@@ -123,10 +134,17 @@ pub fn paper_design<'py>(py: Python<'py>, mechanism: &str) -> PyResult<Bound<'py
 }
 
 /// The design values of a list of override dicts, each merged onto the paper's design.
-fn overrides(py: Python<'_>, spec: &MechanismSpec, designs: &Bound<'_, PyList>) -> PyResult<Vec<Result<Value, String>>> {
+fn overrides(
+    py: Python<'_>,
+    spec: &MechanismSpec,
+    designs: &Bound<'_, PyList>,
+) -> PyResult<Vec<Result<Value, String>>> {
     let n = designs.len();
     if n > workspace_sweep::explore::space::MAX_DESIGNS {
-        return Err(input(format!("{n} designs is above the limit {}", workspace_sweep::explore::space::MAX_DESIGNS)));
+        return Err(input(format!(
+            "{n} designs is above the limit {}",
+            workspace_sweep::explore::space::MAX_DESIGNS
+        )));
     }
     designs
         .iter()
@@ -146,7 +164,11 @@ fn overrides(py: Python<'_>, spec: &MechanismSpec, designs: &Bound<'_, PyList>) 
 
 /// The dict `evaluate` returns: one float array per metric (NaN where the design is invalid),
 /// `valid` (bool array) and `error` (the reason, '' where valid).
-fn result_dict<'py>(py: Python<'py>, names: &[&str], rows: Vec<Result<Vec<f64>, String>>) -> PyResult<Bound<'py, PyDict>> {
+fn result_dict<'py>(
+    py: Python<'py>,
+    names: &[&str],
+    rows: Vec<Result<Vec<f64>, String>>,
+) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
     for (k, name) in names.iter().enumerate() {
         let col: Vec<f64> = rows.iter().map(|r| r.as_ref().map_or(f64::NAN, |v| v[k])).collect();
@@ -174,16 +196,20 @@ pub fn evaluate<'py>(
     groups: Option<Vec<String>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     if let Ok(space) = mechanism.cast::<Space>() {
-        let x: Matrix<'_> = designs.extract().map_err(|_| input("designs: a Space takes an (N, k) array of parameter values"))?;
+        let x: Matrix<'_> = designs
+            .extract()
+            .map_err(|_| input("designs: a Space takes an (N, k) array of parameter values"))?;
         return space.get().evaluate_array(py, x, resolution);
     }
-    let name: String = mechanism.extract().map_err(|_| input("mechanism: expected a mechanism name or a Space"))?;
+    let name: String =
+        mechanism.extract().map_err(|_| input("mechanism: expected a mechanism name or a Space"))?;
     let spec = self::mechanism(&name)?;
     let res = self::resolution(resolution.unwrap_or("default"))?;
     let groups = group_indices(&spec, groups)?;
     let list = designs.cast::<PyList>().map_err(|_| input("designs: expected a list of dicts"))?;
     let values = overrides(py, &spec, list)?;
-    let names: Vec<&str> = groups.iter().flat_map(|&g| spec.groups[g].metrics.iter().map(|m| m.name)).collect();
+    let names: Vec<&str> =
+        groups.iter().flat_map(|&g| spec.groups[g].metrics.iter().map(|m| m.name)).collect();
     let rows = detached(py, || {
         Ok(values
             .par_iter()
@@ -205,11 +231,19 @@ pub struct Space {
 }
 
 impl Space {
-    fn evaluate_array<'py>(&self, py: Python<'py>, x: Matrix<'_>, resolution: Option<&str>) -> PyResult<Bound<'py, PyDict>> {
+    fn evaluate_array<'py>(
+        &self,
+        py: Python<'py>,
+        x: Matrix<'_>,
+        resolution: Option<&str>,
+    ) -> PyResult<Bound<'py, PyDict>> {
         let k = self.space.parameters.len();
         let (n, v) = arrays::rows("designs", &x.as_array(), k)?;
         if n > workspace_sweep::explore::space::MAX_DESIGNS {
-            return Err(input(format!("{n} designs is above the limit {}", workspace_sweep::explore::space::MAX_DESIGNS)));
+            return Err(input(format!(
+                "{n} designs is above the limit {}",
+                workspace_sweep::explore::space::MAX_DESIGNS
+            )));
         }
         let res = match resolution {
             Some(r) => self::resolution(r)?,
@@ -217,7 +251,12 @@ impl Space {
         };
         let space = &self.space;
         let records: Vec<Record> = detached(py, || {
-            Ok(v.par_chunks(k.max(1)).take(n).enumerate().with_max_len(1).map(|(i, row)| evaluate_at(space, Origin::Sample(i), row.to_vec(), res)).collect())
+            Ok(v.par_chunks(k.max(1))
+                .take(n)
+                .enumerate()
+                .with_max_len(1)
+                .map(|(i, row)| evaluate_at(space, Origin::Sample(i), row.to_vec(), res))
+                .collect())
         })?;
         let names: Vec<&str> = space.metrics.iter().map(|m| m.name).collect();
         let rows: Vec<Result<Vec<f64>, String>> = records
@@ -228,7 +267,10 @@ impl Space {
             })
             .collect();
         let d = result_dict(py, &names, rows)?;
-        d.set_item("feasible", numpy::PyArray1::from_vec(py, records.iter().map(Record::is_feasible).collect()))?;
+        d.set_item(
+            "feasible",
+            numpy::PyArray1::from_vec(py, records.iter().map(Record::is_feasible).collect()),
+        )?;
         d.set_item("status", records.iter().map(|r| r.status.reason().to_string()).collect::<Vec<_>>())?;
         Ok(d)
     }
@@ -239,7 +281,12 @@ impl Space {
     /// A space from a space file (path) or its text with a name (`text=...`, `name=...`).
     #[new]
     #[pyo3(signature = (path=None, text=None, name="space.toml"))]
-    fn new(py: Python<'_>, path: Option<&Bound<'_, PyAny>>, text: Option<String>, name: &str) -> PyResult<Self> {
+    fn new(
+        py: Python<'_>,
+        path: Option<&Bound<'_, PyAny>>,
+        text: Option<String>,
+        name: &str,
+    ) -> PyResult<Self> {
         let file = match (path, text) {
             (Some(p), None) => design_file(py, Some(p))?.ok_or_else(|| input("path: None"))?,
             (None, Some(t)) => DesignFile { path: name.into(), text: t },
@@ -280,7 +327,12 @@ impl Space {
         self.space
             .objectives
             .iter()
-            .map(|&(c, d)| (self.space.metrics[c].name, if d.to_cost(1.0) < 0.0 { "maximize".into() } else { "minimize".into() }))
+            .map(|&(c, d)| {
+                (
+                    self.space.metrics[c].name,
+                    if d.to_cost(1.0) < 0.0 { "maximize".into() } else { "minimize".into() },
+                )
+            })
             .collect()
     }
 

@@ -17,7 +17,9 @@ fn form(name: &str) -> PyResult<CentralLeg> {
     match name {
         "fixed" => Ok(CentralLeg::Fixed),
         "control_law" => Ok(CentralLeg::ControlLaw),
-        other => Err(input(format!("form {other:?}: expected 'fixed' (Eqs. 16-18 as printed) or 'control_law'"))),
+        other => {
+            Err(input(format!("form {other:?}: expected 'fixed' (Eqs. 16-18 as printed) or 'control_law'")))
+        }
     }
 }
 
@@ -66,7 +68,14 @@ impl ParallelShoulder {
     fn geometry<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let d = PyDict::new(py);
         let m = &self.m;
-        for (k, v) in [("h", m.h()), ("a", m.a()), ("l0_min", m.l0_min()), ("l0_max", m.l0_max()), ("phi_max", m.phi_max()), ("phi_r0", m.phi_r0())] {
+        for (k, v) in [
+            ("h", m.h()),
+            ("a", m.a()),
+            ("l0_min", m.l0_min()),
+            ("l0_max", m.l0_max()),
+            ("phi_max", m.phi_max()),
+            ("phi_r0", m.phi_r0()),
+        ] {
             d.set_item(k, v)?;
         }
         d.set_item("base_points", points(py, self.m.base_points())?)?;
@@ -75,20 +84,31 @@ impl ParallelShoulder {
     }
 
     /// Inverse kinematics (Eqs. 7-14): the actuator lengths [l0, l1, l2, l3] of a pose.
-    fn inverse<'py>(&self, py: Python<'py>, angles: Vector<'_>) -> PyResult<Bound<'py, numpy::PyArray1<f64>>> {
+    fn inverse<'py>(
+        &self,
+        py: Python<'py>,
+        angles: Vector<'_>,
+    ) -> PyResult<Bound<'py, numpy::PyArray1<f64>>> {
         let a = self::angles(&angles)?;
         Ok(arrays::vec1(py, self.m.actuator_lengths(&a).py()?.to_vec()))
     }
 
     /// Inverse kinematics of every row of (M, 3) angles: (M, 4) lengths.
-    fn inverse_batch<'py>(&self, py: Python<'py>, angles: Matrix<'_>) -> PyResult<Bound<'py, numpy::PyArray2<f64>>> {
+    fn inverse_batch<'py>(
+        &self,
+        py: Python<'py>,
+        angles: Matrix<'_>,
+    ) -> PyResult<Bound<'py, numpy::PyArray2<f64>>> {
         let (n, a) = arrays::rows("angles", &angles.as_array(), 3)?;
         let m = &self.m;
         let v = detached(py, || {
             let rows: Vec<Result<[f64; 4], Fault>> = a
                 .par_chunks(3)
                 .enumerate()
-                .map(|(i, r)| m.actuator_lengths(&PlatformAngles::new(r[0], r[1], r[2])).map_err(|e| Fault::from(e).at(format!("row {i}"))))
+                .map(|(i, r)| {
+                    m.actuator_lengths(&PlatformAngles::new(r[0], r[1], r[2]))
+                        .map_err(|e| Fault::from(e).at(format!("row {i}")))
+                })
                 .collect();
             rows.into_iter().map(|r| r.map(Vec::from)).collect::<Result<Vec<_>, _>>().map(|v| v.concat())
         })?;
@@ -117,14 +137,24 @@ impl ParallelShoulder {
     /// The Jacobian J = ∂(l1, l2, l3)/∂(φ_F, φ_A, φ_R) (3, 3): form 'fixed' holds l0 as
     /// Eqs. (16)-(18) print it; 'control_law' is the total derivative with l0 of Eq. (13).
     #[pyo3(signature = (angles, form="fixed"))]
-    fn jacobian<'py>(&self, py: Python<'py>, angles: Vector<'_>, form: &str) -> PyResult<Bound<'py, numpy::PyArray2<f64>>> {
+    fn jacobian<'py>(
+        &self,
+        py: Python<'py>,
+        angles: Vector<'_>,
+        form: &str,
+    ) -> PyResult<Bound<'py, numpy::PyArray2<f64>>> {
         let (_, j) = self.m.jacobian(&self::angles(&angles)?, self::form(form)?).py()?;
         arrays::mat(py, arrays::m3(&j), 3, 3)
     }
 
     /// Jacobians of every row of (M, 3) angles: (M, 3, 3).
     #[pyo3(signature = (angles, form="fixed"))]
-    fn jacobian_batch<'py>(&self, py: Python<'py>, angles: Matrix<'_>, form: &str) -> PyResult<Bound<'py, numpy::PyArrayDyn<f64>>> {
+    fn jacobian_batch<'py>(
+        &self,
+        py: Python<'py>,
+        angles: Matrix<'_>,
+        form: &str,
+    ) -> PyResult<Bound<'py, numpy::PyArrayDyn<f64>>> {
         let (n, a) = arrays::rows("angles", &angles.as_array(), 3)?;
         let f = self::form(form)?;
         let m = &self.m;
@@ -206,7 +236,12 @@ impl ParallelShoulder {
 
     /// The design's metrics at a resolution ('test', 'default', 'full'): a dict name -> value.
     #[pyo3(signature = (resolution="default", groups=None))]
-    fn metrics<'py>(&self, py: Python<'py>, resolution: &str, groups: Option<Vec<String>>) -> PyResult<Bound<'py, PyDict>> {
+    fn metrics<'py>(
+        &self,
+        py: Python<'py>,
+        resolution: &str,
+        groups: Option<Vec<String>>,
+    ) -> PyResult<Bound<'py, PyDict>> {
         let v = workspace_sweep::explore::metric::design_to_value(self.m.design());
         crate::explore::metrics_of(py, "parallel-shoulder", &v, resolution, groups)
     }

@@ -93,7 +93,7 @@ def test_messages_are_the_librarys(xtask, tmp_path):
         cli = e.stderr
     with pytest.raises(sk.InputError) as info:
         sk.ParallelShoulder(bad)
-    assert str(info.value).split(": ", 1)[-1] in cli
+    assert str(info.value) in cli
 
 
 @pytest.mark.parametrize("worker", [False, True])
@@ -109,7 +109,7 @@ def test_gil_is_released_during_a_long_batch():
     chain = sk.Chain.korayem()
     lim = chain.limits
     rng = np.random.default_rng(5)
-    targets = chain.position_batch(lim[:, 0] + (lim[:, 1] - lim[:, 0]) * rng.uniform(0.1, 0.9, (400, 6)))
+    targets = chain.position_batch(lim[:, 0] + (lim[:, 1] - lim[:, 0]) * rng.uniform(0.1, 0.9, (3000, 6)))
     ticks = []
     running = threading.Event()
     stop = threading.Event()

@@ -85,12 +85,10 @@ def test_parallel_shoulder_mjcf_and_reference_equal_the_clis(xtask, tmp_path):
 
 def test_actuated_arm_forward_inverse_round_trip():
     arm = sk.ActuatedArm()
-    x = np.array([260.0, 250.0, 270.0, 200.0, 0.1, 220.0])
-    try:
-        poses = arm.forward_all(x)
-    except sk.UnreachableError:
-        pytest.fail("the paper's design assembles these lengths")
-    assert poses
+    # The inputs of the paper's Fig. 12 (actuated_arm::figures::FIG12_INPUTS).
+    x = np.array([260.0, 260.0, 260.0, 310.0, np.pi / 2, 200.0])
+    poses = arm.forward_all(x)
+    assert len(poses) >= 2  # two shoulder assemblies (Fig. 8's +-psi)
     for p in poses:
         np.testing.assert_allclose(p["inputs"], x, atol=1e-9)
         np.testing.assert_allclose(arm.actuators_of(p["shoulder"], p["theta"]), x, atol=1e-9)

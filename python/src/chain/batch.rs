@@ -8,7 +8,7 @@ use rayon::prelude::*;
 use serial_arm_dh::SerialChain;
 use serial_arm_dh::inverse::{IkParams, solve_pose, solve_position};
 
-use super::{AnyChain, Chain, dispatch, ik_params, jac_rows, pose16, pose_of, seed_of};
+use super::{AnyChain, Chain, dispatch, ik_params, jac_rows, pose_of, pose16, seed_of};
 use crate::arrays::{self, Matrix, Tensor};
 use crate::errors::{Fault, detached, input};
 
@@ -68,7 +68,11 @@ fn jacobian_batch<const N: usize>(c: &SerialChain<N>, q: &[f64]) -> Result<Vec<f
 }
 
 /// The seeds of a batch: one row per target, or one seed for all, or the default.
-fn seed_rows<const N: usize>(c: &SerialChain<N>, seeds: &Option<(usize, Vec<f64>)>, m: usize) -> Result<Vec<f64>, Fault> {
+fn seed_rows<const N: usize>(
+    c: &SerialChain<N>,
+    seeds: &Option<(usize, Vec<f64>)>,
+    m: usize,
+) -> Result<Vec<f64>, Fault> {
     match seeds {
         Some((rows, s)) if *rows == m => Ok(s.clone()),
         Some((1, s)) => Ok(s.iter().copied().cycle().take(m * N).collect()),
@@ -115,7 +119,8 @@ fn ik_pose_batch<const N: usize>(
         if t[12..16] != [0.0, 0.0, 0.0, 1.0] {
             return Err(Fault::input("the last row of a homogeneous transform must be [0, 0, 0, 1]"));
         }
-        let pose = pose_of(core::array::from_fn(|i| core::array::from_fn(|j| t[4 * i + j])), [t[3], t[7], t[11]]);
+        let pose =
+            pose_of(core::array::from_fn(|i| core::array::from_fn(|j| t[4 * i + j])), [t[3], t[7], t[11]]);
         let sol = solve_pose(c, &pose, seed, p)?;
         out[..N].copy_from_slice(sol.joints.as_slice());
         out[N] = sol.pos_err_m;
@@ -162,7 +167,11 @@ fn dof(inner: &AnyChain) -> usize {
 /// The batch methods; `Chain`'s `#[pymethods]` (in `mod.rs`) call them.
 impl Chain {
     /// End poses of every row of `q` (M, dof): (M, 4, 4).
-    pub(super) fn batch_fk_batch<'py>(&self, py: Python<'py>, q: Matrix<'_>) -> PyResult<Bound<'py, numpy::PyArrayDyn<f64>>> {
+    pub(super) fn batch_fk_batch<'py>(
+        &self,
+        py: Python<'py>,
+        q: Matrix<'_>,
+    ) -> PyResult<Bound<'py, numpy::PyArrayDyn<f64>>> {
         let (m, q) = arrays::rows("q", &q.as_array(), dof(&self.inner))?;
         let inner = &self.inner;
         let v = detached(py, || dispatch!(inner, fk_batch(&q)))?;
@@ -170,7 +179,11 @@ impl Chain {
     }
 
     /// End points of every row of `q` (M, dof): (M, 3).
-    pub(super) fn batch_position_batch<'py>(&self, py: Python<'py>, q: Matrix<'_>) -> PyResult<Bound<'py, numpy::PyArray2<f64>>> {
+    pub(super) fn batch_position_batch<'py>(
+        &self,
+        py: Python<'py>,
+        q: Matrix<'_>,
+    ) -> PyResult<Bound<'py, numpy::PyArray2<f64>>> {
         let (m, q) = arrays::rows("q", &q.as_array(), dof(&self.inner))?;
         let inner = &self.inner;
         let v = detached(py, || dispatch!(inner, position_batch(&q)))?;
@@ -178,7 +191,11 @@ impl Chain {
     }
 
     /// Jacobians of every row of `q` (M, dof): (M, 6, dof).
-    pub(super) fn batch_jacobian_batch<'py>(&self, py: Python<'py>, q: Matrix<'_>) -> PyResult<Bound<'py, numpy::PyArrayDyn<f64>>> {
+    pub(super) fn batch_jacobian_batch<'py>(
+        &self,
+        py: Python<'py>,
+        q: Matrix<'_>,
+    ) -> PyResult<Bound<'py, numpy::PyArrayDyn<f64>>> {
         let n = dof(&self.inner);
         let (m, q) = arrays::rows("q", &q.as_array(), n)?;
         let inner = &self.inner;
@@ -197,7 +214,7 @@ impl Chain {
         tol: Option<f64>,
         max_iters: Option<usize>,
         restarts: Option<usize>,
-    ) -> PyResult<(Bound<'py, numpy::PyArrayDyn<f64>>, Bound<'py, numpy::PyArrayDyn<f64>>)> {
+    ) -> PyResult<arrays::ArrayPair<'py>> {
         let n = dof(&self.inner);
         let t = targets.as_array();
         let seeds = match seeds {
@@ -207,7 +224,11 @@ impl Chain {
                 match s.shape() {
                     [k] if *k == n => Some((1, s.iter().copied().collect())),
                     [m, k] if *k == n && *m <= arrays::MAX_BATCH => Some((*m, s.iter().copied().collect())),
-                    shape => return Err(input(format!("seeds: expected shape ({n},) or (M, {n}), got {shape:?}"))),
+                    shape => {
+                        return Err(input(format!(
+                            "seeds: expected shape ({n},) or (M, {n}), got {shape:?}"
+                        )));
+                    }
                 }
             }
         };
@@ -222,7 +243,9 @@ impl Chain {
                 let (m, flat) = arrays::transforms("targets", &t)?;
                 (m, n + 2, detached(py, || dispatch!(inner, ik_pose_batch(&flat, &seeds, &p)))?)
             }
-            shape => return Err(input(format!("targets: expected shape (M, 3) or (M, 4, 4), got {shape:?}"))),
+            shape => {
+                return Err(input(format!("targets: expected shape (M, 3) or (M, 4, 4), got {shape:?}")));
+            }
         };
         let mut q = Vec::with_capacity(m * n);
         let mut err = Vec::with_capacity(m * (width - n));

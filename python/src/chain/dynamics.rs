@@ -16,7 +16,7 @@ macro_rules! any_dynamics {
         #[derive(Debug, Clone)]
         pub enum AnyDynamics { $(
             #[doc = concat!("A chain of ", stringify!($n), " joints.")]
-            $v(DynamicChain<$n>)
+            $v(Box<DynamicChain<$n>>)
         ),* }
 
         impl AnyDynamics {
@@ -25,7 +25,7 @@ macro_rules! any_dynamics {
                     let inertia: [LinkInertia; $n] = inertia.try_into().map_err(|_| {
                         Fault::input(format!("inertia: {} links for a chain of {} joints", inertia.len(), $n))
                     })?;
-                    Ok(AnyDynamics::$v(DynamicChain::from_chain(c, inertia)?.with_gravity(gravity)?))
+                    Ok(AnyDynamics::$v(Box::new(DynamicChain::from_chain(c, inertia)?.with_gravity(gravity)?)))
                 })* }
             }
         }
@@ -37,14 +37,14 @@ macro_rules! any_dynamics {
 macro_rules! dyn_dispatch {
     ($c:expr, $f:ident($($arg:expr),*)) => {
         match $c {
-            AnyDynamics::C1(c) => $f(c, $($arg),*),
-            AnyDynamics::C2(c) => $f(c, $($arg),*),
-            AnyDynamics::C3(c) => $f(c, $($arg),*),
-            AnyDynamics::C4(c) => $f(c, $($arg),*),
-            AnyDynamics::C5(c) => $f(c, $($arg),*),
-            AnyDynamics::C6(c) => $f(c, $($arg),*),
-            AnyDynamics::C7(c) => $f(c, $($arg),*),
-            AnyDynamics::C8(c) => $f(c, $($arg),*),
+            AnyDynamics::C1(c) => $f(&**c, $($arg),*),
+            AnyDynamics::C2(c) => $f(&**c, $($arg),*),
+            AnyDynamics::C3(c) => $f(&**c, $($arg),*),
+            AnyDynamics::C4(c) => $f(&**c, $($arg),*),
+            AnyDynamics::C5(c) => $f(&**c, $($arg),*),
+            AnyDynamics::C6(c) => $f(&**c, $($arg),*),
+            AnyDynamics::C7(c) => $f(&**c, $($arg),*),
+            AnyDynamics::C8(c) => $f(&**c, $($arg),*),
         }
     };
 }
@@ -70,7 +70,11 @@ fn crba_one<const N: usize>(c: &DynamicChain<N>, q: &[f64]) -> Result<Vec<f64>, 
     Ok((0..N).flat_map(|i| (0..N).map(move |j| h[(i, j)])).collect())
 }
 
-fn rnea_rows<const N: usize>(c: &DynamicChain<N>, states: &[f64], w: Option<&Wrench>) -> Result<Vec<f64>, Fault> {
+fn rnea_rows<const N: usize>(
+    c: &DynamicChain<N>,
+    states: &[f64],
+    w: Option<&Wrench>,
+) -> Result<Vec<f64>, Fault> {
     batch(states, 3 * N, |s| rnea_one(c, s, w))
 }
 
@@ -79,7 +83,11 @@ fn crba_rows<const N: usize>(c: &DynamicChain<N>, q: &[f64]) -> Result<Vec<f64>,
 }
 
 /// `f` over the rows of `flat` (each `width` values), in parallel, results in row order.
-fn batch(flat: &[f64], width: usize, f: impl Fn(&[f64]) -> Result<Vec<f64>, Fault> + Sync) -> Result<Vec<f64>, Fault> {
+fn batch(
+    flat: &[f64],
+    width: usize,
+    f: impl Fn(&[f64]) -> Result<Vec<f64>, Fault> + Sync,
+) -> Result<Vec<f64>, Fault> {
     let rows: Vec<Result<Vec<f64>, Fault>> =
         flat.par_chunks(width).enumerate().map(|(i, r)| f(r).map_err(|e| e.at(format!("row {i}")))).collect();
     let mut out = Vec::new();
@@ -130,7 +138,13 @@ impl Dynamics {
     /// `inertias` (dof, 3, 3) kg m² about the centre of mass, `gravity` (3,) m/s² in the base.
     #[new]
     #[pyo3(signature = (chain, masses, coms, inertias, gravity=None))]
-    fn new(chain: &Chain, masses: Vector<'_>, coms: Matrix<'_>, inertias: Tensor<'_>, gravity: Option<Vector<'_>>) -> PyResult<Self> {
+    fn new(
+        chain: &Chain,
+        masses: Vector<'_>,
+        coms: Matrix<'_>,
+        inertias: Tensor<'_>,
+        gravity: Option<Vector<'_>>,
+    ) -> PyResult<Self> {
         let masses = masses.as_array();
         let n = masses.len();
         let (m, coms) = arrays::rows("coms", &coms.as_array(), 3)?;
@@ -167,7 +181,7 @@ impl Dynamics {
         };
         body.validate().py()?;
         let c = serial_arm_dh::korayem::anthropometry::korayem_dynamic_chain(&body).py()?;
-        Ok(Dynamics { inner: AnyDynamics::C6(c) })
+        Ok(Dynamics { inner: AnyDynamics::C6(Box::new(c)) })
     }
 
     /// Gravity in the base frame (m/s²).
@@ -223,7 +237,13 @@ impl Dynamics {
             return Err(input(format!("q, qd, qdd: {m}, {m2} and {m3} rows; they must be equal")));
         }
         let states: Vec<f64> = (0..m)
-            .flat_map(|i| q[i * n..(i + 1) * n].iter().chain(&qd[i * n..(i + 1) * n]).chain(&qdd[i * n..(i + 1) * n]).copied())
+            .flat_map(|i| {
+                q[i * n..(i + 1) * n]
+                    .iter()
+                    .chain(&qd[i * n..(i + 1) * n])
+                    .chain(&qdd[i * n..(i + 1) * n])
+                    .copied()
+            })
             .collect::<Vec<f64>>();
         let inner = &self.inner;
         let v = detached(py, || dyn_dispatch!(inner, rnea_rows(&states, w.as_ref())))?;
@@ -231,7 +251,11 @@ impl Dynamics {
     }
 
     /// Mass matrices of every row of q (M, dof): (M, dof, dof).
-    fn crba_batch<'py>(&self, py: Python<'py>, q: Matrix<'_>) -> PyResult<Bound<'py, numpy::PyArrayDyn<f64>>> {
+    fn crba_batch<'py>(
+        &self,
+        py: Python<'py>,
+        q: Matrix<'_>,
+    ) -> PyResult<Bound<'py, numpy::PyArrayDyn<f64>>> {
         let n = self.dof();
         let (m, q) = arrays::rows("q", &q.as_array(), n)?;
         let inner = &self.inner;

@@ -128,7 +128,10 @@ fn jacobian_one<const N: usize>(c: &SerialChain<N>, q: &[f64]) -> Result<Vec<f64
 }
 
 /// The seed: the given one, or the middle of the joint box (0 where a joint is unlimited).
-pub(crate) fn seed_of<const N: usize>(c: &SerialChain<N>, seed: Option<&[f64]>) -> Result<SVector<f64, N>, Fault> {
+pub(crate) fn seed_of<const N: usize>(
+    c: &SerialChain<N>,
+    seed: Option<&[f64]>,
+) -> Result<SVector<f64, N>, Fault> {
     match seed {
         Some(s) => joints::<N>("seed", s),
         None => Ok(SVector::from_fn(|i, _| {
@@ -162,7 +165,11 @@ fn ik_pose_one<const N: usize>(
     Ok((s.joints.as_slice().to_vec(), s.pos_err_m, s.ang_err_rad))
 }
 
-fn volume<const N: usize>(c: &SerialChain<N>, spec: &WorkspaceSpec, starts: usize) -> Result<[f64; 2], Fault> {
+fn volume<const N: usize>(
+    c: &SerialChain<N>,
+    spec: &WorkspaceSpec,
+    starts: usize,
+) -> Result<[f64; 2], Fault> {
     let w = sweep(c, spec)?;
     if starts == 0 {
         return Ok([w.free[0].volume(), w.with_torso[0].volume()]);
@@ -397,7 +404,9 @@ impl Chain {
         torso: Option<&str>,
         closure_starts: usize,
     ) -> PyResult<(f64, Option<f64>)> {
-        let given = torso.map(|t| serde_json::from_str::<Torso>(t).map_err(|e| input(format!("torso: {e}")))).transpose()?;
+        let given = torso
+            .map(|t| serde_json::from_str::<Torso>(t).map_err(|e| input(format!("torso: {e}"))))
+            .transpose()?;
         // Without a torso: a small one beyond the reach, which no link meets.
         let far = dispatch!(&self.inner, reach()) + 1.0;
         let body = given.unwrap_or(Torso {
@@ -408,7 +417,8 @@ impl Chain {
             z_min_m: far,
             z_max_m: far + 0.1,
         });
-        let spec = WorkspaceSpec { samples, coarsest_voxel_m: voxel_m, levels: 1, torso: body, section_z_m: 0.0 };
+        let spec =
+            WorkspaceSpec { samples, coarsest_voxel_m: voxel_m, levels: 1, torso: body, section_z_m: 0.0 };
         let inner = &self.inner;
         let [free, clear] = detached(py, || dispatch!(inner, volume(&spec, closure_starts)))?;
         Ok((free, given.map(|_| clear)))
@@ -433,12 +443,20 @@ impl Chain {
     }
 
     /// End points of every row of `q` (M, dof): (M, 3).
-    fn position_batch<'py>(&self, py: Python<'py>, q: Matrix<'_>) -> PyResult<Bound<'py, numpy::PyArray2<f64>>> {
+    fn position_batch<'py>(
+        &self,
+        py: Python<'py>,
+        q: Matrix<'_>,
+    ) -> PyResult<Bound<'py, numpy::PyArray2<f64>>> {
         self.batch_position_batch(py, q)
     }
 
     /// Jacobians of every row of `q` (M, dof): (M, 6, dof).
-    fn jacobian_batch<'py>(&self, py: Python<'py>, q: Matrix<'_>) -> PyResult<Bound<'py, numpy::PyArrayDyn<f64>>> {
+    fn jacobian_batch<'py>(
+        &self,
+        py: Python<'py>,
+        q: Matrix<'_>,
+    ) -> PyResult<Bound<'py, numpy::PyArrayDyn<f64>>> {
         self.batch_jacobian_batch(py, q)
     }
 
@@ -454,7 +472,7 @@ impl Chain {
         tol: Option<f64>,
         max_iters: Option<usize>,
         restarts: Option<usize>,
-    ) -> PyResult<(Bound<'py, numpy::PyArrayDyn<f64>>, Bound<'py, numpy::PyArrayDyn<f64>>)> {
+    ) -> PyResult<arrays::ArrayPair<'py>> {
         self.batch_ik_batch(py, targets, seeds, tol, max_iters, restarts)
     }
 
