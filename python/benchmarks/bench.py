@@ -36,7 +36,10 @@ def main():
     q1 = lim[:, 0] + (lim[:, 1] - lim[:, 0]) * rng.uniform(0, 1, 6)
 
     ours = best(lambda: chain.fk(q1), 20_000, args.repeat)
-    print(f"single FK, shoulder_kinematics Chain.fk:       {ours * 1e9:8.0f} ns/call")
+    print(f"single FK, shoulder_kinematics Chain.fk:       {ours * 1e9:8.0f} ns/call (a new (4, 4) array)")
+    buf = np.empty((4, 4))
+    ours = best(lambda: chain.fk(q1, out=buf), 20_000, args.repeat)
+    print(f"single FK, Chain.fk(q, out=buf):               {ours * 1e9:8.0f} ns/call (in place, as pin)")
     try:
         import pinocchio as pin
     except ImportError:

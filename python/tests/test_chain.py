@@ -43,6 +43,8 @@ def test_fk_matches_independent_dh(convention, rng):
         want = numpy_fk(TABLE, q, modified=convention == "modified", prismatic=(1,))
         np.testing.assert_allclose(chain.fk_all(q), want, atol=1e-12, rtol=0)
         np.testing.assert_allclose(chain.fk(q), want[-1], atol=1e-12, rtol=0)
+        buf = np.empty((4, 4))
+        assert chain.fk(q, out=buf) is buf and np.array_equal(buf, chain.fk(q))
 
 
 def test_jacobian_matches_finite_differences(rng):

@@ -9,6 +9,7 @@ mod dynamics;
 
 use kin_core::dh::{DhConvention, DhLink, DhParams, JointKind};
 use nalgebra::{SMatrix, SVector, Vector3};
+use numpy::PyArrayMethods;
 use pyo3::prelude::*;
 use serial_arm_dh::inverse::{IkParams, solve_pose, solve_position};
 use serial_arm_dh::workspace::{Torso, WorkspaceSpec, close, sweep};
@@ -327,12 +328,36 @@ impl Chain {
         serde_json::to_string(&s).unwrap_or_default()
     }
 
-    /// The end pose at q: a 4x4 homogeneous transform, base frame.
-    fn fk<'py>(&self, py: Python<'py>, q: Vector<'_>) -> PyResult<Bound<'py, numpy::PyArray2<f64>>> {
+    /// The end pose at q: a 4x4 homogeneous transform, base frame. With `out` (a writable,
+    /// C-contiguous (4, 4) float64 array) the pose is written there and `out` returned: no
+    /// allocation, as `pin.forwardKinematics` writes into its data.
+    #[pyo3(signature = (q, out=None))]
+    fn fk<'py>(
+        &self,
+        py: Python<'py>,
+        q: Vector<'_>,
+        out: Option<Bound<'py, numpy::PyArray2<f64>>>,
+    ) -> PyResult<Bound<'py, PyAny>> {
         let q = q.as_array();
         let q = q.as_slice().map_or_else(|| q.to_vec(), <[f64]>::to_vec);
         let t = dispatch!(&self.inner, fk_one(&q))?;
-        arrays::mat(py, t.to_vec(), 4, 4)
+        match out {
+            Some(o) => {
+                {
+                    let mut w = o.try_readwrite().map_err(|e| input(format!("out: {e}")))?;
+                    if w.as_array().dim() != (4, 4) {
+                        return Err(input(format!(
+                            "out: expected shape (4, 4), got {:?}",
+                            w.as_array().dim()
+                        )));
+                    }
+                    let s = w.as_slice_mut().map_err(|_| input("out: must be C-contiguous"))?;
+                    s.copy_from_slice(&t);
+                }
+                Ok(o.into_any())
+            }
+            None => Ok(arrays::mat(py, t.to_vec(), 4, 4)?.into_any()),
+        }
     }
 
     /// Every frame at q, (dof + 1, 4, 4): the base (identity), then frames 1 to dof.
