@@ -28,7 +28,7 @@ def main():
     volume, _ = arm.workspace_volume(samples=20_000, voxel_m=0.04)
     fig = plt.figure(figsize=(11, 5))
     ax = fig.add_subplot(1, 2, 1, projection="3d")
-    ax.scatter(p[:, 0], p[:, 1], p[:, 2], s=0.2, alpha=0.2, c=p[:, 2], cmap="viridis")
+    ax.scatter(p[:, 0], p[:, 1], p[:, 2], s=1.0, alpha=0.5, c=p[:, 2], cmap="viridis")
     ax.set(xlabel="x (m)", ylabel="y (m)", zlabel="z (m, down)", title="wrist points, Korayem's arm")
     ax.invert_zaxis()
     top = fig.add_subplot(1, 2, 2)
