@@ -24,7 +24,7 @@ use crate::errors::{Fault, detached};
 #[pyfunction]
 #[pyo3(signature = (body=None))]
 fn korayem_urdf(body: Option<&str>) -> PyResult<String> {
-    let mut d = serial_arm_dh::korayem::urdf::KorayemDesign::default();
+    let mut d = serial_arm_dh::korayem::Design::default();
     if let Some(b) = body {
         d.body = serde_json::from_str(b).map_err(|e| errors::input(format!("body: {e}")))?;
     }
