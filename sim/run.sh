@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# The simulator checks (issue 14): every exported model loaded and checked inside MuJoCo, and the
-# Korayem URDF in Pinocchio, against our kinematics and dynamics. Called by .ci/run.
+# The simulator checks (issues 14, 28): every exported model loaded and checked inside MuJoCo and
+# Pinocchio against our kinematics and dynamics, its start (keyframes, limits) checked and each
+# keyframe rendered offscreen to target/sim/renders/MODEL-KEY.png. Called by .ci/run.
 #   sim/run.sh            all models
 #   sim/run.sh MODEL...   some of lenarcic, suh, korayem
 # Installs the pinned simulators into target/sim-venv on first use (sim/setup.sh).
@@ -10,7 +11,18 @@ cd "$root"
 start=$(date +%s)
 python="$(bash sim/setup.sh)"
 out="$root/target/sim"
-mkdir -p "$out"
+renders="$out/renders"
+mkdir -p "$out" "$renders"
+# Offscreen rendering on the CPU: OSMesa (apt libosmesa6, installed when missing), or EGL when
+# MUJOCO_GL=egl is set and the machine has it.
+if [ -z "${MUJOCO_GL:-}" ]; then
+  if ! ldconfig -p | grep -q 'libOSMesa\.so'; then
+    echo "installing libosmesa6 (apt) for offscreen rendering" >&2
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends libosmesa6 >/dev/null 2>&1 ||
+      { apt-get update -qq >/dev/null && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends libosmesa6 >/dev/null; }
+  fi
+  export MUJOCO_GL=osmesa PYOPENGL_PLATFORM=osmesa
+fi
 # XTASK names an xtask binary already built (.ci/run passes the one `cargo test --workspace`
 # built); without it, the test-profile build.
 if [ -n "${XTASK:-}" ]; then
@@ -38,15 +50,25 @@ for case in "${cases[@]}"; do
     name="$model-$(basename "${case#*:}" .toml)"
   fi
   "$xtask" mjcf "$model" "${design[@]}" --poses 100 --out "$out/$name.xml" --reference "$out/$name.json"
+  "$xtask" urdf "$model" "${design[@]}" --out "$out/$name.urdf"
   case "$model" in
     korayem)
-      "$xtask" urdf korayem > "$out/korayem.urdf.tmp" && mv "$out/korayem.urdf.tmp" "$out/korayem.urdf"
-      cmd=("$python" "$root/sim/check_korayem.py" "$out/korayem.xml" "$out/korayem.urdf" "$out/korayem.json") ;;
+      checks=("check_korayem.py $out/korayem.xml $out/korayem.urdf $out/korayem.json"
+              "check_pinocchio.py $out/korayem.xml $out/korayem.json") ;;
     *)
-      cmd=("$python" "$root/sim/check_closed_loop.py" "$out/$name.xml" "$out/$name.json") ;;
+      checks=("check_closed_loop.py $out/$name.xml $out/$name.json"
+              "check_pinocchio.py $out/$name.xml $out/$name.json $out/$name.urdf") ;;
   esac
-  # In target/sim: MuJoCo writes MUJOCO_LOG.TXT into the working directory on a warning.
-  if (cd "$out" && "${cmd[@]}"); then passed=$((passed + 1)); else failed=$((failed + 1)); fi
+  checks+=("check_start.py $out/$name.xml $out/$name.json $renders")
+  for c in "${checks[@]}"; do
+    read -r -a args <<< "$c"
+    # In target/sim: MuJoCo writes MUJOCO_LOG.TXT into the working directory on a warning.
+    if (cd "$out" && "$python" "$root/sim/${args[0]}" "${args[@]:1}"); then
+      passed=$((passed + 1))
+    else
+      failed=$((failed + 1))
+    fi
+  done
 done
 echo "sim checks took $(( $(date +%s) - start )) s"
 echo "sim: $passed passed, $failed failed"

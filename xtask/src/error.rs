@@ -84,7 +84,7 @@ pub enum XtaskError {
     #[error("injected failure at {0} (XTASK_FAIL_AT)")]
     Injected(String),
     /// `cargo xtask urdf` was given a model it does not know.
-    #[error("unknown model `{0}`; the models are: korayem, chain (with --design FILE)")]
+    #[error("unknown model `{0}`; the models are: korayem, chain (with --design FILE), lenarcic, suh")]
     UnknownModel(String),
     /// `cargo xtask urdf chain` without `--design`.
     #[error("model \"chain\" needs --design FILE (a chain file with [chain] and [[inertia]])")]

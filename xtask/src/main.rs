@@ -59,7 +59,8 @@ enum Command {
     Explore(xtask::explore::ExploreArgs),
     /// Print the URDF of a serial chain (with its inertias), or write it to --out.
     Urdf {
-        /// The model: `korayem` (the paper's arm), or `chain` with --design.
+        /// The model: `korayem` (the paper's arm), `chain` with --design, or the closed loops'
+        /// spanning trees `lenarcic`, `suh` (with their cut joints as loop_closure elements).
         model: String,
         /// A user's chain (TOML or JSON).
         #[arg(long)]

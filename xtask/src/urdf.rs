@@ -1,5 +1,7 @@
-//! `cargo xtask urdf MODEL [--design FILE] [--out FILE]`: the URDF of a serial chain, on
-//! standard output (with write errors handled) or written atomically to `--out`.
+//! `cargo xtask urdf MODEL [--design FILE] [--out FILE]`: the URDF of a serial chain (`korayem`,
+//! `chain`) or of a closed-loop mechanism's spanning tree with its cut joints (`lenarcic`,
+//! `suh`: [`crate::mjcf::to_urdf`]), on standard output (with write errors handled) or written
+//! atomically to `--out`.
 
 use std::io::Write;
 use std::path::Path;
@@ -7,7 +9,7 @@ use std::path::Path;
 use crate::error::{Result, XtaskError};
 
 /// The models `urdf` knows.
-pub const MODELS: [&str; 2] = ["korayem", "chain"];
+pub const MODELS: [&str; 4] = ["korayem", "chain", "lenarcic", "suh"];
 
 /// The URDF text of `model` (`korayem`, optionally with a design; `chain`, with one).
 pub fn urdf_text(model: &str, design: Option<&Path>) -> Result<String> {
@@ -19,6 +21,13 @@ pub fn urdf_text(model: &str, design: Option<&Path>) -> Result<String> {
     }
     let design = design.map(crate::design::read_design).transpose()?;
     let parse_err = |e: workspace_sweep::figure::FigureError| XtaskError::Urdf(e.to_string());
+    if model == "lenarcic" || model == "suh" {
+        let built = match model {
+            "lenarcic" => crate::mjcf::lenarcic::export_model(design.as_ref()),
+            _ => crate::mjcf::suh::export_model(design.as_ref()),
+        };
+        return built.and_then(|m| crate::mjcf::to_urdf::urdf_of(&m)).map_err(XtaskError::Urdf);
+    }
     let text = match (model, design) {
         ("korayem", design) => {
             let d: serial_arm_dh::korayem::urdf::KorayemDesign = match design {

@@ -238,8 +238,9 @@ fn suh_names_are_the_documented_contract() {
 #[test]
 fn korayem_names_are_the_documented_contract() {
     let (root, _) = export("korayem", 0);
-    let bodies: Vec<String> =
-        ["base", "link_1", "link_2", "link_3", "link_4", "link_5", "link_6"].map(String::from).to_vec();
+    let bodies: Vec<String> = ["mount", "base", "link_1", "link_2", "link_3", "link_4", "link_5", "link_6"]
+        .map(String::from)
+        .to_vec();
     assert_eq!(root.names("body"), bodies);
     assert_eq!(root.names("joint"), (1..=6).map(|k| format!("joint_{k}")).collect::<Vec<_>>());
     has_all(&root.names("site"), &["dh_frame_1", "dh_frame_6", "shoulder"]);
@@ -268,12 +269,14 @@ fn lenarcic_reference_poses_reproduce_our_kinematics() {
         let a: Vec<f64> = serde_json::from_value(pose["angles"].clone()).unwrap();
         let legs = m.inverse(&PlatformAngles::new(a[0], a[1], a[2])).unwrap();
         // The platform's frame is C with R (Eq. 11); its sites are C + R p_i (Eq. 7).
-        let platform = t["platform"];
+        // In the base's frame (the base is turned under a z-up world).
+        let base = t["base"].inverse();
+        let platform = base * t["platform"];
         assert!((platform.translation.vector - legs.centre()).norm() < 1e-15);
         let r: Rotation3<f64> = platform.rotation.to_rotation_matrix();
         assert!(kin_core::rotation::rotation_distance(&r, &legs.rotation) < 1e-14);
         for i in 0..3 {
-            let p = t[&format!("platform_p{}", i + 1)].translation.vector;
+            let p = (base * t[&format!("platform_p{}", i + 1)]).translation.vector;
             assert!((p - (m.base_points()[i] + legs.vectors[i])).norm() < 1e-15);
             assert!((q[&format!("leg{}_slide", i + 1)][0] - legs.lengths[i]).abs() < 1e-15);
         }
@@ -352,9 +355,93 @@ fn korayem_sites_are_our_forward_kinematics() {
     // The inertias add up to the arm's mass (the 1e-14 kg that MuJoCo needs on each of our massless
     // links, `MUJOCO_MIN_LINK_MASS`, lies within the tolerance).
     let chain = serial_arm_dh::korayem::anthropometry::korayem_dynamic_chain(&Default::default()).unwrap();
-    let mass: f64 =
-        root.all().into_iter().filter(|n| n.name == "inertial").map(|n| n.nums("mass").unwrap()[0]).sum();
+    let moving =
+        root.all().into_iter().filter(|n| n.name == "body" && n.get("name").unwrap().starts_with("link_"));
+    let inertial = moving.flat_map(|b| b.children.iter().filter(|c| c.name == "inertial"));
+    let mass: f64 = inertial.map(|n| n.nums("mass").unwrap()[0]).sum();
     assert!((mass - chain.total_mass()).abs() < 1e-12);
+}
+
+/// The joints in MuJoCo's qpos order (document order), with their widths.
+fn joint_order(root: &Node) -> Vec<(String, usize)> {
+    let world = root.children.iter().find(|c| c.name == "worldbody").unwrap();
+    world
+        .all()
+        .into_iter()
+        .filter(|n| n.name == "joint")
+        .map(|j| (j.get("name").unwrap().to_owned(), if j.get("type") == Some("ball") { 4 } else { 1 }))
+        .collect()
+}
+
+/// Every model starts right (issue 28): an inertial on every body (Pinocchio's parser needs one),
+/// a floor and a light, a `home` keyframe equal to `qpos0` (the bodies' placement: the joints at
+/// their `ref`, balls at the identity) strictly inside every joint range, and every keyframe
+/// assembled and within the ranges.
+#[test]
+fn models_start_inside_their_ranges_with_keyframes() {
+    for (model, keys) in [
+        (
+            "lenarcic",
+            &["home", "tilt_az0", "tilt_az90", "tilt_az180", "tilt_az270", "rotation_min", "rotation_max"][..],
+        ),
+        ("suh", &["home", "elbow_min", "elbow_max", "wrist_min", "wrist_max"][..]),
+        ("korayem", &["home", "table2_base"][..]),
+    ] {
+        let (root, _) = export(model, 0);
+        for b in root.all().into_iter().filter(|n| n.name == "body") {
+            assert!(
+                b.children.iter().any(|c| c.name == "inertial"),
+                "{model}: {:?} has no inertial",
+                b.get("name")
+            );
+        }
+        assert!(
+            root.all().iter().any(|n| n.name == "geom" && n.get("type") == Some("plane")),
+            "{model}: floor"
+        );
+        assert!(root.all().iter().any(|n| n.name == "light"), "{model}: light");
+        assert_eq!(root.names("key"), keys, "{model}");
+        let order = joint_order(&root);
+        let joints: BTreeMap<String, &Node> = root
+            .all()
+            .into_iter()
+            .filter(|n| n.name == "joint")
+            .map(|n| (n.get("name").unwrap().into(), n))
+            .collect();
+        for key in root.all().into_iter().filter(|n| n.name == "key") {
+            let name = key.get("name").unwrap();
+            let v = key.nums("qpos").unwrap();
+            assert_eq!(v.len(), order.iter().map(|o| o.1).sum::<usize>(), "{model} {name}");
+            let mut q = BTreeMap::new();
+            let mut at = 0;
+            for (joint, width) in &order {
+                let vals = v[at..at + width].to_vec();
+                at += width;
+                let j = joints[joint];
+                if let Some(r) = j.nums("range") {
+                    let x = vals[0];
+                    // home strictly inside (no limit active at load), the papers' poses within.
+                    let inside = if name == "home" { r[0] < x && x < r[1] } else { r[0] <= x && x <= r[1] };
+                    assert!(inside, "{model} {name}: {joint} = {x} outside {r:?}");
+                    if name == "home" {
+                        let reference = j.nums("ref").map_or(0.0, |r| r[0]);
+                        assert!(
+                            (x - reference).abs() < 1e-15,
+                            "{model}: home {joint} {x} is not qpos0 {reference}"
+                        );
+                    }
+                } else if name == "home" {
+                    assert!(
+                        (vals[0] - 1.0).abs() < 1e-15,
+                        "{model}: home {joint} is not the identity: {vals:?}"
+                    );
+                }
+                q.insert(joint.clone(), vals);
+            }
+            let t = kinematics(&root, &q);
+            assert!(worst_closure(&root, &t) < 1e-12, "{model} {name}: {}", worst_closure(&root, &t));
+        }
+    }
 }
 
 #[test]

@@ -20,6 +20,11 @@
 //! it in `J_i` axes (`rpy = 0 0 0`). Massless links get no `<inertial>` (valid URDF; MuJoCo
 //! wants some mass on bodies with joints, so give it one there if it complains).
 //!
+//! **Geometry.** Each link has the same `<visual>` and `<collision>`: a sphere at its joint and a
+//! cylinder from the joint to the next joint's origin (the last link: to its DH frame), of
+//! radius [`VISUAL_RADIUS_FRACTION`] of the longest link, so that RViz, meshcat or Gazebo show
+//! the arm (its interference is still the `collision` crate's job).
+//!
 //! **Limits.** Joints with finite limits are `revolute`/`prismatic` with `<limit>`; an
 //! unlimited revolute joint is `continuous`. URDF requires `effort` and `velocity`: we write
 //! [`DEFAULT_EFFORT`] and [`DEFAULT_VELOCITY`] (not modelled by the paper).
@@ -162,27 +167,76 @@ fn urdf_text(
         let _ = writeln!(out, "    {}", origin(t));
         let _ = writeln!(out, "  </joint>");
     }
+    let _ = writeln!(
+        out,
+        "  <material name=\"link\"><color rgba=\"{}\"/></material>",
+        VISUAL_RGBA.map(num).join(" ")
+    );
     let _ = writeln!(out, "  <link name=\"base\"/>");
+    // Each joint's origin in the previous joint frame, and each link's end: the next joint's
+    // origin, or the last DH frame's.
+    let mut origins = Vec::with_capacity(n);
     let mut prev_post = Isometry3::identity();
+    for l in links {
+        let (pre, post) = split(l);
+        origins.push(prev_post * pre * screw0(l));
+        prev_post = post;
+    }
+    let ends: Vec<Vector3<f64>> =
+        (0..n).map(|i| origins.get(i + 1).map_or(prev_post, |o| *o).translation.vector).collect();
+    let longest = ends.iter().map(|e| e.norm()).fold(0.0, f64::max);
+    let radius = if longest > 0.0 { VISUAL_RADIUS_FRACTION * longest } else { 0.01 };
     for (i, ((l, b), lim)) in links.iter().zip(inertia).zip(limits).enumerate() {
-        prev_post = write_joint(&mut out, i, l, b, lim, &prev_post);
+        let geometry = link_geometry(&ends[i], radius);
+        write_joint(&mut out, i, l, b, lim, &origins[i], &geometry);
     }
     let _ = writeln!(out, "</robot>");
     Ok(out)
 }
 
-/// Writes link `i + 1` (its joint frame, inertial, joint and DH frame) and returns its `post`.
+/// The radius of the links' cylinders and joint spheres, as a fraction of the longest link
+/// (joint to joint): 0.08, about Korayem's arm segments at a human scale.
+pub const VISUAL_RADIUS_FRACTION: f64 = 0.08;
+/// The links' colour (RGBA).
+pub const VISUAL_RGBA: [f64; 4] = [0.8, 0.6, 0.5, 1.0];
+
+/// A link's `<visual>` and `<collision>` geometry, in its joint frame: a sphere of `radius` at
+/// the joint and a cylinder from the joint to `end` (the next joint's origin), if apart.
+fn link_geometry(end: &Vector3<f64>, radius: f64) -> String {
+    let mut shapes = vec![(Isometry3::identity(), format!("<sphere radius=\"{}\"/>", num(radius)))];
+    let length = end.norm();
+    if length > 1e-9 {
+        let turn = Rotation3::rotation_between(&Vector3::z(), end).unwrap_or_else(|| {
+            // `end` along -z: a half turn about x.
+            Rotation3::from_axis_angle(&Vector3::x_axis(), core::f64::consts::PI)
+        });
+        let at =
+            Isometry3::from_parts(Translation3::from(end * 0.5), UnitQuaternion::from_rotation_matrix(&turn));
+        shapes.push((at, format!("<cylinder radius=\"{}\" length=\"{}\"/>", num(radius), num(length))));
+    }
+    let mut out = String::new();
+    for (at, shape) in &shapes {
+        let o = origin(at);
+        let _ =
+            writeln!(out, "    <visual>{o}<geometry>{shape}</geometry><material name=\"link\"/></visual>");
+        let _ = writeln!(out, "    <collision>{o}<geometry>{shape}</geometry></collision>");
+    }
+    out
+}
+
+/// Writes link `i + 1` (its joint frame, inertial, geometry, joint and DH frame), the joint at
+/// `joint_origin` in the previous joint frame.
 fn write_joint(
     out: &mut String,
     i: usize,
     l: &DhLink,
     b: &LinkInertia,
     lim: &JointLimits,
-    prev_post: &Isometry3<f64>,
-) -> Isometry3<f64> {
+    joint_origin: &Isometry3<f64>,
+    geometry: &str,
+) {
     let k = i + 1;
-    let (pre, post) = split(l);
-    let joint_origin = prev_post * pre * screw0(l);
+    let (_, post) = split(l);
     let parent = if i == 0 { "base".to_string() } else { format!("link_{i}") };
     let limited = lim.lower.is_finite() && lim.upper.is_finite();
     let kind = match (l.joint, limited) {
@@ -211,11 +265,12 @@ fn write_joint(
         );
         let _ = writeln!(out, "    </inertial>");
     }
+    out.push_str(geometry);
     let _ = writeln!(out, "  </link>");
     let _ = writeln!(out, "  <joint name=\"joint_{k}\" type=\"{kind}\">");
     let _ = writeln!(out, "    <parent link=\"{parent}\"/>");
     let _ = writeln!(out, "    <child link=\"link_{k}\"/>");
-    let _ = writeln!(out, "    {}", origin(&joint_origin));
+    let _ = writeln!(out, "    {}", origin(joint_origin));
     let _ = writeln!(out, "    <axis xyz=\"0 0 1\"/>");
     if kind != "continuous" {
         let (lo, hi) = if limited { (lim.lower, lim.upper) } else { (-1.0e3, 1.0e3) };
@@ -236,7 +291,6 @@ fn write_joint(
     let _ = writeln!(out, "    <child link=\"dh_frame_{k}\"/>");
     let _ = writeln!(out, "    {}", origin(&post));
     let _ = writeln!(out, "  </joint>");
-    post
 }
 
 /// A user's chain for `cargo xtask urdf chain --design FILE`: a chain file of
@@ -276,4 +330,32 @@ pub fn chain_design_urdf(design: &ChainDesign) -> Result<String> {
     let inertia =
         if design.inertia.is_empty() { vec![LinkInertia::ZERO; links.len()] } else { design.inertia.clone() };
     to_urdf(&links, &inertia, &limits, &design.chain.name)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use kin_core::dh::{DhConvention, DhParams};
+
+    #[test]
+    fn every_link_has_visual_and_collision_geometry_to_the_next_joint() {
+        let link = |a: f64, d: f64| DhLink {
+            params: DhParams::new(a, 0.0, d, 0.0),
+            joint: JointKind::Revolute,
+            convention: DhConvention::Standard,
+        };
+        let links = [link(0.0, 0.0), link(0.3, 0.0), link(0.25, 0.1)];
+        let limits = [JointLimits::new(-1.0, 1.0).unwrap(); 3];
+        let text = to_urdf(&links, &[LinkInertia::ZERO; 3], &limits, "three").unwrap();
+        // Link 1 ends where joint 2 starts (coincident joints: a sphere only); link 2 at joint
+        // 3's origin, a = 0.3 along and d = 0.1 up; link 3 at its DH frame, a = 0.25 along. The
+        // radius is 0.08 of the longest.
+        assert_eq!(text.matches("<visual>").count(), 5);
+        assert_eq!(text.matches("<collision>").count(), 5);
+        let longest = 0.1f64.sqrt();
+        let r = num(VISUAL_RADIUS_FRACTION * longest);
+        assert!(text.contains(&format!("<cylinder radius=\"{r}\" length=\"{}\"/>", num(longest))), "{text}");
+        assert!(text.contains(&format!("<cylinder radius=\"{r}\" length=\"0.25\"/>")), "{text}");
+        assert!(text.contains("<material name=\"link\"><color rgba=\"0.8 0.6 0.5 1\"/></material>"));
+    }
 }

@@ -26,12 +26,22 @@ use serial_arm_dh::korayem::urdf::KorayemDesign;
 use serial_arm_dh::workspace::Torso;
 use workspace_sweep::figure::DesignFile;
 
+use super::scene::{self, Key};
 use super::xml::Element;
 use super::{Export, arr, body_at, capsule, design_or, header, quat};
 
 /// Mass (kg) and principal moments (kg m²) given to the links our model has massless: the least
 /// MuJoCo accepts is 1e-15 (`mjMINVAL`).
 pub const MUJOCO_MIN_LINK_MASS: f64 = 1e-14;
+
+/// The home pose lies this far (deg) inside every joint range: Table 2's base position with each
+/// joint clamped to `[lower + inset, upper - inset]`.
+pub const HOME_INSET_DEG: f64 = 10.0;
+
+/// Table 2's base position (rad).
+pub fn table2_base() -> SVector<f64, 6> {
+    SVector::from_fn(|k, _| serial_arm_dh::korayem::BASE_POSITION_DEG[k].to_radians())
+}
 
 /// Seed of the random states.
 pub const SEED: u64 = 14;
@@ -87,6 +97,22 @@ impl Arm {
     fn gravity(&self) -> Vector3<f64> {
         self.chain.gravity()
     }
+
+    /// The home pose (see the module doc).
+    pub fn home(&self) -> SVector<f64, 6> {
+        let inset = HOME_INSET_DEG.to_radians();
+        let base = table2_base();
+        SVector::from_fn(|k, _| base[k].clamp(self.limits[k].0 + inset, self.limits[k].1 - inset))
+    }
+
+    /// The chain's length: joint to joint and on to the wrist, at the home pose (a bound of the
+    /// arm's reach from the shoulder).
+    fn length(&self) -> f64 {
+        let (j, post) = self.joint_frames(&self.home());
+        let links: f64 =
+            j.windows(2).map(|w| (w[1].translation.vector - w[0].translation.vector).norm()).sum();
+        links + j[0].translation.vector.norm() + post[5].translation.vector.norm()
+    }
 }
 
 /// `world_T_base`: the base turned by π about x, so that the world's z is up.
@@ -107,7 +133,13 @@ fn torso_mesh(t: &Torso) -> Element {
 
 /// Body `link_{k+1}`: its placement at q = 0, inertia, hinge, the link's capsule and its DH
 /// frame's site (joint frames `j`, `post_k` as in [`Arm::joint_frames`]).
-fn link_body(arm: &Arm, k: usize, j: &[Isometry3<f64>; 6], post: &[Isometry3<f64>; 6]) -> Element {
+fn link_body(
+    arm: &Arm,
+    k: usize,
+    j: &[Isometry3<f64>; 6],
+    post: &[Isometry3<f64>; 6],
+    home: &SVector<f64, 6>,
+) -> Element {
     let parent = if k == 0 { Isometry3::identity() } else { j[k - 1] };
     let (mass, com, i) = arm.link_inertia(k, &post[k]);
     let name = format!("link_{}", k + 1);
@@ -125,9 +157,10 @@ fn link_body(arm: &Arm, k: usize, j: &[Isometry3<f64>; 6], post: &[Isometry3<f64
             .comment("massless in our model; MuJoCo needs some mass on a moving body")
     });
     let (lo, hi) = arm.limits[k];
-    // Korayem's joint values are the DH angles themselves (the placement is at q = 0): no `ref`.
+    // Korayem's joint values are the DH angles themselves: the placement is at the home pose,
+    // whose angle is the `ref`.
     let joint = Element::new("joint").attr("name", format!("joint_{}", k + 1)).attr("type", "hinge");
-    body.push(joint.attr("axis", "0 0 1").nums("range", &[lo, hi]));
+    body.push(joint.attr("axis", "0 0 1").num("ref", home[k]).nums("range", &[lo, hi]));
     // The link drawn from its joint to the next joint (or to the wrist for link 6).
     let end = if k < 5 { (j[k].inverse() * j[k + 1]).translation.vector } else { post[5].translation.vector };
     if end.norm() > 1e-9 {
@@ -145,18 +178,25 @@ fn link_body(arm: &Arm, k: usize, j: &[Isometry3<f64>; 6], post: &[Isometry3<f64
 
 /// The MJCF model of the arm.
 pub fn model(arm: &Arm) -> Result<Element, String> {
-    let (j, post) = arm.joint_frames(&SVector::<f64, 6>::zeros());
+    let home = arm.home();
+    let (j, post) = arm.joint_frames(&home);
     let wtb = world_t_base();
     // Nest link_6 inside link_5 ... inside link_1.
-    let mut chain = link_body(arm, 5, &j, &post);
+    let mut chain = link_body(arm, 5, &j, &post, &home);
     for k in (0..5).rev() {
-        let mut parent = link_body(arm, k, &j, &post);
+        let mut parent = link_body(arm, k, &j, &post, &home);
         parent.push(chain);
         chain = parent;
     }
+    let t = &arm.torso;
     let base = Element::new("body")
         .attr("name", "base")
         .nums("quat", &quat(&wtb.rotation.to_rotation_matrix()))
+        .child(scene::fixed_inertial(
+            1.0,
+            t.semi_axis_x_m,
+            [t.centre_x_m, t.centre_y_m, 0.5 * (t.z_min_m + t.z_max_m)],
+        ))
         .child(
             Element::new("geom")
                 .attr("name", "torso")
@@ -178,11 +218,24 @@ pub fn model(arm: &Arm) -> Result<Element, String> {
         option,
         vec![],
     );
-    root.push(Element::new("asset").child(torso_mesh(&arm.torso)));
-    root.push(Element::new("worldbody").child(Element::new("light").attr("pos", "0 0 2")).child(base));
+    // The floor 5 cm below the lower of the hanging arm's reach and the torso (base z is down).
+    let low = arm.length().max(t.z_max_m) + 0.05;
+    root.push(Element::new("statistic").num("extent", low).nums("center", &[0.0, 0.0, -0.5 * low]));
+    root.push(scene::visual());
+    root.push(Element::new("asset").child(torso_mesh(&arm.torso)).children(scene::floor_assets()));
+    root.push(
+        Element::new("worldbody").children(scene::floor_and_lights(-low, 1.5)).child(scene::mount(base)),
+    );
     root.push(Element::new("actuator").children((1..=6).map(|k| {
         Element::new("motor").attr("name", format!("tau_{k}")).attr("joint", format!("joint_{k}"))
     })));
+    let key = |name: &str, q: SVector<f64, 6>| Key {
+        name: name.into(),
+        qpos: (0..6).map(|k| (format!("joint_{}", k + 1), vec![q[k]])).collect(),
+        ctrl: Vec::new(),
+    };
+    let keyframe = scene::keyframes(&root, &[key("home", arm.home()), key("table2_base", table2_base())])?;
+    root.push(keyframe);
     Ok(root)
 }
 
@@ -224,6 +277,7 @@ pub fn export(design: Option<&DesignFile>, poses: usize) -> Result<Export, Strin
     let w = world_t_base();
     let reference = json!({
         "model": "korayem",
+        "home": arm.home().as_slice(),
         "gravity_base": arr(&arm.gravity()),
         "world_from_base": { "pos": arr(&w.translation.vector), "quat": quat(&w.rotation.to_rotation_matrix()) },
         "joints": (1..=6).map(|k| format!("joint_{k}")).collect::<Vec<_>>(),

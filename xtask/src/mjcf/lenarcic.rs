@@ -13,20 +13,26 @@
 //! * position actuators `l0..l3` on the four slides: control = leg length.
 //!
 //! The default configuration is the workspace's neutral pose (φ_F, φ_A, φ_R) = (0, 0, φ_R0):
-//! every body is placed there, so `qpos0` is assembled. Gravity is along −x of the base, the
-//! paper's vertical axis (x is the axis of flexion-extension, "about the vertical axis", Sec. 1;
-//! the base mounted upright, without `serial::BaseMounting`'s π/12 tilt).
+//! every body is placed there, so `qpos0` is assembled, and it is the keyframe `home`; the
+//! keyframes `tilt_az0`, `tilt_az90`, `tilt_az180`, `tilt_az270` (the largest inclination at four
+//! azimuths, φ_R0) and `rotation_min`, `rotation_max` (upright, φ_R at the ends of Tb. 3's s_R
+//! range) are the workspace's extremes. Gravity is along −x of the base, the paper's vertical
+//! axis (x is the axis of flexion-extension, "about the vertical axis", Sec. 1; the base mounted
+//! upright, without `serial::BaseMounting`'s π/12 tilt): the `base` body is turned by −π/2 about
+//! y under a z-up world ([`world_t_base`]), so the base's x is the world's z and the floor is
+//! level.
 //!
 //! Only this file calls `parallel_shoulder` (see [`Shoulder`]).
 
-use nalgebra::{Rotation3, Vector3};
+use nalgebra::{Isometry3, Rotation3, Vector3};
 use parallel_shoulder::design::{Design, Mechanism, PHYSICAL_MODEL_H_M};
 use parallel_shoulder::inverse::PlatformAngles;
-use parallel_shoulder::workspace::{WorkspaceGrid, random_pose};
+use parallel_shoulder::workspace::{WorkspaceGrid, random_pose, tilt_to_angles};
 use serde_json::{Value, json};
 use workspace_sweep::figure::DesignFile;
 
 use super::leg::Leg;
+use super::scene::{self, Key};
 use super::xml::Element;
 use super::{
     Export, GRAVITY, arr, capsule, closed_loop_option, cylinder_inertial, design_or, header, position, quat,
@@ -134,6 +140,20 @@ impl Shoulder {
         self.pose(random_pose(&self.m, seed, index).to_array())
     }
 
+    /// The keyframes' poses (see the module doc): `home` and the workspace's extremes.
+    pub fn key_poses(&self) -> Result<Vec<(String, PoseValues)>, String> {
+        let (phi, r0) = (self.m.workspace_inclination_max(), self.m.phi_r0());
+        let (r_min, r_max) = self.m.workspace_rotation_range();
+        let mut out = vec![("home".to_string(), self.neutral()?)];
+        for az in [0, 90, 180, 270] {
+            let a = tilt_to_angles(phi, f64::from(az).to_radians(), r0).map_err(|e| e.to_string())?;
+            out.push((format!("tilt_az{az}"), self.pose(a.to_array())?));
+        }
+        out.push(("rotation_min".into(), self.pose([0.0, 0.0, r_min])?));
+        out.push(("rotation_max".into(), self.pose([0.0, 0.0, r_max])?));
+        Ok(out)
+    }
+
     /// The assembly our direct kinematics marks as the workspace one for the lengths
     /// `[l0, l1, l2, l3]`, and the number of real assemblies.
     pub fn workspace_assembly(&self, lengths: [f64; 4]) -> Result<(Rotation3<f64>, usize), String> {
@@ -227,19 +247,29 @@ fn central_rod(s: &Shoulder, n: &PoseValues) -> Element {
         .child(platform_body(s, n))
 }
 
+/// `world_T_base`: the base turned by −π/2 about y, so that its x (the paper's vertical) is the
+/// world's z.
+pub fn world_t_base() -> Isometry3<f64> {
+    Isometry3::rotation(Vector3::y() * -core::f64::consts::FRAC_PI_2)
+}
+
 /// The fixed base: plate, the central leg's housing, the sites b_i, and every leg.
 fn base_body(s: &Shoulder, n: &PoseValues, legs: &[Leg]) -> Result<Element, String> {
     let (h, _, b, _) = s.geometry();
     let r_leg = LEG_RADIUS * h;
     let plate = PLATE * h;
+    let r_base = 1.15 * b[0].norm();
+    let (_, base_mass) = cylinder_inertial(DENSITY, r_base, plate, [0.0; 3]);
     let mut base = Element::new("body")
         .attr("name", "base")
+        .nums("quat", &quat(&world_t_base().rotation.to_rotation_matrix()))
+        .child(scene::fixed_inertial(base_mass, r_base, [0.0, 0.0, -0.5 * plate]))
         .child(
             Element::new("geom")
                 .attr("name", "base_plate")
                 .attr("type", "cylinder")
                 .nums("pos", &[0.0, 0.0, -0.5 * plate])
-                .nums("size", &[1.15 * b[0].norm(), 0.5 * plate])
+                .nums("size", &[r_base, 0.5 * plate])
                 .attr("rgba", "0.5 0.5 0.5 1"),
         )
         .child(capsule("leg0_housing", [0.0; 3], [0.0, 0.0, s.ranges[0].0], r_leg, "0.3 0.4 0.6 1"));
@@ -258,7 +288,8 @@ pub fn model(s: &Shoulder) -> Result<Element, String> {
     let h = s.geometry().0;
     let n = s.neutral()?;
     let legs = outer_legs(s, &n);
-    let option = closed_loop_option(TIMESTEP, &Vector3::new(-GRAVITY, 0.0, 0.0));
+    let wtb = world_t_base();
+    let option = closed_loop_option(TIMESTEP, &(wtb.rotation * Vector3::new(-GRAVITY, 0.0, 0.0)));
     let mut root = header(
         "lenarcic_parallel_shoulder",
         "Lenarcic, Stanisic, Parenti-Castelli: the 4-DOF parallel shoulder, generated by `cargo xtask mjcf lenarcic`. \
@@ -266,9 +297,19 @@ pub fn model(s: &Shoulder) -> Result<Element, String> {
         option,
         vec![Element::new("equality").nums("solref", &SOLREF).nums("solimp", &SOLIMP)],
     );
-    root.push(Element::new("statistic").num("extent", 2.0 * h).nums("center", &[0.0, 0.0, 0.5 * h]));
-    let light = Element::new("light").nums("pos", &[2.0 * h, 0.0, 3.0 * h]).attr("dir", "-0.5 0 -1");
-    root.push(Element::new("worldbody").child(light).child(base_body(s, &n, &legs)?));
+    let centre = wtb * nalgebra::Point3::new(0.0, 0.0, 0.5 * h);
+    root.push(Element::new("statistic").num("extent", 2.0 * h).nums("center", &arr(&centre.coords)));
+    root.push(scene::visual());
+    root.push(Element::new("asset").children(scene::floor_assets()));
+    // The floor 0.1 h below the lowest part at any pose: the base plate reaches 1.15 r_B from
+    // the base's axis, the platform's rim a + 1.2 r_P from C, which is on that axis.
+    let (_, a, b, p) = s.geometry();
+    let low = (1.15 * b[0].norm()).max(a.abs() + 1.2 * p[0].xy().norm()) + 0.1 * h;
+    root.push(
+        Element::new("worldbody")
+            .children(scene::floor_and_lights(-low, 4.0 * h))
+            .child(scene::mount(base_body(s, &n, &legs)?)),
+    );
     root.push(
         Element::new("equality")
             .children(legs.iter().enumerate().map(|(i, l)| l.closure(&format!("platform_p{}", i + 1)))),
@@ -277,6 +318,12 @@ pub fn model(s: &Shoulder) -> Result<Element, String> {
     root.push(Element::new("actuator").children(ctrl.iter().enumerate().map(|(i, r)| {
         position(&format!("l{i}"), &format!("leg{i}_slide"), ACTUATOR_KP, ACTUATOR_KV, [r.0, r.1])
     })));
+    let mut keys = Vec::new();
+    for (name, p) in s.key_poses()? {
+        keys.push(Key::from_json(&name, &qpos(s, &p)?, p.lengths.to_vec())?);
+    }
+    let keyframe = scene::keyframes(&root, &keys)?;
+    root.push(keyframe);
     Ok(root)
 }
 
@@ -298,15 +345,25 @@ fn ctrl(lengths: &[f64; 4]) -> Value {
     json!({ "l0": lengths[0], "l1": lengths[1], "l2": lengths[2], "l3": lengths[3] })
 }
 
+/// The design file's design (or the paper's physical model), at a physical size (see [`export`]).
+fn physical(design: Option<&DesignFile>) -> Result<Design, String> {
+    let d: Design = design_or(design, Design::physical_model())?;
+    // A simulator needs a physical size: a design in units of h (h = 1, the design files'
+    // default) is exported at the physical model's size.
+    Ok(if d.h == 1.0 { Design { h: PHYSICAL_MODEL_H_M, ..d } } else { d })
+}
+
+/// The model alone, for `cargo xtask urdf lenarcic` (the same design rules as [`export`]).
+pub fn export_model(design: Option<&DesignFile>) -> Result<Element, String> {
+    model(&Shoulder::new(&physical(design)?)?)
+}
+
 /// `cargo xtask mjcf lenarcic`: the model, and `poses` static poses plus `poses / 5` commanded
 /// ones (at least one). The model is in metres: a design in units of h (`h = 1`, the default of
 /// design files) is built at the physical model's size h = 0.17 m; any other h is taken as
 /// metres. The masses, gains and armature are chosen for the physical model's size.
 pub fn export(design: Option<&DesignFile>, poses: usize) -> Result<Export, String> {
-    let d: Design = design_or(design, Design::physical_model())?;
-    // A simulator needs a physical size: a design in units of h (h = 1, the design files'
-    // default) is exported at the physical model's size.
-    let d = if d.h == 1.0 { Design { h: PHYSICAL_MODEL_H_M, ..d } } else { d };
+    let d = physical(design)?;
     let s = Shoulder::new(&d)?;
     let mjcf = model(&s)?.to_document();
     if poses == 0 {
@@ -332,6 +389,7 @@ pub fn export(design: Option<&DesignFile>, poses: usize) -> Result<Export, Strin
     let reference = json!({
         "model": "lenarcic",
         "h": d.h,
+        "frame_body": "base",
         "closures": [["leg1_tip", "platform_p1"], ["leg2_tip", "platform_p2"], ["leg3_tip", "platform_p3"]],
         "actuators": ["l0", "l1", "l2", "l3"],
         "ranges": s.ranges.map(|r| [r.0, r.1]),

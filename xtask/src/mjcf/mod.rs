@@ -16,7 +16,9 @@
 pub mod korayem;
 pub mod leg;
 pub mod lenarcic;
+pub mod scene;
 pub mod suh;
+pub mod to_urdf;
 pub mod xml;
 
 use nalgebra::{Isometry3, Rotation3, UnitQuaternion, Vector3};

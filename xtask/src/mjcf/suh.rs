@@ -24,7 +24,9 @@
 //!
 //! The default configuration: shoulder R = Rz([`SHOULDER_TWIST`]) (R = I is a twist
 //! singularity), elbow and wrist at the middle of their allowed
-//! intervals, servo at the middle of its range. Gravity along +z of s (the straight arm hangs
+//! intervals, servo at the middle of its range; it is the keyframe `home`. The keyframes
+//! `elbow_min`, `elbow_max`, `wrist_min`, `wrist_max` move one joint to [`KEY_INSET`] inside an
+//! end of its allowed interval (Sec. III-C, III-D), the others at `home`. Gravity along +z of s (the straight arm hangs
 //! along e's z); the base is turned by π about x under a z-up world, as for Korayem.
 //!
 //! Only this file calls `actuated_arm` (see [`SuhArm`]).
@@ -35,6 +37,7 @@ use serde_json::{Value, json};
 use workspace_sweep::figure::DesignFile;
 
 use super::leg::Leg;
+use super::scene::{self, Key};
 use super::xml::Element;
 use super::{
     Export, GRAVITY, arr, body_at, capsule, closed_loop_option, cylinder_inertial, design_or, header, hinge,
@@ -81,6 +84,9 @@ pub const SOLIMP: [f64; 5] = super::lenarcic::SOLIMP;
 pub const STROKE_SLACK: (f64, f64) = (0.95, 1.05);
 /// Density of every part (kg/m³).
 pub const DENSITY: f64 = 1000.0;
+/// The keyframes' elbow and wrist angles lie this fraction of the allowed interval inside its
+/// ends (an end may be a stroke limit, which rounding must not cross).
+pub const KEY_INSET: f64 = 0.02;
 
 mod geometry;
 use geometry::in_frame;
@@ -229,18 +235,18 @@ fn world_t_s() -> Isometry3<f64> {
 fn base(s: &SuhArm, n: &Config, legs: &[(Leg, String)]) -> Result<Element, String> {
     let d = s.design();
     let (base_pts, _, _) = s.points(n)?;
+    let (r_plate, t_plate) = (d.bodies.base_radius_mm * M_PER_MM, d.bodies.plate_thickness_mm * M_PER_MM);
+    let (_, plate_mass) = cylinder_inertial(DENSITY, r_plate, t_plate, [0.0; 3]);
     let mut base = Element::new("body")
         .attr("name", "base")
         .nums("quat", &quat(&world_t_s().rotation.to_rotation_matrix()))
+        .child(scene::fixed_inertial(plate_mass, r_plate, [0.0, 0.0, base_pts[0].z]))
         .child(
             Element::new("geom")
                 .attr("name", "base_plate")
                 .attr("type", "cylinder")
                 .nums("pos", &[0.0, 0.0, base_pts[0].z])
-                .nums(
-                    "size",
-                    &[d.bodies.base_radius_mm * M_PER_MM, 0.5 * d.bodies.plate_thickness_mm * M_PER_MM],
-                )
+                .nums("size", &[r_plate, 0.5 * t_plate])
                 .attr("rgba", "0.5 0.5 0.5 1"),
         )
         .child(
@@ -272,10 +278,20 @@ fn build(s: &SuhArm) -> Result<Built, String> {
         closed_loop_option(TIMESTEP, &g),
         vec![Element::new("equality").nums("solref", &SOLREF).nums("solimp", &SOLIMP)],
     );
+    // The arm hangs from the shoulder (the world origin): the floor lies 5 cm below its reach,
+    // the sum of its links' lengths at the default configuration.
+    let p = s.placed(&n)?;
+    let reach = [(p.e, p.f1), (p.f1, p.f2), (p.f2, p.f3), (p.f3, p.tool)]
+        .iter()
+        .map(|(a, b)| (b.translation.vector - a.translation.vector).norm())
+        .sum::<f64>();
+    root.push(Element::new("statistic").num("extent", reach).nums("center", &[0.0, 0.0, -0.5 * reach]));
+    root.push(scene::visual());
+    root.push(Element::new("asset").children(scene::floor_assets()));
     root.push(
         Element::new("worldbody")
-            .child(Element::new("light").attr("pos", "0 0 1.5"))
-            .child(base(s, &n, &legs)?),
+            .children(scene::floor_and_lights(-(reach + 0.05), 1.5))
+            .child(scene::mount(base(s, &n, &legs)?)),
     );
     root.push(Element::new("equality").children(legs.iter().map(|(l, tip)| l.closure(tip))));
     // The control range is the stroke itself (the joint range is 5 % wider).
@@ -291,7 +307,37 @@ fn build(s: &SuhArm) -> Result<Built, String> {
     }));
     act.push(position("wrist_servo", "wrist_servo", SERVO_KP, SERVO_KV, s.arm.servo_range()));
     root.push(act);
+    let mut keys = Vec::new();
+    for (name, c) in key_configs(s)? {
+        let (lengths, servo) = s.actuators(&c)?;
+        let (qpos, _) = pose_values(s, &legs, &c)?;
+        let mut ctrl = lengths.to_vec();
+        ctrl.push(servo);
+        keys.push(Key::from_json(&name, &qpos, ctrl)?);
+    }
+    let keyframe = scene::keyframes(&root, &keys)?;
+    root.push(keyframe);
     Ok(Built { root, legs })
+}
+
+/// The keyframes' configurations (see the module doc).
+fn key_configs(s: &SuhArm) -> Result<Vec<(String, Config)>, String> {
+    let n = s.neutral()?;
+    let shoulder = n.joints.shoulder;
+    let inset = |r: [f64; 2]| {
+        let w = KEY_INSET * (r[1] - r[0]);
+        [r[0] + w, r[1] - w]
+    };
+    let [e0, e1] = inset(s.arm.elbow().allowed_hull());
+    let [w0, w1] = inset(s.arm.wrist().allowed_hull());
+    let servo = n.joints.theta2;
+    Ok(vec![
+        ("home".into(), n),
+        ("elbow_min".into(), s.config(shoulder, e0, servo, n.wrist)?),
+        ("elbow_max".into(), s.config(shoulder, e1, servo, n.wrist)?),
+        ("wrist_min".into(), s.config(shoulder, n.elbow, servo, w0)?),
+        ("wrist_max".into(), s.config(shoulder, n.elbow, servo, w1)?),
+    ])
 }
 
 /// The MJCF model of the arm.
@@ -338,6 +384,11 @@ fn ctrl(lengths: &[f64; 6], servo: f64) -> Value {
     }
     m.insert("wrist_servo".into(), json!(servo));
     Value::Object(m)
+}
+
+/// The model alone, for `cargo xtask urdf suh`.
+pub fn export_model(design: Option<&DesignFile>) -> Result<Element, String> {
+    model(&SuhArm::new(&design_or(design, Design::default())?)?)
 }
 
 /// `cargo xtask mjcf suh`: the model, `poses` static poses and `poses / 5` commanded ones.
