@@ -69,7 +69,9 @@ def check_mujoco(path, ref):
 
 
 def check_pinocchio(path, ref):
-    model = pin.buildModelFromUrdf(path)
+    """The URDF, or the MJCF (`.xml`, `sim/check_pinocchio.py`), in Pinocchio."""
+    mjcf = path.endswith(".xml")
+    model = pin.buildModelFromMJCF(path) if mjcf else pin.buildModelFromUrdf(path)
     data = model.createData()
     world = quat_to_matrix(ref["world_from_base"]["quat"])
     wpos = np.asarray(ref["world_from_base"]["pos"])
@@ -91,7 +93,7 @@ def check_pinocchio(path, ref):
         mm = np.triu(mm) + np.triu(mm, 1).T
         worst_m = max(worst_m, float(np.max(np.abs(mm - np.asarray(s["mass_matrix"])))))
     ok = worst_p <= FK_TOL and worst_r <= FK_TOL and worst_tau <= TORQUE_TOL and worst_m <= MASS_TOL
-    print(f"  Pinocchio {pin.__version__} (URDF): worst frame error {worst_p:.3e} m, {worst_r:.3e} rad "
+    print(f"  Pinocchio {pin.__version__} ({'MJCF' if mjcf else 'URDF'}): worst frame error {worst_p:.3e} m, {worst_r:.3e} rad "
           f"[tol {FK_TOL:g}], worst |rnea - RNEA| {worst_tau:.3e} N m, worst |crba - CRBA| {worst_m:.3e} "
           f"{'ok' if ok else 'FAIL'}")
     return ok

@@ -25,12 +25,14 @@ RigidConstraintModels from the two frames, and at the same poses the closure res
 orientations and the bodies' angular accelerations at rest (world axes) must equal the MJCF's
 (CLOSURE_TOL, ORIENT_TOL, DYN_TOL relative): the two files describe one mechanism. URDF has no
 armature: the slides' (the drives' reflected inertia) is copied from the MJCF joint by joint.
-Korayem: Pinocchio's RNEA and CRBA of the MJCF equal our RNEA and CRBA (the reference's random
-states) to TORQUE_TOL N m and MASS_TOL.
+Korayem: the MJCF's frames dh_frame_1..6, Pinocchio's RNEA and CRBA equal our forward
+kinematics, RNEA and CRBA at the reference's random states (check_korayem.py's Pinocchio check,
+given the MJCF).
 Prints the worst figures and exits non-zero on any failure.
 """
 
 import json
+import os
 import sys
 import time
 import xml.etree.ElementTree as ET
@@ -46,7 +48,6 @@ ORIENT_TOL = 1e-9
 DYN_TOL = 1e-8
 ACC_TOL = 1e-9
 MASS_TOL = 1e-12
-TORQUE_TOL = 1e-9
 DYN_POSES = 20
 
 
@@ -115,6 +116,22 @@ def mujoco_hard_dynamics(m, d, qpos_by_name, perm):
     return p(sol[:n]), p(d.qacc.copy()), full[np.ix_(inv, inv)]
 
 
+def static_errors(model, data, q, constraints, pose, frame_body):
+    """The largest closure residual (m) and body orientation error against ours (rad) at q."""
+    pin.framesForwardKinematics(model, data, q)
+    closure = 0.0
+    for c in constraints:
+        a = data.oMi[c.joint1_id] * c.joint1_placement
+        b = data.oMi[c.joint2_id] * c.joint2_placement
+        closure = max(closure, float(np.linalg.norm(a.translation - b.translation)))
+    base = data.oMf[model.getFrameId(frame_body)].rotation if frame_body else np.eye(3)
+    orient = 0.0
+    for body, quat in pose["bodies"].items():
+        r = data.oMf[model.getFrameId(body)].rotation
+        orient = max(orient, rotation_angle(r.T @ base @ quat_matrix(quat)))
+    return closure, orient
+
+
 def closed_loop(path, ref):
     model, constraints = pin.buildModelAndLegacyConstraintsFromMJCF(path)
     data = model.createData()
@@ -130,16 +147,8 @@ def closed_loop(path, ref):
     frame_body = ref.get("frame_body")
     worst_c = worst_o = 0.0
     for pose in ref["static"]:
-        q = pin_q(model, pose["qpos"])
-        pin.framesForwardKinematics(model, data, q)
-        for c in constraints:
-            a = data.oMi[c.joint1_id] * c.joint1_placement
-            b = data.oMi[c.joint2_id] * c.joint2_placement
-            worst_c = max(worst_c, float(np.linalg.norm(a.translation - b.translation)))
-        base = data.oMf[model.getFrameId(frame_body)].rotation if frame_body else np.eye(3)
-        for body, quat in pose["bodies"].items():
-            r = data.oMf[model.getFrameId(body)].rotation
-            worst_o = max(worst_o, rotation_angle(r.T @ base @ quat_matrix(quat)))
+        c, o = static_errors(model, data, pin_q(model, pose["qpos"]), constraints, pose, frame_body)
+        worst_c, worst_o = max(worst_c, c), max(worst_o, o)
     good = worst_c <= CLOSURE_TOL and worst_o <= ORIENT_TOL
     ok &= good
     print(f"  static  ({len(ref['static'])} poses): worst closure residual {worst_c:.3e} m [tol {CLOSURE_TOL:g}], "
@@ -220,15 +229,8 @@ def urdf_tree(path, ref, mjcf_path):
     prox = pin.ProximalSettings(1e-14, 1e-12, 50)
     for i, pose in enumerate(ref["static"]):
         q = urdf_q(model, pose["qpos"])
-        pin.framesForwardKinematics(model, data, q)
-        for c in constraints:
-            a = data.oMi[c.joint1_id] * c.joint1_placement
-            b = data.oMi[c.joint2_id] * c.joint2_placement
-            worst_c = max(worst_c, float(np.linalg.norm(a.translation - b.translation)))
-        base = data.oMf[model.getFrameId(frame_body)].rotation if frame_body else np.eye(3)
-        for body, quat in pose["bodies"].items():
-            r = data.oMf[model.getFrameId(body)].rotation
-            worst_o = max(worst_o, rotation_angle(r.T @ base @ quat_matrix(quat)))
+        c, o = static_errors(model, data, q, constraints, pose, frame_body)
+        worst_c, worst_o = max(worst_c, c), max(worst_o, o)
         if i >= DYN_POSES:
             continue
         qm = pin_q(m_mj, pose["qpos"])
@@ -250,23 +252,12 @@ def urdf_tree(path, ref, mjcf_path):
 
 
 def korayem(path, ref):
-    model = pin.buildModelFromMJCF(path)
-    data = model.createData()
-    world = quat_matrix(ref["world_from_base"]["quat"])
-    model.gravity.linear = world @ np.asarray(ref["gravity_base"])
-    worst_tau = worst_m = 0.0
-    for s in ref["states"]:
-        q = pin_q(model, {f"joint_{k + 1}": [x] for k, x in enumerate(s["q"])})
-        tau = pin.rnea(model, data, q, np.asarray(s["qd"]), np.asarray(s["qdd"]))
-        worst_tau = max(worst_tau, float(np.max(np.abs(tau - s["tau"]))))
-        mm = pin.crba(model, data, q)
-        mm = np.triu(mm) + np.triu(mm, 1).T
-        worst_m = max(worst_m, float(np.max(np.abs(mm - np.asarray(s["mass_matrix"])))))
-    ok = worst_tau <= TORQUE_TOL and worst_m <= MASS_TOL
-    print(f"  Pinocchio {pin.__version__} (MJCF, nq {model.nq}, {len(ref['states'])} states): worst |rnea - RNEA| "
-          f"{worst_tau:.3e} N m [tol {TORQUE_TOL:g}], worst |crba - CRBA| {worst_m:.3e} [tol {MASS_TOL:g}] "
-          f"{'ok' if ok else 'FAIL'}")
-    return ok
+    """Korayem's MJCF in Pinocchio: the URDF check of check_korayem.py on the MJCF (frames, RNEA,
+    CRBA against ours)."""
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    import check_korayem
+
+    return check_korayem.check_pinocchio(path, ref)
 
 
 def main():

@@ -453,3 +453,53 @@ fn bad_input_is_a_clear_error() {
     assert!(xtask::mjcf::export("korayem", Some(&bad), 0).is_err());
     assert!(xtask::mjcf::export("<x>", None, 0).unwrap_err().contains("\"<x>\""));
 }
+
+/// The closed loops' URDF (issue 28): the MJCF's tree, link for body, a ball as three
+/// continuous joints, each site a fixed link, each `equality connect` a `loop_closure` naming
+/// the same two sites; a bad design is an error.
+#[test]
+fn closed_loop_urdf_is_the_mjcf_tree_with_its_cut_joints() {
+    for model in ["lenarcic", "suh"] {
+        let (root, _) = export(model, 0);
+        let urdf = parse(&xtask::urdf::urdf_text(model, None).unwrap().replace("robot", "mujoco"));
+        let links = urdf.names("link");
+        let joints: Vec<&Node> = urdf.all().into_iter().filter(|n| n.name == "joint").collect();
+        for body in root.names("body").iter().chain(&root.names("site")) {
+            assert!(links.contains(body), "{model}: no link {body}");
+        }
+        for j in root.all().into_iter().filter(|n| n.name == "joint") {
+            let name = j.get("name").unwrap();
+            let want: Vec<String> = if j.get("type") == Some("ball") {
+                ["x", "y", "z"].iter().map(|a| format!("{name}_{a}")).collect()
+            } else {
+                vec![name.to_owned()]
+            };
+            for w in want {
+                let found = joints.iter().find(|u| u.get("name") == Some(w.as_str()));
+                let kind = found.unwrap_or_else(|| panic!("{model}: no URDF joint {w}")).get("type").unwrap();
+                let expected = match j.get("type") {
+                    Some("ball") => "continuous",
+                    Some("slide") => "prismatic",
+                    _ => "revolute",
+                };
+                assert_eq!(kind, expected, "{model}: {w}");
+            }
+        }
+        let loops: Vec<(String, String)> = urdf
+            .all()
+            .into_iter()
+            .filter(|n| n.name == "loop_closure")
+            .map(|n| (n.get("frame1").unwrap().to_owned(), n.get("frame2").unwrap().to_owned()))
+            .collect();
+        assert_eq!(loops, closures(&root), "{model}");
+        let visuals = urdf.all().into_iter().filter(|n| n.name == "visual").count();
+        assert!(visuals >= root.all().into_iter().filter(|n| n.name == "geom").count() - 1, "{model}");
+    }
+    let dir = std::env::temp_dir().join(format!("mjcf-urdf-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let nan = dir.join("nan.toml");
+    std::fs::write(&nan, "h = nan").unwrap();
+    assert!(xtask::urdf::urdf_text("lenarcic", Some(&nan)).is_err());
+    assert!(xtask::urdf::urdf_text("suh", Some(&nan)).is_err());
+    std::fs::remove_dir_all(&dir).unwrap();
+}

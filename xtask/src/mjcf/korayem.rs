@@ -131,7 +131,7 @@ fn torso_mesh(t: &Torso) -> Element {
     Element::new("mesh").attr("name", "torso").nums("vertex", &v)
 }
 
-/// Body `link_{k+1}`: its placement at q = 0, inertia, hinge, the link's capsule and its DH
+/// Body `link_{k+1}`: its placement at the home pose, inertia, hinge, the link's capsule and its DH
 /// frame's site (joint frames `j`, `post_k` as in [`Arm::joint_frames`]).
 fn link_body(
     arm: &Arm,
