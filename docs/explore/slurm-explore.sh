@@ -7,8 +7,12 @@
 #
 # Each task writes RESULT/shard-I-of-N (atomically: RESULT/shard-I-of-N.partial is renamed when
 # complete). A task killed by the scheduler (time limit, preemption) resumes from the designs
-# already in its journal when it is started again: `scontrol requeue JOBID_I`, or rerun sbatch
-# with --array=I. The merge writes RESULT/merged, byte for byte what a single run writes.
+# already in its journal when it is started again: `scontrol requeue JOBID_I` (and
+# `scontrol update jobid=JOBID_I StartTime=now`, or it waits out the requeue delay), or rerun
+# sbatch with --array=I. A merge chained with afterok on the array never starts once a task has
+# failed or was cancelled: submit it again after the requeued task (afterok:JOBID_1:...:JOBID_N).
+# The merge writes RESULT/merged, byte for byte what a single run writes. sim/check_slurm.sh runs
+# all of this on a one-node cluster on localhost.
 #
 #SBATCH --job-name=explore
 #SBATCH --cpus-per-task=4
