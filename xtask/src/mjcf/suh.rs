@@ -26,7 +26,8 @@
 //! singularity), elbow and wrist at the middle of their allowed
 //! intervals, servo at the middle of its range; it is the keyframe `home`. The keyframes
 //! `elbow_min`, `elbow_max`, `wrist_min`, `wrist_max` move one joint to [`KEY_INSET`] inside an
-//! end of its allowed interval (Sec. III-C, III-D), the others at `home`. Gravity along +z of s (the straight arm hangs
+//! end of its allowed interval (Sec. III-C, III-D), the others at `home` (a keyframe a user's
+//! design cannot reach in stroke is left out, named in a comment). Gravity along +z of s (the straight arm hangs
 //! along e's z); the base is turned by π about x under a z-up world, as for Korayem.
 //!
 //! Only this file calls `actuated_arm` (see [`SuhArm`]).
@@ -307,15 +308,27 @@ fn build(s: &SuhArm) -> Result<Built, String> {
     }));
     act.push(position("wrist_servo", "wrist_servo", SERVO_KP, SERVO_KV, s.arm.servo_range()));
     root.push(act);
-    let mut keys = Vec::new();
+    let (mut keys, mut skipped) = (Vec::new(), Vec::new());
     for (name, c) in key_configs(s)? {
-        let (lengths, servo) = s.actuators(&c)?;
-        let (qpos, _) = pose_values(s, &legs, &c)?;
-        let mut ctrl = lengths.to_vec();
-        ctrl.push(servo);
-        keys.push(Key::from_json(&name, &qpos, ctrl)?);
+        let key = s.actuators(&c).and_then(|(lengths, servo)| {
+            let (qpos, _) = pose_values(s, &legs, &c)?;
+            let mut ctrl = lengths.to_vec();
+            ctrl.push(servo);
+            Key::from_json(&name, &qpos, ctrl)
+        });
+        match key {
+            Ok(k) => keys.push(k),
+            // A user's design may not reach one of the paper's poses in stroke: that keyframe
+            // is left out and named in a comment (`home` is the default configuration, checked
+            // in stroke above).
+            Err(e) if name != "home" => skipped.push(format!("{name} ({e})")),
+            Err(e) => return Err(e),
+        }
     }
-    let keyframe = scene::keyframes(&root, &keys)?;
+    let mut keyframe = scene::keyframes(&root, &keys)?;
+    if !skipped.is_empty() {
+        keyframe = keyframe.comment(&format!("left out for this design: {}", skipped.join("; ")));
+    }
     root.push(keyframe);
     Ok(Built { root, legs })
 }
