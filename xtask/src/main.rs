@@ -60,7 +60,9 @@ enum Command {
     Explore(xtask::explore::ExploreArgs),
     /// Print the URDF of a serial chain (with its inertias), or write it to --out.
     Urdf {
-        /// The mechanism: `serial-arm-dh` (or `korayem`, the paper's arm), or `chain` with --design.
+        /// The mechanism: `serial-arm-dh` (or `korayem`, the paper's arm), `chain` with --design,
+        /// or the closed loops' spanning trees `parallel-shoulder` / `lenarcic`, `actuated-arm` /
+        /// `suh` (with their cut joints as loop_closure elements).
         model: String,
         /// A user's chain (TOML or JSON).
         #[arg(long)]

@@ -1,16 +1,21 @@
-//! `cargo xtask urdf MODEL [--design FILE] [--out FILE]`: the URDF of a serial chain, on
-//! standard output (with write errors handled) or written atomically to `--out`.
+//! `cargo xtask urdf MODEL [--design FILE] [--out FILE]`: the URDF of a serial chain (`korayem`,
+//! `chain`) or of a closed-loop mechanism's spanning tree with its cut joints (`lenarcic`,
+//! `suh`: [`crate::mjcf::to_urdf`]), on standard output (with write errors handled) or written
+//! atomically to `--out`.
 
 use std::io::Write;
 use std::path::Path;
 
 use crate::error::{Result, XtaskError};
 
-/// The URDF text of `model`: `serial-arm-dh` (or `korayem`), optionally with a design, or
-/// `chain`, with one; the closed-loop mechanisms have none.
+/// The URDF text of `model`: `serial-arm-dh` (or `korayem`), optionally with a design; `chain`,
+/// with one; the spanning trees of the closed loops `parallel-shoulder` (or `lenarcic`) and
+/// `actuated-arm` (or `suh`), optionally with a design.
 pub fn urdf_text(model: &str, design: Option<&Path>) -> Result<String> {
     let model = match crate::registry::resolve(model)?.canonical {
         "serial-arm-dh" => "korayem",
+        "parallel-shoulder" => "lenarcic",
+        "actuated-arm" => "suh",
         "chain" => "chain",
         other => return Err(XtaskError::UnknownModel(other.to_string())),
     };
@@ -19,6 +24,13 @@ pub fn urdf_text(model: &str, design: Option<&Path>) -> Result<String> {
     }
     let design = design.map(crate::design::read_design).transpose()?;
     let parse_err = |e: workspace_sweep::figure::FigureError| XtaskError::Urdf(e.to_string());
+    if model == "lenarcic" || model == "suh" {
+        let built = match model {
+            "lenarcic" => crate::mjcf::lenarcic::export_model(design.as_ref()),
+            _ => crate::mjcf::suh::export_model(design.as_ref()),
+        };
+        return built.and_then(|m| crate::mjcf::to_urdf::urdf_of(&m)).map_err(XtaskError::Urdf);
+    }
     let text = match (model, design) {
         ("korayem", design) => {
             let d: serial_arm_dh::korayem::Design = match design {
