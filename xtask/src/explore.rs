@@ -12,7 +12,7 @@
 //!
 //! Every output folder is built as `DIR.partial` and renamed into place when complete.
 
-mod output;
+pub mod output;
 
 use std::io::{IsTerminal, Write as _};
 use std::path::{Path, PathBuf};

@@ -201,10 +201,13 @@ fn stage_all(
     for c in computed {
         stage.write(&format!("{}.csv", c.spec.id), c.figure.table.to_csv().as_bytes())?;
         if let Some(p) = &c.figure.plot {
-            let svg = plot::svg_string(&c.spec, &c.figure.table, p)?;
+            let svg = plot::svg_for(&c.spec, &c.figure.table, p, design.map(|d| d.path.as_str()))?;
             stage.write(&format!("{}.svg", c.spec.id), svg.as_bytes())?;
         }
         summary.insert(c.spec.id.to_string(), summary_entry(c, design, snapshot));
+    }
+    if design.is_none() {
+        stage.write("README.md", crate::gallery::markdown().as_bytes())?;
     }
     let json = serde_json::to_string_pretty(&serde_json::json!({ "figures": summary }))
         .map_err(|e| XtaskError::Check { check: "summary.json", details: e.to_string() })?;
@@ -266,6 +269,7 @@ pub fn check(root: &Path, only: &[String]) -> Result<()> {
             diffs.push(format!("  summary.json: {d}"));
         }
     }
+    diffs.extend(crate::gallery::difference(&committed));
     if diffs.is_empty() {
         crate::diag!("figures --check: {} figures agree with {}", computed.len(), committed.display());
         Ok(())

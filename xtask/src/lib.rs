@@ -27,6 +27,7 @@ pub mod design;
 pub mod error;
 pub mod explore;
 pub mod figures;
+pub mod gallery;
 pub mod mjcf;
 pub mod output;
 pub mod plot;

@@ -94,7 +94,7 @@ fn compute(e: crate::ArmError) -> FigureError {
 }
 
 fn line(label: &str, x: usize, y: usize, filter: Option<(usize, Value)>) -> Series {
-    Series { label: label.into(), x, y, style: SeriesStyle::Line, filter }
+    Series { label: label.into(), x, y, style: SeriesStyle::Line, filter, marker: None, dash: Default::default(), color: None, panel: 0 }
 }
 
 fn scan(ctx: &FigureContext) -> ScanResolution {
@@ -149,7 +149,7 @@ fn fig3_sections(ctx: &FigureContext) -> Result<Figure, FigureError> {
         x_label: "tilt cos(azimuth) (deg)".into(),
         y_label: "tilt sin(azimuth) (deg)".into(),
         series,
-        equal_axes: true,
+        equal_axes: true, x_log: false, y_log: false, guides: Vec::new(), shapes: Vec::new(), panels: Vec::new(),
     };
     // The range in a single plane: the narrowest plane through z, any twist.
     let plane_res = ScanResolution { tilt_steps: 2 * res.tilt_steps, twist_steps: res.twist_steps };
@@ -229,9 +229,9 @@ fn fig3_clearance(ctx: &FigureContext) -> Result<Figure, FigureError> {
             x: 0,
             y: 1,
             style: SeriesStyle::Points,
-            filter: None,
+            filter: None, marker: None, dash: Default::default(), color: None, panel: 0,
         }],
-        equal_axes: false,
+        equal_axes: false, x_log: false, y_log: false, guides: Vec::new(), shapes: Vec::new(), panels: Vec::new(),
     };
     let best = rep
         .max_tilt_rotation
@@ -316,7 +316,7 @@ fn fig5(ctx: &FigureContext) -> Result<Figure, FigureError> {
         x_label: "theta (deg)".into(),
         y_label: "length (mm)".into(),
         series: vec![line("L1", 0, 1, None), line("L2", 0, 2, None)],
-        equal_axes: false,
+        equal_axes: false, x_log: false, y_log: false, guides: Vec::new(), shapes: Vec::new(), panels: Vec::new(),
     };
     let headlines = vec![
         Headline::new(
@@ -360,7 +360,7 @@ fn fig7(ctx: &FigureContext) -> Result<Figure, FigureError> {
         x_label: "theta (deg)".into(),
         y_label: "L3 (mm)".into(),
         series: vec![line("L3", 0, 1, None)],
-        equal_axes: false,
+        equal_axes: false, x_log: false, y_log: false, guides: Vec::new(), shapes: Vec::new(), panels: Vec::new(),
     };
     let [alo, ahi] = w.allowed_hull();
     let folds = w.l3.fold_angles([alo, ahi]).map_err(compute)?;
@@ -437,7 +437,7 @@ fn pose_figure(ctx: &FigureContext, x: ActuatorInputs, title: &str) -> Result<Fi
         x_label: "x (mm)".into(),
         y_label: "z (mm)".into(),
         series,
-        equal_axes: true,
+        equal_axes: true, x_log: false, y_log: false, guides: Vec::new(), shapes: Vec::new(), panels: Vec::new(),
     };
     let n_shoulder = arm.shoulder_fk().solve_all(x.shoulder_mm).map_err(compute)?.len();
     let tilt_min = poses

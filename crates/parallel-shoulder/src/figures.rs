@@ -145,7 +145,7 @@ fn sweep(ctx: &FigureContext) -> Result<Arc<PhiR0Sweep>, FigureError> {
 }
 
 fn line(label: &str, x: usize, y: usize) -> Series {
-    Series { label: label.into(), x, y, style: SeriesStyle::Line, filter: None }
+    Series { label: label.into(), x, y, style: SeriesStyle::Line, filter: None, marker: None, dash: Default::default(), color: None, panel: 0 }
 }
 
 fn table_of(
@@ -192,7 +192,7 @@ fn fig6(ctx: &FigureContext) -> Result<Figure, FigureError> {
         x_label: "phi_R0 (rad)".into(),
         y_label: "norm (h/rad)".into(),
         series: vec![line("delta_F", 0, 1), line("delta_A", 0, 2), line("delta_R", 0, 3)],
-        equal_axes: false,
+        equal_axes: false, x_log: false, y_log: false, guides: Vec::new(), shapes: Vec::new(), panels: Vec::new(),
     };
     let note = "l0 held fixed as Eqs. (16)-(18) print; the *_total columns include l0(phi)";
     let headlines = vec![
@@ -259,7 +259,7 @@ fn fig7(ctx: &FigureContext) -> Result<Figure, FigureError> {
         x_label: "phi_R0 (rad)".into(),
         y_label: "length (h)".into(),
         series,
-        equal_axes: false,
+        equal_axes: false, x_log: false, y_log: false, guides: Vec::new(), shapes: Vec::new(), panels: Vec::new(),
     };
     let s = sw.at_design;
     let o = s.overlap();
@@ -290,7 +290,7 @@ fn fig8(ctx: &FigureContext) -> Result<Figure, FigureError> {
         x_label: "phi_R0 (rad)".into(),
         y_label: "distance (h)".into(),
         series: DISTANCE_NAMES.iter().enumerate().map(|(k, n)| line(n, 0, k + 1)).collect(),
-        equal_axes: false,
+        equal_axes: false, x_log: false, y_log: false, guides: Vec::new(), shapes: Vec::new(), panels: Vec::new(),
     };
     let mut headlines: Vec<Headline> = DISTANCE_NAMES
         .iter()

@@ -128,6 +128,10 @@ fn so3_coverage(ctx: &FigureContext) -> Result<Figure, FigureError> {
             x: 2,
             y: 6,
             style: SeriesStyle::Line,
+            marker: None,
+            dash: Default::default(),
+            color: None,
+            panel: 0,
         })
         .collect();
     Ok(Figure {
@@ -138,6 +142,11 @@ fn so3_coverage(ctx: &FigureContext) -> Result<Figure, FigureError> {
             y_label: "measured / exact - 1 (1)".into(),
             series,
             equal_axes: false,
+            x_log: false,
+            y_log: false,
+            guides: Vec::new(),
+            shapes: Vec::new(),
+            panels: Vec::new(),
         }),
         headlines: vec![Headline::new(
             "largest relative coverage error of the finest Euler grid (alpha 30..150 deg)",

@@ -65,58 +65,74 @@ fn no_run(_: &FigureContext) -> Result<Figure, FigureError> {
     Err(FigureError::Compute("the exploration plot is drawn by the xtask, not run".into()))
 }
 
-/// `pareto.svg` (objectives 1 and 2; against the first parameter for a single objective) and
-/// `pareto_A_B.svg` for the further pairs.
-fn plots(stage: &Path, space: &Space, o: &Outcome) -> Result<(), String> {
+/// The plots of an exploration: `pareto.svg` (objectives 1 and 2; against the first parameter
+/// for a single objective) and `pareto_A_B.svg` for the further pairs, as (file name, x
+/// objective or `None` for the first parameter, y objective).
+pub fn plot_pairs(space: &Space) -> Vec<(String, Option<usize>, usize)> {
     let k = space.objectives.len();
     let pairs: Vec<(Option<usize>, usize)> = if k == 1 {
         vec![(None, 0)]
     } else {
         (0..k).flat_map(|a| (a + 1..k).map(move |b| (Some(a), b))).collect()
     };
-    for (n, &(a, b)) in pairs.iter().enumerate() {
-        let file = if n == 0 {
-            "pareto.svg".to_string()
-        } else {
-            format!("pareto_{}_{}.svg", a.map_or(0, |a| a + 1), b + 1)
+    pairs
+        .into_iter()
+        .enumerate()
+        .map(|(n, (a, b))| {
+            let file = if n == 0 {
+                "pareto.svg".to_string()
+            } else {
+                format!("pareto_{}_{}.svg", a.map_or(0, |a| a + 1), b + 1)
+            };
+            (file, a, b)
+        })
+        .collect()
+}
+
+fn plots(stage: &Path, space: &Space, o: &Outcome) -> Result<(), String> {
+    for (file, a, b) in plot_pairs(space) {
+        let x_of = |r: &Record| match a {
+            Some(a) => r.metrics[space.objectives[a].0],
+            None => r.parameters.first().copied(),
         };
-        plot_pair(&stage.join(file), space, o, a, b)?;
+        let y_of = |r: &Record| r.metrics[space.objectives[b].0];
+        let mut points: Vec<(f64, f64, &str)> = Vec::new();
+        let mut push = |r: &Record, set: &'static str| {
+            if let (Some(x), Some(y)) = (x_of(r), y_of(r)) {
+                points.push((x, y, set));
+            }
+        };
+        o.records.iter().filter(|r| r.is_feasible()).for_each(|r| push(r, "feasible"));
+        o.front.iter().for_each(|&i| push(&o.records[i], "front"));
+        o.refinements.iter().for_each(|r| push(&r.record, "refined"));
+        push(&o.paper, "paper");
+        let (spec, table, plot) = pareto_figure(space, a, b, &points)?;
+        crate::plot::render_svg(&stage.join(file), &spec, &table, &plot).map_err(|e| e.to_string())?;
     }
     Ok(())
 }
 
-fn plot_pair(path: &Path, space: &Space, o: &Outcome, a: Option<usize>, b: usize) -> Result<(), String> {
+/// The table and plot of one pair of objectives, from its points in drawing order (`set` one of
+/// `feasible`, `front`, `refined`, `paper`).
+pub fn pareto_figure(
+    space: &Space,
+    a: Option<usize>,
+    b: usize,
+    points: &[(f64, f64, &str)],
+) -> Result<(FigureSpec, Table, Plot), String> {
     let metric = |k: usize| &space.metrics[space.objectives[k].0];
     let (x_name, x_unit) = match a {
         Some(a) => (metric(a).name.to_string(), metric(a).unit.to_string()),
         None => (space.parameters[0].path.as_str().to_string(), String::new()),
     };
-    let x_of = |r: &Record| match a {
-        Some(a) => r.metrics[space.objectives[a].0],
-        None => r.parameters.first().copied(),
-    };
-    let y_of = |r: &Record| r.metrics[space.objectives[b].0];
     let mut table = Table::new(vec![
         Column::new("x", &x_unit, 6),
         Column::new("y", metric(b).unit, 6),
         Column::new("set", "", 0),
     ]);
-    let mut push = |r: &Record, set: &str| -> Result<(), String> {
-        if let (Some(x), Some(y)) = (x_of(r), y_of(r)) {
-            table.push(vec![x.into(), y.into(), set.into()]).map_err(|e| e.to_string())?;
-        }
-        Ok(())
-    };
-    for r in o.records.iter().filter(|r| r.is_feasible()) {
-        push(r, "feasible")?;
+    for &(x, y, set) in points {
+        table.push(vec![x.into(), y.into(), set.into()]).map_err(|e| e.to_string())?;
     }
-    for &i in &o.front {
-        push(&o.records[i], "front")?;
-    }
-    for r in &o.refinements {
-        push(&r.record, "refined")?;
-    }
-    push(&o.paper, "paper")?;
     let series = ["feasible", "front", "refined", "paper"]
         .iter()
         .map(|s| Series {
@@ -125,6 +141,10 @@ fn plot_pair(path: &Path, space: &Space, o: &Outcome, a: Option<usize>, b: usize
             y: 1,
             style: SeriesStyle::Points,
             filter: Some((2, Value::from(*s))),
+            marker: None,
+            dash: Default::default(),
+            color: None,
+            panel: 0,
         })
         .collect();
     let plot = Plot {
@@ -133,6 +153,11 @@ fn plot_pair(path: &Path, space: &Space, o: &Outcome, a: Option<usize>, b: usize
         y_label: format!("{} ({})", metric(b).name, metric(b).unit),
         series,
         equal_axes: false,
+        x_log: false,
+        y_log: false,
+        guides: Vec::new(),
+        shapes: Vec::new(),
+        panels: Vec::new(),
     };
     let spec = FigureSpec {
         id: "pareto",
@@ -145,7 +170,7 @@ fn plot_pair(path: &Path, space: &Space, o: &Outcome, a: Option<usize>, b: usize
         description: "Pareto front",
         run: no_run,
     };
-    crate::plot::render_svg(path, &spec, &table, &plot).map_err(|e| e.to_string())
+    Ok((spec, table, plot))
 }
 
 /// Renames the complete staging folder into place (the previous `out`, if any, is moved aside

@@ -1,7 +1,7 @@
 //! The figure data model: what a mechanism crate computes for one of the papers' figures.
 //!
 //! A mechanism crate registers [`FigureSpec`]s; each `run` computes a [`Figure`] (a [`Table`],
-//! an optional [`Plot`] drawn from the table's columns, and [`Headline`] numbers beside the
+//! an optional [`Plot`] drawn from the table's columns and any extra geometry it carries, and [`Headline`] numbers beside the
 //! paper's stated values). Library crates only compute: the xtask writes `ID.csv`, `ID.svg` and
 //! `summary.json`, and snapshot tests compare [`Table::to_csv`] at [`Resolution::Snapshot`].
 
@@ -30,7 +30,9 @@ impl Resolution {
 }
 
 mod design_file;
+mod plot;
 pub use design_file::{DesignFile, MAX_DESIGN_BYTES};
+pub use plot::{Dash, Guide, Marker, Panel, Plot, Series, SeriesStyle, Shape};
 
 /// What a figure's `run` is given.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -229,47 +231,6 @@ pub fn format_fixed(x: f64, decimals: usize) -> String {
 
 fn csv_escape(s: &str) -> String {
     if s.contains([',', '"', '\n']) { format!("\"{}\"", s.replace('"', "\"\"")) } else { s.to_string() }
-}
-
-/// How a series is drawn.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum SeriesStyle {
-    /// Points joined by lines, in row order.
-    Line,
-    /// Unjoined points.
-    Points,
-}
-
-/// One plotted series: two columns of the figure's table, optionally only the rows whose
-/// `filter` column equals a value (for a table holding several curves in long form).
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct Series {
-    /// Legend label.
-    pub label: String,
-    /// Column index of x.
-    pub x: usize,
-    /// Column index of y.
-    pub y: usize,
-    /// Line or points.
-    pub style: SeriesStyle,
-    /// Keep only rows where column `.0` equals the value `.1`.
-    pub filter: Option<(usize, Value)>,
-}
-
-/// A 2-D plot of some of a table's columns.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct Plot {
-    /// Plot title.
-    pub title: String,
-    /// x-axis label with unit.
-    pub x_label: String,
-    /// y-axis label with unit.
-    pub y_label: String,
-    /// The series.
-    pub series: Vec<Series>,
-    /// Equal scale on both axes (plan views).
-    pub equal_axes: bool,
 }
 
 /// A value the paper states, to stand beside ours in `summary.json`.

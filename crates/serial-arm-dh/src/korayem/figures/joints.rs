@@ -69,7 +69,7 @@ fn joints_figure<const N: usize>(
             x: 1,
             y: 2 + c,
             style: if c < N { SeriesStyle::Line } else { SeriesStyle::Points },
-            filter: None,
+            filter: None, marker: None, dash: Default::default(), color: None, panel: 0,
         })
         .collect();
     let plot = Plot {
@@ -77,7 +77,7 @@ fn joints_figure<const N: usize>(
         x_label: "rim angle (deg)".into(),
         y_label: "joint (deg or m)".into(),
         series,
-        equal_axes: false,
+        equal_axes: false, x_log: false, y_log: false, guides: Vec::new(), shapes: Vec::new(), panels: Vec::new(),
     };
     let step = largest_step(&continuation);
     let fine = largest_step(tr.fine());

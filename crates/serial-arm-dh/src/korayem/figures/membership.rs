@@ -152,10 +152,10 @@ fn membership_figure<const N: usize>(
         x_label: "starts per point".into(),
         y_label: "volume (m^3)".into(),
         series: vec![
-            Series { label: "without torso".into(), x: 0, y: 3, style: SeriesStyle::Line, filter: None },
-            Series { label: "with torso".into(), x: 0, y: 7, style: SeriesStyle::Line, filter: None },
+            Series { label: "without torso".into(), x: 0, y: 3, style: SeriesStyle::Line, filter: None, marker: None, dash: Default::default(), color: None, panel: 0 },
+            Series { label: "with torso".into(), x: 0, y: 7, style: SeriesStyle::Line, filter: None, marker: None, dash: Default::default(), color: None, panel: 0 },
         ],
-        equal_axes: false,
+        equal_axes: false, x_log: false, y_log: false, guides: Vec::new(), shapes: Vec::new(), panels: Vec::new(),
     };
     let k = mc.starts();
     let ((vf, sf), vt) = mc.volume(k);

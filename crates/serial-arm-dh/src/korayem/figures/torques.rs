@@ -110,14 +110,14 @@ fn compute(ctx: &FigureContext) -> Result<Figure, FigureError> {
             x: 0,
             y: 2 + k,
             style: SeriesStyle::Line,
-            filter: None,
+            filter: None, marker: None, dash: Default::default(), color: None, panel: 0,
         })
         .chain((0..6).map(|k| Series {
             label: format!("joint {} with rim force, {CONTINUATION}", k + 1),
             x: 0,
             y: 20 + k,
             style: SeriesStyle::Points,
-            filter: None,
+            filter: None, marker: None, dash: Default::default(), color: None, panel: 0,
         }))
         .collect();
     let peak = |f: &dyn Fn(&PropulsionSample<6>) -> f64| rows.iter().map(f).fold(0.0, f64::max);
@@ -180,7 +180,7 @@ fn compute(ctx: &FigureContext) -> Result<Figure, FigureError> {
             x_label: "t (s)".into(),
             y_label: "joint torque (N m)".into(),
             series,
-            equal_axes: false,
+            equal_axes: false, x_log: false, y_log: false, guides: Vec::new(), shapes: Vec::new(), panels: Vec::new(),
         }),
         headlines,
     })

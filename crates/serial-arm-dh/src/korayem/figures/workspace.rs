@@ -53,17 +53,17 @@ fn plan_figure(w: &Workspace, spec: &WorkspaceSpec) -> Result<Figure, FigureErro
                 x: 0,
                 y: 1,
                 style: SeriesStyle::Points,
-                filter: Some((2, Value::Int(0))),
+                filter: Some((2, Value::Int(0))), marker: None, dash: Default::default(), color: None, panel: 0,
             },
             Series {
                 label: "clear of torso".into(),
                 x: 0,
                 y: 1,
                 style: SeriesStyle::Points,
-                filter: Some((2, Value::Int(1))),
+                filter: Some((2, Value::Int(1))), marker: None, dash: Default::default(), color: None, panel: 0,
             },
         ],
-        equal_axes: true,
+        equal_axes: true, x_log: false, y_log: false, guides: Vec::new(), shapes: Vec::new(), panels: Vec::new(),
     };
     let e = w.bbox_free.extent();
     let note = format!("{} samples, voxel {voxel} m", w.samples);
@@ -170,14 +170,14 @@ fn volume_figure<const N: usize>(
                     x: 0,
                     y: 2,
                     style: SeriesStyle::Line,
-                    filter: Some((1, Value::Num(h))),
+                    filter: Some((1, Value::Num(h))), marker: None, dash: Default::default(), color: None, panel: 0,
                 },
                 Series {
                     label: format!("torso, voxel {h} m"),
                     x: 0,
                     y: 3,
                     style: SeriesStyle::Line,
-                    filter: Some((1, Value::Num(h))),
+                    filter: Some((1, Value::Num(h))), marker: None, dash: Default::default(), color: None, panel: 0,
                 },
             ]
         })
@@ -187,7 +187,7 @@ fn volume_figure<const N: usize>(
         x_label: "joint samples".into(),
         y_label: "volume (m^3)".into(),
         series,
-        equal_axes: false,
+        equal_axes: false, x_log: false, y_log: false, guides: Vec::new(), shapes: Vec::new(), panels: Vec::new(),
     };
     let mut headlines = volume_headlines(&rows, counts);
     headlines.extend(super::membership::monte_carlo_headlines(&mc));
