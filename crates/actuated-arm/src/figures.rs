@@ -15,8 +15,11 @@
 
 use core::f64::consts::{FRAC_PI_2, PI};
 
+mod assembly;
+
 use workspace_sweep::figure::{
-    Column, Figure, FigureContext, FigureError, FigureSpec, Headline, Plot, Series, SeriesStyle, Table, Value,
+    Column, Dash, Figure, FigureContext, FigureError, FigureSpec, Guide, Headline, Marker, Plot, Series,
+    Table, Value,
 };
 
 use crate::arm::{ActuatorInputs, Arm, FRAME_NAMES};
@@ -94,7 +97,18 @@ fn compute(e: crate::ArmError) -> FigureError {
 }
 
 fn line(label: &str, x: usize, y: usize, filter: Option<(usize, Value)>) -> Series {
-    Series { label: label.into(), x, y, style: SeriesStyle::Line, filter, marker: None, dash: Default::default(), color: None, panel: 0 }
+    Series { filter, ..Series::line(label, x, y) }
+}
+
+/// The ends of the design's allowed range (rad) marked on a plot against the angle (deg).
+fn allowed_guides(lo: f64, hi: f64) -> Vec<Guide> {
+    if !(lo.is_finite() && hi.is_finite()) {
+        return Vec::new();
+    }
+    vec![
+        Guide::at_x(lo.to_degrees(), &format!("allowed from {:.1}°", lo.to_degrees())),
+        Guide::at_x(hi.to_degrees(), &format!("to {:.1}°", hi.to_degrees())),
+    ]
 }
 
 fn scan(ctx: &FigureContext) -> ScanResolution {
@@ -142,15 +156,23 @@ fn fig3_sections(ctx: &FigureContext) -> Result<Figure, FigureError> {
             ])?;
         }
     }
-    let series =
-        cases.iter().map(|(label, _, _)| line(label, 3, 4, Some((0, Value::from(*label))))).collect();
-    let plot = Plot {
-        title: "Fig. 3: dexterity space, boundary of the arm-axis directions (tilt as radius)".into(),
-        x_label: "tilt cos(azimuth) (deg)".into(),
-        y_label: "tilt sin(azimuth) (deg)".into(),
+    // Strokes only solid, collision-free dashed on top: where collisions cut nothing the two
+    // coincide, and the dashes show the solid curve beneath.
+    let series = cases
+        .iter()
+        .enumerate()
+        .map(|(k, (label, _, _))| {
+            let s = Series::line(label, 3, 4).only(0, *label).colored(k);
+            if k >= 2 { s.dashed(Dash::Dashed) } else { s }
+        })
+        .collect();
+    let plot = Plot::new(
+        "Fig. 3: dexterity space, boundary of the arm-axis directions (tilt as radius)",
+        "tilt · cos(azimuth) (deg)",
+        "tilt · sin(azimuth) (deg)",
         series,
-        equal_axes: true, x_log: false, y_log: false, guides: Vec::new(), shapes: Vec::new(), panels: Vec::new(),
-    };
+    )
+    .equal();
     // The range in a single plane: the narrowest plane through z, any twist.
     let plane_res = ScanResolution { tilt_steps: 2 * res.tilt_steps, twist_steps: res.twist_steps };
     let narrowest = |reach: &Reachable| -> Result<f64, FigureError> {
@@ -220,19 +242,12 @@ fn fig3_clearance(ctx: &FigureContext) -> Result<Figure, FigureError> {
             c.max_tilt.to_degrees().into(),
         ])?;
     }
-    let plot = Plot {
-        title: "Dexterity space surviving collisions against required clearance".into(),
-        x_label: "required clearance (mm)".into(),
-        y_label: "fraction of SO(3) (1)".into(),
-        series: vec![Series {
-            label: "collision-free".into(),
-            x: 0,
-            y: 1,
-            style: SeriesStyle::Points,
-            filter: None, marker: None, dash: Default::default(), color: None, panel: 0,
-        }],
-        equal_axes: false, x_log: false, y_log: false, guides: Vec::new(), shapes: Vec::new(), panels: Vec::new(),
-    };
+    let plot = Plot::new(
+        "Dexterity space surviving collisions against required clearance",
+        "required clearance (mm)",
+        "fraction of SO(3)",
+        vec![Series::line("collision-free", 0, 1).marked(Marker::Circle)],
+    );
     let best = rep
         .max_tilt_rotation
         .ok_or_else(|| FigureError::Compute("no rotation inside the dexterity space".into()))?;
@@ -312,11 +327,13 @@ fn fig5(ctx: &FigureContext) -> Result<Figure, FigureError> {
     let allowed = e.allowed_intervals();
     let [alo, ahi] = crate::elbow::hull(&allowed, [f64::NAN, f64::NAN]);
     let plot = Plot {
-        title: "Fig. 5: elbow actuator lengths against the elbow angle".into(),
-        x_label: "theta (deg)".into(),
-        y_label: "length (mm)".into(),
-        series: vec![line("L1", 0, 1, None), line("L2", 0, 2, None)],
-        equal_axes: false, x_log: false, y_log: false, guides: Vec::new(), shapes: Vec::new(), panels: Vec::new(),
+        guides: allowed_guides(alo, ahi),
+        ..Plot::new(
+            "Fig. 5: elbow actuator lengths against the elbow angle",
+            "θ (deg)",
+            "length (mm)",
+            vec![line("L_1", 0, 1, None), line("L_2", 0, 2, None).dashed(Dash::Dashed)],
+        )
     };
     let headlines = vec![
         Headline::new(
@@ -355,14 +372,16 @@ fn fig7(ctx: &FigureContext) -> Result<Figure, FigureError> {
         let l3 = w.l3.length_at(t.to_radians());
         table.push(vec![t.into(), l3.into(), usize::from(w.l3.stroke().contains(l3)).into()])?;
     }
-    let plot = Plot {
-        title: "Fig. 7: wrist actuator length against the wrist angle".into(),
-        x_label: "theta (deg)".into(),
-        y_label: "L3 (mm)".into(),
-        series: vec![line("L3", 0, 1, None)],
-        equal_axes: false, x_log: false, y_log: false, guides: Vec::new(), shapes: Vec::new(), panels: Vec::new(),
-    };
     let [alo, ahi] = w.allowed_hull();
+    let plot = Plot {
+        guides: allowed_guides(alo, ahi),
+        ..Plot::new(
+            "Fig. 7: wrist actuator length against the wrist angle",
+            "θ (deg)",
+            "L_3 (mm)",
+            vec![line("L_3", 0, 1, None)],
+        )
+    };
     let folds = w.l3.fold_angles([alo, ahi]).map_err(compute)?;
     let mut headlines = vec![
         Headline::new(
@@ -429,16 +448,7 @@ fn pose_figure(ctx: &FigureContext, x: ActuatorInputs, title: &str) -> Result<Fi
             ])?;
         }
     }
-    let series = (0..poses.len())
-        .map(|k| line(&format!("solution {}", k + 1), 2, 4, Some((0, Value::from(k + 1)))))
-        .collect();
-    let plot = Plot {
-        title: format!("{title}: frame origins, x-z view"),
-        x_label: "x (mm)".into(),
-        y_label: "z (mm)".into(),
-        series,
-        equal_axes: true, x_log: false, y_log: false, guides: Vec::new(), shapes: Vec::new(), panels: Vec::new(),
-    };
+    let plot = assembly::assembly_plot(&d, &poses, title);
     let n_shoulder = arm.shoulder_fk().solve_all(x.shoulder_mm).map_err(compute)?.len();
     let tilt_min = poses
         .iter()

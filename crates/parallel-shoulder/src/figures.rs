@@ -14,8 +14,8 @@
 use core::f64::consts::FRAC_PI_2;
 use std::sync::{Arc, Mutex};
 use workspace_sweep::figure::{
-    Column, Figure, FigureContext, FigureError, FigureSpec, Headline, Plot, Resolution, Series, SeriesStyle,
-    Table, Value,
+    Column, Dash, Figure, FigureContext, FigureError, FigureSpec, Guide, Headline, Marker, Panel, Plot,
+    Resolution, Series, Table, Value,
 };
 use workspace_sweep::sweep::{design_sweep, linspace};
 
@@ -145,7 +145,41 @@ fn sweep(ctx: &FigureContext) -> Result<Arc<PhiR0Sweep>, FigureError> {
 }
 
 fn line(label: &str, x: usize, y: usize) -> Series {
-    Series { label: label.into(), x, y, style: SeriesStyle::Line, filter: None, marker: None, dash: Default::default(), color: None, panel: 0 }
+    Series::line(label, x, y)
+}
+
+/// The looks of up to four near-identical curves (legs): each its colour, dash and marker, so
+/// that a curve under another still shows.
+const LOOKS: [(Dash, Option<Marker>); 4] = [
+    (Dash::Solid, None),
+    (Dash::Dashed, Some(Marker::Circle)),
+    (Dash::Dotted, Some(Marker::Square)),
+    (Dash::DashDot, Some(Marker::TriangleUp)),
+];
+
+fn styled(s: Series, k: usize) -> Series {
+    let (dash, marker) = LOOKS[k % LOOKS.len()];
+    let s = s.dashed(dash).colored(k);
+    match marker {
+        Some(m) => s.marked(m),
+        None => s,
+    }
+}
+
+/// The x axis label of the φ_R0 sweeps.
+const PHI_R0_AXIS: &str = "φ_{R0} (rad)";
+
+/// The design's φ_R0 marked on a φ_R0 sweep, and the paper's where the design's differs.
+fn phi_r0_guides(design: &Design) -> Vec<Guide> {
+    let paper = -core::f64::consts::FRAC_PI_3;
+    if (design.phi_r0_rad - paper).abs() < 1e-12 {
+        vec![Guide::at_x(paper, "design φ_{R0} = −π/3")]
+    } else {
+        vec![
+            Guide::at_x(design.phi_r0_rad, &format!("design φ_{{R0}} = {:.3}", design.phi_r0_rad)),
+            Guide::at_x(paper, "paper's φ_{R0} = −π/3"),
+        ]
+    }
 }
 
 fn table_of(
@@ -187,13 +221,15 @@ fn fig6(ctx: &FigureContext) -> Result<Figure, FigureError> {
         .map(|(p, s)| (*p, s.min_norms.delta_r / h))
         .fold((0.0, f64::NEG_INFINITY), |a, b| if b.1 > a.1 { b } else { a });
     let n = sw.at_design.min_norms;
-    let plot = Plot {
-        title: "Fig. 6: sensitivity norms (Eqs. 20-22), minimum over the workspace".into(),
-        x_label: "phi_R0 (rad)".into(),
-        y_label: "norm (h/rad)".into(),
-        series: vec![line("delta_F", 0, 1), line("delta_A", 0, 2), line("delta_R", 0, 3)],
-        equal_axes: false, x_log: false, y_log: false, guides: Vec::new(), shapes: Vec::new(), panels: Vec::new(),
-    };
+    let series =
+        [("δ_F", 1), ("δ_A", 2), ("δ_R", 3)].iter().enumerate().map(|(k, (l, c))| styled(line(l, 0, *c), k));
+    let mut plot = Plot::new(
+        "Fig. 6: sensitivity norms (Eqs. 20-22), minimum over the workspace",
+        PHI_R0_AXIS,
+        "minimum over the workspace (h/rad)",
+        series.collect(),
+    );
+    plot.guides = phi_r0_guides(&sw.design);
     let note = "l0 held fixed as Eqs. (16)-(18) print; the *_total columns include l0(phi)";
     let headlines = vec![
         Headline::new("min delta_F at design phi_R0", n.delta_f / h, "h/rad", note),
@@ -244,23 +280,26 @@ fn fig7(ctx: &FigureContext) -> Result<Figure, FigureError> {
         let o = s.overlap();
         (0..4).flat_map(|i| [s.leg_min[i] / h, s.leg_max[i] / h, o[i] / h]).collect()
     })?;
-    let series = (1..4)
-        .flat_map(|i| {
-            let c = 1 + 3 * i;
-            [
-                line(&format!("l{i}min"), 0, c),
-                line(&format!("l{i}max"), 0, c + 1),
-                line(&format!("o{i}"), 0, c + 2),
-            ]
+    // Small multiples: one panel per quantity, the four legs in each (legs 1-3 nearly coincide).
+    let series = (0..3)
+        .flat_map(|q| {
+            (0..4).map(move |i| {
+                let name = if i == 0 { "leg 0 (central)".to_string() } else { format!("leg {i}") };
+                styled(line(&name, 0, 1 + 3 * i + q), i).in_panel(q)
+            })
         })
         .collect();
-    let plot = Plot {
-        title: "Fig. 7: leg lengths and overlap (Eq. 23) over the workspace".into(),
-        x_label: "phi_R0 (rad)".into(),
-        y_label: "length (h)".into(),
+    let mut plot = Plot::new(
+        "Fig. 7: leg lengths and overlap (Eq. 23) over the workspace",
+        PHI_R0_AXIS,
+        "length (h)",
         series,
-        equal_axes: false, x_log: false, y_log: false, guides: Vec::new(), shapes: Vec::new(), panels: Vec::new(),
-    };
+    );
+    plot.panels = ["shortest, l_{i min}", "longest, l_{i max}", "overlap o_i = 2 l_{i min} − l_{i max}"]
+        .iter()
+        .map(|t| Panel { title: (*t).into(), x_label: PHI_R0_AXIS.into(), y_label: "length (h)".into() })
+        .collect();
+    plot.guides = phi_r0_guides(&sw.design);
     let s = sw.at_design;
     let o = s.overlap();
     let mut headlines = Vec::new();
@@ -285,13 +324,18 @@ fn fig8(ctx: &FigureContext) -> Result<Figure, FigureError> {
     let h = sw.design.h;
     let cols: Vec<(&str, &str)> = DISTANCE_NAMES.iter().map(|n| (*n, "h")).collect();
     let table = table_of(&cols, &sw.rows, |s| s.min_distances.iter().map(|v| v / h).collect())?;
-    let plot = Plot {
-        title: "Fig. 8: minimum distances between legs (Eqs. 25-30)".into(),
-        x_label: "phi_R0 (rad)".into(),
-        y_label: "distance (h)".into(),
-        series: DISTANCE_NAMES.iter().enumerate().map(|(k, n)| line(n, 0, k + 1)).collect(),
-        equal_axes: false, x_log: false, y_log: false, guides: Vec::new(), shapes: Vec::new(), panels: Vec::new(),
-    };
+    // Small multiples: outer legs against each other, and each outer leg against the central
+    // leg's lower and upper part; three near-identical curves per panel.
+    let labels = ["L_{12}", "L_{13}", "L_{23}", "L_{10}", "L_{20}", "L_{30}", "L_{10}", "L_{20}", "L_{30}"];
+    let series =
+        labels.iter().enumerate().map(|(k, l)| styled(line(l, 0, k + 1), k % 3).in_panel(k / 3)).collect();
+    let mut plot =
+        Plot::new("Fig. 8: minimum distances between legs (Eqs. 25-30)", PHI_R0_AXIS, "distance (h)", series);
+    plot.panels = ["outer legs, L_{ij}", "outer to central, lower part", "outer to central, upper part"]
+        .iter()
+        .map(|t| Panel { title: (*t).into(), x_label: PHI_R0_AXIS.into(), y_label: "distance (h)".into() })
+        .collect();
+    plot.guides = phi_r0_guides(&sw.design);
     let mut headlines: Vec<Headline> = DISTANCE_NAMES
         .iter()
         .zip(sw.at_design.min_distances)

@@ -9,7 +9,8 @@ use kin_core::rotation::{rotation_angle, within_angle};
 use kin_core::so3::{So3Grid, fraction_within_angle, random_rotation, super_fibonacci};
 
 use crate::figure::{
-    Column, Figure, FigureContext, FigureError, FigureSpec, Headline, Plot, Series, SeriesStyle, Table, Value,
+    Column, Dash, Figure, FigureContext, FigureError, FigureSpec, Headline, Marker, Plot, Series, Table,
+    Value,
 };
 use crate::sweep::{Coverage, reduce};
 
@@ -119,35 +120,34 @@ fn so3_coverage(ctx: &FigureContext) -> Result<Figure, FigureError> {
         }
     }
     let curve = table.column("curve").unwrap_or(7);
+    // Colour and marker by sampler, dash by angle.
+    let markers = [Marker::Circle, Marker::Square, Marker::TriangleUp];
+    let dashes = [Dash::Solid, Dash::Dashed, Dash::Dotted];
     let series = [Sampler::Grid, Sampler::Fibonacci, Sampler::Random]
         .iter()
-        .flat_map(|s| [30.0, 90.0, 150.0].map(move |a: f64| format!("{} alpha={a:.0}deg", s.name())))
-        .map(|label| Series {
-            filter: Some((curve, Value::Text(label.clone()))),
-            label,
-            x: 2,
-            y: 6,
-            style: SeriesStyle::Line,
-            marker: None,
-            dash: Default::default(),
-            color: None,
-            panel: 0,
+        .enumerate()
+        .flat_map(|(k, s)| {
+            [30.0, 90.0, 150.0].iter().enumerate().map(move |(j, a): (usize, &f64)| {
+                let curve = format!("{} alpha={a:.0}deg", s.name());
+                (k, j, format!("{}, α = {a:.0}°", s.name().replace('_', " ")), curve)
+            })
+        })
+        .map(|(k, j, label, curve_name)| {
+            Series::line(&label, 2, 6)
+                .only(curve, Value::Text(curve_name))
+                .colored(k)
+                .marked(markers[k])
+                .dashed(dashes[j])
         })
         .collect();
     Ok(Figure {
         table,
-        plot: Some(Plot {
-            title: "SO(3) coverage of the rotations within alpha of the identity".into(),
-            x_label: "log10 samples (1)".into(),
-            y_label: "measured / exact - 1 (1)".into(),
+        plot: Some(Plot::new(
+            "SO(3) coverage of the rotations within α of the identity",
+            "log_{10} samples",
+            "measured / exact − 1",
             series,
-            equal_axes: false,
-            x_log: false,
-            y_log: false,
-            guides: Vec::new(),
-            shapes: Vec::new(),
-            panels: Vec::new(),
-        }),
+        )),
         headlines: vec![Headline::new(
             "largest relative coverage error of the finest Euler grid (alpha 30..150 deg)",
             finest_grid_err,

@@ -4,9 +4,10 @@ use std::path::Path;
 
 use workspace_sweep::explore::report::{Outcome, design_files, designs_csv, pareto_csv, summary};
 use workspace_sweep::explore::shard::{header_line, record_line};
+use workspace_sweep::explore::space::Direction;
 use workspace_sweep::explore::{Record, Shard, Space};
 use workspace_sweep::figure::{
-    Column, Figure, FigureContext, FigureError, FigureSpec, Plot, Series, SeriesStyle, Table, Value,
+    Column, Figure, FigureContext, FigureError, FigureSpec, Marker, Plot, Series, SeriesStyle, Table,
 };
 
 use super::RECORDS;
@@ -133,32 +134,35 @@ pub fn pareto_figure(
     for &(x, y, set) in points {
         table.push(vec![x.into(), y.into(), set.into()]).map_err(|e| e.to_string())?;
     }
-    let series = ["feasible", "front", "refined", "paper"]
-        .iter()
-        .map(|s| Series {
-            label: (*s).into(),
-            x: 0,
-            y: 1,
-            style: SeriesStyle::Points,
-            filter: Some((2, Value::from(*s))),
-            marker: None,
-            dash: Default::default(),
-            color: None,
-            panel: 0,
-        })
-        .collect();
-    let plot = Plot {
-        title: format!("{}: {} against {x_name}", space.mechanism.name, metric(b).name),
-        x_label: if x_unit.is_empty() { x_name.clone() } else { format!("{x_name} ({x_unit})") },
-        y_label: format!("{} ({})", metric(b).name, metric(b).unit),
-        series,
-        equal_axes: false,
-        x_log: false,
-        y_log: false,
-        guides: Vec::new(),
-        shapes: Vec::new(),
-        panels: Vec::new(),
+    // Roles by marker as well as colour: the sample grey dots, the front a staircase through
+    // its designs (vertical first when x is maximised), refined designs diamonds, the paper's
+    // design a star, drawn last.
+    let steps = match a.map(|a| space.objectives[a].1) {
+        Some(Direction::Maximize) => Some(SeriesStyle::StepsYFirst),
+        Some(Direction::Minimize) => Some(SeriesStyle::StepsXFirst),
+        None => None,
     };
+    let front = match steps {
+        Some(style) => Series::steps("Pareto front", 0, 1, style).marked(Marker::Circle),
+        None => Series::points("Pareto front", 0, 1, Marker::Circle),
+    };
+    let series = vec![
+        Series::points("feasible designs", 0, 1, Marker::Dot).only(2, "feasible").colored(7),
+        front.only(2, "front").colored(0),
+        Series::points("refined designs", 0, 1, Marker::Diamond).only(2, "refined").colored(1),
+        Series::points("paper's design", 0, 1, Marker::Star).only(2, "paper").colored(4),
+    ];
+    // Metric and parameter names are identifiers: their underscores are not subscripts.
+    let literal = |s: &str| s.replace('_', "\\_");
+    let with_unit = |name: &str, unit: &str| {
+        if unit.is_empty() || unit == "1" { literal(name) } else { format!("{} ({unit})", literal(name)) }
+    };
+    let plot = Plot::new(
+        &format!("{}: {} against {}", space.mechanism.name, literal(metric(b).name), literal(&x_name)),
+        &with_unit(&x_name, &x_unit),
+        &with_unit(metric(b).name, metric(b).unit),
+        series,
+    );
     let spec = FigureSpec {
         id: "pareto",
         mechanism: space

@@ -5,7 +5,7 @@
 use kin_core::dh::JointKind;
 use nalgebra::SVector;
 use workspace_sweep::figure::{
-    Column, Figure, FigureContext, FigureError, Headline, Plot, Series, SeriesStyle, Table, Value,
+    Column, Figure, FigureContext, FigureError, Headline, Marker, Panel, Plot, Series, Table, Value,
 };
 
 use super::{KinematicsDesign, compute_err, design};
@@ -59,25 +59,24 @@ fn joints_figure<const N: usize>(
         table.push(row)?;
     }
     let alternative = continuation_label(d);
-    let series = (0..2 * N)
-        .map(|c| Series {
-            label: if c < N {
-                format!("theta{}, smoothest branch", c + 1)
-            } else {
-                format!("theta{}, {alternative}", c - N + 1)
-            },
-            x: 1,
-            y: 2 + c,
-            style: if c < N { SeriesStyle::Line } else { SeriesStyle::Points },
-            filter: None, marker: None, dash: Default::default(), color: None, panel: 0,
+    // Small multiples: one panel per joint, each in its own unit.
+    let series = (0..N)
+        .flat_map(|i| {
+            [
+                Series::line("smoothest branch", 1, 2 + i).marked(Marker::Circle).colored(0).in_panel(i),
+                Series::points(alternative, 1, 2 + N + i, Marker::Cross).colored(1).in_panel(i),
+            ]
         })
         .collect();
     let plot = Plot {
-        title: "Joint displacements along the propulsion arc".into(),
-        x_label: "rim angle (deg)".into(),
-        y_label: "joint (deg or m)".into(),
-        series,
-        equal_axes: false, x_log: false, y_log: false, guides: Vec::new(), shapes: Vec::new(), panels: Vec::new(),
+        panels: (0..N)
+            .map(|i| Panel {
+                title: format!("joint {}", i + 1),
+                x_label: "rim angle (deg)".into(),
+                y_label: format!("θ_{} ({})", i + 1, if revolute(i) { "deg" } else { "m" }),
+            })
+            .collect(),
+        ..Plot::new("Joint displacements along the propulsion arc", "rim angle (deg)", "joint value", series)
     };
     let step = largest_step(&continuation);
     let fine = largest_step(tr.fine());

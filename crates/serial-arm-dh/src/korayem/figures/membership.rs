@@ -4,7 +4,7 @@
 //! `korayem_fig4_volume`).
 
 use workspace_sweep::figure::{
-    Column, Figure, FigureContext, FigureError, Headline, Plot, Resolution, Series, SeriesStyle, Table,
+    Column, Dash, Figure, FigureContext, FigureError, Headline, Marker, Plot, Resolution, Series, Table,
 };
 
 use super::workspace::workspace_spec;
@@ -147,16 +147,16 @@ fn membership_figure<const N: usize>(
             st.into(),
         ])?;
     }
-    let plot = Plot {
-        title: "Monte-Carlo workspace volume against IK starts per point".into(),
-        x_label: "starts per point".into(),
-        y_label: "volume (m^3)".into(),
-        series: vec![
-            Series { label: "without torso".into(), x: 0, y: 3, style: SeriesStyle::Line, filter: None, marker: None, dash: Default::default(), color: None, panel: 0 },
-            Series { label: "with torso".into(), x: 0, y: 7, style: SeriesStyle::Line, filter: None, marker: None, dash: Default::default(), color: None, panel: 0 },
+    let plot = Plot::new(
+        "Monte-Carlo workspace volume against IK starts per point",
+        "IK starts per point",
+        "volume (m^3)",
+        vec![
+            Series::line("without torso", 0, 3).marked(Marker::Circle).colored(0),
+            Series::line("with torso", 0, 7).marked(Marker::Square).colored(1).dashed(Dash::Dashed),
         ],
-        equal_axes: false, x_log: false, y_log: false, guides: Vec::new(), shapes: Vec::new(), panels: Vec::new(),
-    };
+    )
+    .log_x();
     let k = mc.starts();
     let ((vf, sf), vt) = mc.volume(k);
     let ((hf, _), ht) = mc.volume(k / 2);

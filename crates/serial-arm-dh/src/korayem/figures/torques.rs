@@ -12,8 +12,8 @@ use crate::korayem::torques::{HandRimForce, PropulsionSample, propulsion_torques
 use crate::path_search::largest_step;
 use serde::{Deserialize, Serialize};
 use workspace_sweep::figure::{
-    Column, Figure, FigureContext, FigureError, FigureSpec, Headline, Plot, Resolution, Series, SeriesStyle,
-    Table,
+    Column, Dash, Figure, FigureContext, FigureError, FigureSpec, Headline, Marker, Panel, Plot, Resolution,
+    Series, Table,
 };
 
 /// The design a user's `--design FILE` gives the torque figure: every part optional (the
@@ -104,21 +104,25 @@ fn compute(ctx: &FigureContext) -> Result<Figure, FigureError> {
         row.push(r.rim_force.norm().into());
         table.push(row)?;
     }
-    let series = (0..12)
-        .map(|k| Series {
-            label: format!("joint {} {}", k % 6 + 1, if k < 6 { "no rim force" } else { "with rim force" }),
-            x: 0,
-            y: 2 + k,
-            style: SeriesStyle::Line,
-            filter: None, marker: None, dash: Default::default(), color: None, panel: 0,
+    // Small multiples: one panel per joint, the three cases in each by colour, dash and marker.
+    let series = (0..6)
+        .flat_map(|j| {
+            [
+                Series::line("smoothest branch, no rim force", 0, 2 + j).colored(0).in_panel(j),
+                Series::line("smoothest branch, with rim force", 0, 8 + j)
+                    .colored(1)
+                    .dashed(Dash::Dashed)
+                    .in_panel(j),
+                Series::points(
+                    "continuation branch from Table 2's base position, with rim force",
+                    0,
+                    20 + j,
+                    Marker::Dot,
+                )
+                .colored(2)
+                .in_panel(j),
+            ]
         })
-        .chain((0..6).map(|k| Series {
-            label: format!("joint {} with rim force, {CONTINUATION}", k + 1),
-            x: 0,
-            y: 20 + k,
-            style: SeriesStyle::Points,
-            filter: None, marker: None, dash: Default::default(), color: None, panel: 0,
-        }))
         .collect();
     let peak = |f: &dyn Fn(&PropulsionSample<6>) -> f64| rows.iter().map(f).fold(0.0, f64::max);
     let (peak_free, peak_rim) = peaks(&rows);
@@ -176,11 +180,19 @@ fn compute(ctx: &FigureContext) -> Result<Figure, FigureError> {
     Ok(Figure {
         table,
         plot: Some(Plot {
-            title: "Joint torques along the wheelchair-propulsion path (Korayem Eq. 5-1)".into(),
-            x_label: "t (s)".into(),
-            y_label: "joint torque (N m)".into(),
-            series,
-            equal_axes: false, x_log: false, y_log: false, guides: Vec::new(), shapes: Vec::new(), panels: Vec::new(),
+            panels: (1..=6)
+                .map(|j| Panel {
+                    title: format!("joint {j}"),
+                    x_label: "t (s)".into(),
+                    y_label: format!("τ_{j} (N m)"),
+                })
+                .collect(),
+            ..Plot::new(
+                "Joint torques along the wheelchair-propulsion path (Eq. 5-1)",
+                "t (s)",
+                "joint torque (N m)",
+                series,
+            )
         }),
         headlines,
     })

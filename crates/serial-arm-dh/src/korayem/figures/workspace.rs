@@ -2,7 +2,8 @@
 //! convergence ladder (the membership survey that checks the volume is in `membership.rs`).
 
 use workspace_sweep::figure::{
-    Column, Figure, FigureContext, FigureError, Headline, Plot, Resolution, Series, SeriesStyle, Table, Value,
+    Column, Dash, Figure, FigureContext, FigureError, Headline, Marker, Plot, Resolution, Series, Shape,
+    Table, Value,
 };
 
 use super::{compute_err, design};
@@ -43,27 +44,43 @@ fn plan_figure(w: &Workspace, spec: &WorkspaceSpec) -> Result<Figure, FigureErro
     for (x, y, t) in workspace::plan_section(w, PLAN_LEVEL, spec.section_z_m) {
         table.push(vec![x.into(), y.into(), Value::Int(i64::from(t))])?;
     }
+    let t = spec.torso;
+    let outline = (0..=48)
+        .map(|k| {
+            let a = core::f64::consts::TAU * k as f64 / 48.0;
+            (t.centre_x_m + t.semi_axis_x_m * a.cos(), t.centre_y_m + t.semi_axis_y_m * a.sin())
+        })
+        .collect();
+    let in_section = (t.z_min_m..=t.z_max_m).contains(&spec.section_z_m);
+    let mut shapes = Vec::new();
+    if in_section {
+        shapes.push(Shape {
+            color: Some(2),
+            width: 2.0,
+            ..Shape::polygon("torso (assumed elliptic cylinder)", outline)
+        });
+    }
+    shapes.push(Shape {
+        marker: Some(Marker::Star),
+        color: Some(4),
+        ..Shape::polyline("inner shoulder joint (base origin)", vec![(0.0, 0.0)])
+    });
     let plot = Plot {
-        title: format!("Wrist workspace, section z = {:.2} m (plan view)", spec.section_z_m),
-        x_label: "x (m)".into(),
-        y_label: "y (m)".into(),
-        series: vec![
-            Series {
-                label: "no torso".into(),
-                x: 0,
-                y: 1,
-                style: SeriesStyle::Points,
-                filter: Some((2, Value::Int(0))), marker: None, dash: Default::default(), color: None, panel: 0,
-            },
-            Series {
-                label: "clear of torso".into(),
-                x: 0,
-                y: 1,
-                style: SeriesStyle::Points,
-                filter: Some((2, Value::Int(1))), marker: None, dash: Default::default(), color: None, panel: 0,
-            },
-        ],
-        equal_axes: true, x_log: false, y_log: false, guides: Vec::new(), shapes: Vec::new(), panels: Vec::new(),
+        shapes,
+        ..Plot::new(
+            &format!("Wrist workspace, section z = {:.2} m (plan view)", spec.section_z_m),
+            "x (m)",
+            "y (m)",
+            vec![
+                Series::points("reachable only if the torso is ignored", 0, 1, Marker::Dot)
+                    .only(2, Value::Int(0))
+                    .colored(7),
+                Series::points("reachable clear of the torso", 0, 1, Marker::Dot)
+                    .only(2, Value::Int(1))
+                    .colored(0),
+            ],
+        )
+        .equal()
     };
     let e = w.bbox_free.extent();
     let note = format!("{} samples, voxel {voxel} m", w.samples);
@@ -161,34 +178,35 @@ fn volume_figure<const N: usize>(
         ])?;
     }
     let sizes: Vec<f64> = rows.iter().filter(|r| r.samples == counts[0]).map(|r| r.voxel_m).collect();
+    // One colour and marker per voxel size; without the torso solid, with it dashed.
+    const MARKS: [Marker; 6] = [
+        Marker::Circle,
+        Marker::Square,
+        Marker::TriangleUp,
+        Marker::Diamond,
+        Marker::TriangleDown,
+        Marker::Plus,
+    ];
     let series = sizes
         .iter()
-        .flat_map(|&h| {
+        .enumerate()
+        .flat_map(|(k, &h)| {
+            let m = MARKS[k % MARKS.len()];
             [
-                Series {
-                    label: format!("free, voxel {h} m"),
-                    x: 0,
-                    y: 2,
-                    style: SeriesStyle::Line,
-                    filter: Some((1, Value::Num(h))), marker: None, dash: Default::default(), color: None, panel: 0,
-                },
-                Series {
-                    label: format!("torso, voxel {h} m"),
-                    x: 0,
-                    y: 3,
-                    style: SeriesStyle::Line,
-                    filter: Some((1, Value::Num(h))), marker: None, dash: Default::default(), color: None, panel: 0,
-                },
+                Series::line(&format!("no torso, voxel {h} m"), 0, 2)
+                    .only(1, Value::Num(h))
+                    .marked(m)
+                    .colored(k),
+                Series::line(&format!("with torso, voxel {h} m"), 0, 3)
+                    .only(1, Value::Num(h))
+                    .marked(m)
+                    .colored(k)
+                    .dashed(Dash::Dashed),
             ]
         })
         .collect();
-    let plot = Plot {
-        title: "Wrist workspace volume: convergence".into(),
-        x_label: "joint samples".into(),
-        y_label: "volume (m^3)".into(),
-        series,
-        equal_axes: false, x_log: false, y_log: false, guides: Vec::new(), shapes: Vec::new(), panels: Vec::new(),
-    };
+    let plot =
+        Plot::new("Wrist workspace volume: convergence", "joint samples", "volume (m^3)", series).log_x();
     let mut headlines = volume_headlines(&rows, counts);
     headlines.extend(super::membership::monte_carlo_headlines(&mc));
     headlines.extend(fit_headlines(&rows, counts));
