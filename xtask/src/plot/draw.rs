@@ -14,6 +14,7 @@ use super::{Prepared, Source};
 pub const WIDTH: f64 = 900.0;
 const SINGLE_HEIGHT: f64 = 620.0;
 const PANEL_HEIGHT: f64 = 300.0;
+const SINGLE_ROW_HEIGHT: f64 = 460.0;
 const TITLE_SIZE: f64 = 16.0;
 const SOURCE_SIZE: f64 = 12.0;
 const TICK_SIZE: f64 = 11.0;
@@ -181,7 +182,11 @@ pub fn draw(plot: &Plot, prep: &Prepared, source: &Source) -> Option<(String, La
         + source_lines.len() as f64 * SOURCE_SIZE * 1.35
         + 4.0;
     let entries = legend::entries(plot, prep);
-    let body_h = if n == 1 { SINGLE_HEIGHT - header } else { rows as f64 * PANEL_HEIGHT };
+    let body_h = match (n, rows) {
+        (1, _) => SINGLE_HEIGHT - header,
+        (_, 1) => SINGLE_ROW_HEIGHT,
+        _ => rows as f64 * PANEL_HEIGHT,
+    };
     let full = Rect::new(0.0, header, WIDTH, body_h);
     let mut placement = Placement::None;
     let mut plans: Vec<PanelPlan> = Vec::new();

@@ -79,7 +79,7 @@ impl Prepared {
                     s.color.map(|k| k % canvas::PALETTE.len()),
                     s.dash,
                     s.marker,
-                    SeriesStyle::Line,
+                    if s.points.len() > 1 { SeriesStyle::Line } else { SeriesStyle::Points },
                 ),
                 width: s.width,
                 closed: s.closed,

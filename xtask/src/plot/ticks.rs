@@ -63,11 +63,16 @@ fn log_ticks(axis: &Axis, target: usize) -> Vec<Tick> {
             for m in [1.0, 2.0, 5.0] {
                 let v: f64 = m * 10f64.powi(e as i32);
                 if (axis.lo..=axis.hi).contains(&v.log10()) {
-                    values.push(v);
+                    let label = match (e >= 5, m == 1.0) {
+                        (false, _) => plain(v),
+                        (true, true) => power_of_ten(e),
+                        (true, false) => format!("{m}×10{}", superscript(e)),
+                    };
+                    values.push(Tick { at: v.log10(), label });
                 }
             }
         }
-        out = values.iter().map(|&v| Tick { at: v.log10(), label: plain(v) }).collect();
+        out = values;
     }
     out
 }
