@@ -105,9 +105,10 @@ fn allowed_guides(lo: f64, hi: f64) -> Vec<Guide> {
     if !(lo.is_finite() && hi.is_finite()) {
         return Vec::new();
     }
+    let deg = |v: f64| format!("{:.1}°", v.to_degrees()).replace('-', "−");
     vec![
-        Guide::at_x(lo.to_degrees(), &format!("allowed from {:.1}°", lo.to_degrees())),
-        Guide::at_x(hi.to_degrees(), &format!("to {:.1}°", hi.to_degrees())),
+        Guide::at_x(lo.to_degrees(), &format!("allowed from {}", deg(lo))),
+        Guide::at_x(hi.to_degrees(), &format!("to {}", deg(hi))),
     ]
 }
 
@@ -156,14 +157,14 @@ fn fig3_sections(ctx: &FigureContext) -> Result<Figure, FigureError> {
             ])?;
         }
     }
-    // Strokes only solid, collision-free dashed on top: where collisions cut nothing the two
-    // coincide, and the dashes show the solid curve beneath.
+    // Strokes only solid, collision-free dotted on top: where collisions cut nothing the two
+    // coincide, and the gaps between the dots show the solid curve beneath.
     let series = cases
         .iter()
         .enumerate()
         .map(|(k, (label, _, _))| {
             let s = Series::line(label, 3, 4).only(0, *label).colored(k);
-            if k >= 2 { s.dashed(Dash::Dashed) } else { s }
+            if k >= 2 { s.dashed(Dash::Dotted) } else { s }
         })
         .collect();
     let plot = Plot::new(

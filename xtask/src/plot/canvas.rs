@@ -99,7 +99,7 @@ impl Canvas {
         let rect = Rect::new(left, y - 0.95 * size, w, 1.22 * size + if scripts { 0.2 * size } else { 0.0 });
         let _ = writeln!(
             self.svg,
-            "<text x=\"{x:.1}\" y=\"{y:.1}\" font-family=\"{}\" font-size=\"{size:.1}\" text-anchor=\"{a}\"{extra}>{}</text>",
+            "<text x=\"{x:.1}\" y=\"{y:.1}\" xml:space=\"preserve\" font-family=\"{}\" font-size=\"{size:.1}\" text-anchor=\"{a}\"{extra}>{}</text>",
             text::FONT,
             text::svg_content(label, size)
         );
@@ -113,7 +113,7 @@ impl Canvas {
         let rect = Rect::new(x - 0.95 * size, y - w / 2.0, 1.25 * size, w);
         let _ = writeln!(
             self.svg,
-            "<text x=\"{x:.1}\" y=\"{y:.1}\" font-family=\"{}\" font-size=\"{size:.1}\" text-anchor=\"middle\" transform=\"rotate(-90 {x:.1} {y:.1})\">{}</text>",
+            "<text x=\"{x:.1}\" y=\"{y:.1}\" xml:space=\"preserve\" font-family=\"{}\" font-size=\"{size:.1}\" text-anchor=\"middle\" transform=\"rotate(-90 {x:.1} {y:.1})\">{}</text>",
             text::FONT,
             text::svg_content(label, size)
         );

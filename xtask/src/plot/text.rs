@@ -144,18 +144,13 @@ pub fn svg_content(label: &str, size: f64) -> String {
             _ => 0.0,
         };
         let (move_by, fs) = (dy - offset, if r.shift == 0 { size } else { size * SCRIPT_SCALE });
-        // A run's leading space would be dropped by renderers that trim each tspan: keep it as
-        // a no-break space.
-        let text = match r.text.strip_prefix(' ') {
-            Some(rest) if !out.is_empty() => format!("\u{a0}{rest}"),
-            _ => r.text.clone(),
-        };
+        let text = &r.text;
         if r.shift == 0 && offset == 0.0 {
-            out.push_str(&escape(&text));
+            out.push_str(&escape(text));
         } else {
             out.push_str(&format!(
                 "<tspan dy=\"{move_by:.1}\" font-size=\"{fs:.1}\">{}</tspan>",
-                escape(&text)
+                escape(text)
             ));
         }
         offset = dy;
