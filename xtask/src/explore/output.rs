@@ -4,9 +4,10 @@ use std::path::Path;
 
 use workspace_sweep::explore::report::{Outcome, design_files, designs_csv, pareto_csv, summary};
 use workspace_sweep::explore::shard::{header_line, record_line};
+use workspace_sweep::explore::space::Direction;
 use workspace_sweep::explore::{Record, Shard, Space};
 use workspace_sweep::figure::{
-    Column, Figure, FigureContext, FigureError, FigureSpec, Plot, Series, SeriesStyle, Table, Value,
+    Column, Figure, FigureContext, FigureError, FigureSpec, Marker, Plot, Series, SeriesStyle, Table,
 };
 
 use super::RECORDS;
@@ -65,75 +66,103 @@ fn no_run(_: &FigureContext) -> Result<Figure, FigureError> {
     Err(FigureError::Compute("the exploration plot is drawn by the xtask, not run".into()))
 }
 
-/// `pareto.svg` (objectives 1 and 2; against the first parameter for a single objective) and
-/// `pareto_A_B.svg` for the further pairs.
-fn plots(stage: &Path, space: &Space, o: &Outcome) -> Result<(), String> {
+/// The plots of an exploration: `pareto.svg` (objectives 1 and 2; against the first parameter
+/// for a single objective) and `pareto_A_B.svg` for the further pairs, as (file name, x
+/// objective or `None` for the first parameter, y objective).
+pub fn plot_pairs(space: &Space) -> Vec<(String, Option<usize>, usize)> {
     let k = space.objectives.len();
     let pairs: Vec<(Option<usize>, usize)> = if k == 1 {
         vec![(None, 0)]
     } else {
         (0..k).flat_map(|a| (a + 1..k).map(move |b| (Some(a), b))).collect()
     };
-    for (n, &(a, b)) in pairs.iter().enumerate() {
-        let file = if n == 0 {
-            "pareto.svg".to_string()
-        } else {
-            format!("pareto_{}_{}.svg", a.map_or(0, |a| a + 1), b + 1)
+    pairs
+        .into_iter()
+        .enumerate()
+        .map(|(n, (a, b))| {
+            let file = if n == 0 {
+                "pareto.svg".to_string()
+            } else {
+                format!("pareto_{}_{}.svg", a.map_or(0, |a| a + 1), b + 1)
+            };
+            (file, a, b)
+        })
+        .collect()
+}
+
+fn plots(stage: &Path, space: &Space, o: &Outcome) -> Result<(), String> {
+    for (file, a, b) in plot_pairs(space) {
+        let x_of = |r: &Record| match a {
+            Some(a) => r.metrics[space.objectives[a].0],
+            None => r.parameters.first().copied(),
         };
-        plot_pair(&stage.join(file), space, o, a, b)?;
+        let y_of = |r: &Record| r.metrics[space.objectives[b].0];
+        let mut points: Vec<(f64, f64, &str)> = Vec::new();
+        let mut push = |r: &Record, set: &'static str| {
+            if let (Some(x), Some(y)) = (x_of(r), y_of(r)) {
+                points.push((x, y, set));
+            }
+        };
+        o.records.iter().filter(|r| r.is_feasible()).for_each(|r| push(r, "feasible"));
+        o.front.iter().for_each(|&i| push(&o.records[i], "front"));
+        o.refinements.iter().for_each(|r| push(&r.record, "refined"));
+        push(&o.paper, "paper");
+        let (spec, table, plot) = pareto_figure(space, a, b, &points)?;
+        crate::plot::render_svg(&stage.join(file), &spec, &table, &plot).map_err(|e| e.to_string())?;
     }
     Ok(())
 }
 
-fn plot_pair(path: &Path, space: &Space, o: &Outcome, a: Option<usize>, b: usize) -> Result<(), String> {
+/// The table and plot of one pair of objectives, from its points in drawing order (`set` one of
+/// `feasible`, `front`, `refined`, `paper`).
+pub fn pareto_figure(
+    space: &Space,
+    a: Option<usize>,
+    b: usize,
+    points: &[(f64, f64, &str)],
+) -> Result<(FigureSpec, Table, Plot), String> {
     let metric = |k: usize| &space.metrics[space.objectives[k].0];
     let (x_name, x_unit) = match a {
         Some(a) => (metric(a).name.to_string(), metric(a).unit.to_string()),
         None => (space.parameters[0].path.as_str().to_string(), String::new()),
     };
-    let x_of = |r: &Record| match a {
-        Some(a) => r.metrics[space.objectives[a].0],
-        None => r.parameters.first().copied(),
-    };
-    let y_of = |r: &Record| r.metrics[space.objectives[b].0];
     let mut table = Table::new(vec![
         Column::new("x", &x_unit, 6),
         Column::new("y", metric(b).unit, 6),
         Column::new("set", "", 0),
     ]);
-    let mut push = |r: &Record, set: &str| -> Result<(), String> {
-        if let (Some(x), Some(y)) = (x_of(r), y_of(r)) {
-            table.push(vec![x.into(), y.into(), set.into()]).map_err(|e| e.to_string())?;
-        }
-        Ok(())
+    for &(x, y, set) in points {
+        table.push(vec![x.into(), y.into(), set.into()]).map_err(|e| e.to_string())?;
+    }
+    // Roles by marker as well as colour: the sample grey dots, the front a staircase through
+    // its designs (vertical first when x is maximised), refined designs diamonds, the paper's
+    // design a star, drawn last.
+    let steps = match a.map(|a| space.objectives[a].1) {
+        Some(Direction::Maximize) => Some(SeriesStyle::StepsYFirst),
+        Some(Direction::Minimize) => Some(SeriesStyle::StepsXFirst),
+        None => None,
     };
-    for r in o.records.iter().filter(|r| r.is_feasible()) {
-        push(r, "feasible")?;
-    }
-    for &i in &o.front {
-        push(&o.records[i], "front")?;
-    }
-    for r in &o.refinements {
-        push(&r.record, "refined")?;
-    }
-    push(&o.paper, "paper")?;
-    let series = ["feasible", "front", "refined", "paper"]
-        .iter()
-        .map(|s| Series {
-            label: (*s).into(),
-            x: 0,
-            y: 1,
-            style: SeriesStyle::Points,
-            filter: Some((2, Value::from(*s))),
-        })
-        .collect();
-    let plot = Plot {
-        title: format!("{}: {} against {x_name}", space.mechanism.name, metric(b).name),
-        x_label: if x_unit.is_empty() { x_name.clone() } else { format!("{x_name} ({x_unit})") },
-        y_label: format!("{} ({})", metric(b).name, metric(b).unit),
+    let front = match steps {
+        Some(style) => Series::steps("Pareto front", 0, 1, style).marked(Marker::Circle),
+        None => Series::points("Pareto front", 0, 1, Marker::Circle),
+    };
+    let series = vec![
+        Series::points("feasible designs", 0, 1, Marker::Dot).only(2, "feasible").colored(7),
+        front.only(2, "front").colored(0),
+        Series::points("refined designs", 0, 1, Marker::Diamond).only(2, "refined").colored(1),
+        Series::points("paper's design", 0, 1, Marker::Star).only(2, "paper").colored(4),
+    ];
+    // Metric and parameter names are identifiers: their underscores are not subscripts.
+    let literal = |s: &str| s.replace('_', "\\_");
+    let with_unit = |name: &str, unit: &str| {
+        if unit.is_empty() || unit == "1" { literal(name) } else { format!("{} ({unit})", literal(name)) }
+    };
+    let plot = Plot::new(
+        &format!("{}: {} against {}", space.mechanism.name, literal(metric(b).name), literal(&x_name)),
+        &with_unit(&x_name, &x_unit),
+        &with_unit(metric(b).name, metric(b).unit),
         series,
-        equal_axes: false,
-    };
+    );
     let spec = FigureSpec {
         id: "pareto",
         mechanism: space
@@ -145,7 +174,7 @@ fn plot_pair(path: &Path, space: &Space, o: &Outcome, a: Option<usize>, b: usize
         description: "Pareto front",
         run: no_run,
     };
-    crate::plot::render_svg(path, &spec, &table, &plot).map_err(|e| e.to_string())
+    Ok((spec, table, plot))
 }
 
 /// Renames the complete staging folder into place (the previous `out`, if any, is moved aside
