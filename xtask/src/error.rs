@@ -34,6 +34,28 @@ pub enum XtaskError {
         /// The operating system's error.
         source: std::io::Error,
     },
+    /// An output folder (`--out` of figures or explore) names something that is not a folder.
+    #[error(
+        "--out {} is {what}, not a folder: this command writes a folder of files there and replaces nothing else; name a new or existing folder",
+        path.display()
+    )]
+    OutNotFolder {
+        /// The path.
+        path: PathBuf,
+        /// What it is (`a regular file`, `a character device`, ...).
+        what: &'static str,
+    },
+    /// A single-file output names something that is not a regular file.
+    #[error(
+        "{} is {what}: only a regular file is replaced by an output; remove it or name another file",
+        path.display()
+    )]
+    OutNotFile {
+        /// The path.
+        path: PathBuf,
+        /// What it is (`a directory`, `a character device`, ...).
+        what: &'static str,
+    },
     /// A design file larger than [`crate::design::MAX_DESIGN_BYTES`] (or not a regular file that ends).
     #[error("design file {} is larger than {max} bytes: a design is a few kilobytes of TOML or JSON", path.display())]
     DesignTooLarge {

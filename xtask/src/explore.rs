@@ -10,16 +10,21 @@
 //! * `cargo xtask explore --merge DIR... [--out DIR]` merges the shards' records and writes
 //!   exactly what a single run writes.
 //!
-//! Every output folder is built as `DIR.partial` and renamed into place when complete.
+//! Every output folder is built as `DIR.partial` and swapped into place when complete
+//! ([`crate::output::swap_dir_into`]); an existing `DIR` that is not a folder is an error
+//! before any work. A damaged journal in `DIR.partial` is an error naming it; `--restart`
+//! discards it and starts over.
 
 mod output;
 
-use std::io::{IsTerminal, Write as _};
+use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 
 use workspace_sweep::explore::evaluate::{evaluate_paper, evaluate_samples};
 use workspace_sweep::explore::report::finish;
-use workspace_sweep::explore::shard::{Journal, header_line, merge, parse_journal, record_line};
+use workspace_sweep::explore::shard::{
+    Journal, check_record, header_line, merge, parse_journal, read_journal, record_line,
+};
 use workspace_sweep::explore::{MechanismSpec, Origin, Record, Shard, Space};
 use workspace_sweep::figure::DesignFile;
 
@@ -50,6 +55,9 @@ pub struct ExploreArgs {
     /// Merge these shard folders into one result (exactly the bytes of a single run).
     #[arg(long, num_args = 1.., conflicts_with = "space")]
     pub merge: Vec<PathBuf>,
+    /// Discard the unfinished run in `DIR.partial` (a damaged journal, say) and start over.
+    #[arg(long, conflicts_with = "merge")]
+    pub restart: bool,
 }
 
 /// Runs `cargo xtask explore`.
@@ -62,10 +70,14 @@ pub fn run(args: &ExploreArgs, root: &Path) -> Result<(), String> {
     let shard =
         args.shard.as_deref().map(Shard::parse).transpose().map_err(|e| e.to_string())?.unwrap_or(Shard::ALL);
     let stem = space_path.file_stem().map_or_else(|| "space".into(), |s| s.to_string_lossy().into_owned());
-    let default_name =
-        if shard == Shard::ALL { stem } else { format!("{stem}-shard-{}-of-{}", shard.index, shard.count) };
+    let default_name = if shard == Shard::ALL {
+        stem
+    } else {
+        format!("{stem}-shard-{}-of-{}", shard.index(), shard.count())
+    };
     let out = args.out.clone().unwrap_or_else(|| root.join("target/explore").join(default_name));
-    explore(space_path, &out, shard, std::io::stderr().is_terminal())
+    let how = Run { shard, progress: std::io::stderr().is_terminal(), restart: args.restart };
+    explore_with(space_path, &out, &how)
 }
 
 fn read_space(path: &Path) -> Result<(Space, String), String> {
@@ -84,45 +96,59 @@ pub fn staging(out: &Path) -> PathBuf {
     PathBuf::from(s)
 }
 
+/// How to run one exploration.
+#[derive(Debug, Clone, Copy)]
+pub struct Run {
+    /// The shard to evaluate.
+    pub shard: Shard,
+    /// Show a progress bar.
+    pub progress: bool,
+    /// Discard an unfinished run's staging folder instead of resuming from it.
+    pub restart: bool,
+}
+
 /// Explores the space of `space_path` (shard `shard`), writing `out` atomically.
 pub fn explore(space_path: &Path, out: &Path, shard: Shard, progress: bool) -> Result<(), String> {
+    explore_with(space_path, out, &Run { shard, progress, restart: false })
+}
+
+/// Explores the space of `space_path` as `how` says, writing `out` atomically.
+pub fn explore_with(space_path: &Path, out: &Path, how: &Run) -> Result<(), String> {
+    let shard = how.shard;
+    let out = &output::target(out)?;
     let (space, name) = read_space(space_path)?;
     let stage = staging(out);
     let journal_path = stage.join(RECORDS);
     let header = header_line(&name, &space.text, shard);
-    let mut done = resume(&journal_path, &header)?;
+    let mut done = resume(&stage, &space, &header, how.restart)?;
     if done.is_empty() {
-        if stage.exists() {
-            std::fs::remove_dir_all(&stage).map_err(|e| format!("cannot clear {}: {e}", stage.display()))?;
-        }
-        std::fs::create_dir_all(&stage).map_err(|e| format!("cannot create {}: {e}", stage.display()))?;
-        std::fs::write(&journal_path, &header)
-            .map_err(|e| format!("cannot write {}: {e}", journal_path.display()))?;
+        output::fresh_stage(&stage)?;
+        crate::output::write_staged(&journal_path, header.as_bytes()).map_err(|e| e.to_string())?;
     }
     let mut journal = std::fs::OpenOptions::new()
         .append(true)
         .open(&journal_path)
         .map_err(|e| format!("cannot open {}: {e}", journal_path.display()))?;
-    let mut append = |recs: &[Record], done: &mut Vec<Record>| -> Result<(), String> {
+    let mut append = |recs: Vec<Record>, done: &mut Vec<Record>| -> Result<(), String> {
         let text: String = recs.iter().map(record_line).collect();
-        journal
-            .write_all(text.as_bytes())
-            .and_then(|()| journal.sync_data())
-            .map_err(|e| format!("journal: {e}"))?;
-        done.extend_from_slice(recs);
+        crate::output::append_synced(&mut journal, &journal_path, text.as_bytes()).map_err(|e| {
+            format!("journal: {e}; the designs journalled so far are kept: rerun the same command to resume")
+        })?;
+        done.extend(recs);
         Ok(())
     };
     if !done.iter().any(|r| r.origin == Origin::Paper) {
-        append(&[evaluate_paper(&space)], &mut done)?;
+        append(vec![evaluate_paper(&space)], &mut done)?;
     }
     let have: std::collections::BTreeSet<usize> =
         done.iter().filter_map(|r| if let Origin::Sample(i) = r.origin { Some(i) } else { None }).collect();
     let todo: Vec<usize> =
         shard.indices(space.file.designs).into_iter().filter(|i| !have.contains(i)).collect();
-    let bar = progress.then(|| output::progress_bar(todo.len(), have.len()));
+    drop(have);
+    let bar = how.progress.then(|| output::progress_bar(todo.len(), done.len().saturating_sub(1)));
     let batch = (4 * rayon::current_num_threads()).max(8);
     for chunk in todo.chunks(batch) {
-        append(&evaluate_samples(&space, chunk), &mut done)?;
+        append(evaluate_samples(&space, chunk), &mut done)?;
         if let Some(b) = &bar {
             b.inc(chunk.len() as u64);
         }
@@ -130,11 +156,7 @@ pub fn explore(space_path: &Path, out: &Path, shard: Shard, progress: bool) -> R
     if let Some(b) = bar {
         b.finish_and_clear();
     }
-    let journal = Journal {
-        header: parse_journal("header", &header).map_err(|e| e.to_string())?.header,
-        records: done,
-    };
-    let (paper, mut records) = split(journal.records);
+    let (paper, mut records) = split(done);
     records.sort_by_key(|r| r.origin);
     if shard == Shard::ALL {
         write_result(&space, &name, paper, records, &stage)?;
@@ -172,19 +194,66 @@ fn unreachable_paper() -> Record {
     }
 }
 
-/// The records already journalled in a staging folder for the same space and shard (empty if
-/// there is none, or it is for another space or shard).
-fn resume(journal_path: &Path, header: &str) -> Result<Vec<Record>, String> {
-    let Ok(text) = std::fs::read_to_string(journal_path) else { return Ok(Vec::new()) };
-    if !text.starts_with(header) {
+/// Reads a journal file line by line ([`read_journal`]).
+fn read_journal_file(path: &Path) -> Result<(Journal, u64), String> {
+    let file = std::fs::File::open(path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+    read_journal(&path.display().to_string(), std::io::BufReader::new(file)).map_err(|e| e.to_string())
+}
+
+/// The records already journalled in the staging folder `stage` for the same space and shard:
+/// empty if there is no staging folder, or it holds an unfinished run of another space or
+/// shard (which is discarded, with a note), or `restart` is set. A staging folder that is not
+/// one (no journal, not a directory) or whose journal is damaged is an error naming the file
+/// and the way out.
+fn resume(stage: &Path, space: &Space, header: &str, restart: bool) -> Result<Vec<Record>, String> {
+    let Ok(meta) = std::fs::symlink_metadata(stage) else { return Ok(Vec::new()) };
+    if !meta.is_dir() {
+        return Err(format!(
+            "{} exists and is not a folder: explore keeps its unfinished runs there; remove it or choose another --out",
+            stage.display()
+        ));
+    }
+    if restart {
+        crate::diag!("explore: --restart: discarding the unfinished run in {}", stage.display());
         return Ok(Vec::new());
     }
-    let j = parse_journal(&journal_path.display().to_string(), &text).map_err(|e| e.to_string())?;
-    // Rewrite without a torn last line, so appends start on a fresh line.
-    let complete = &text[..text.rfind('\n').map_or(0, |k| k + 1)];
-    if complete.len() != text.len() {
-        std::fs::write(journal_path, complete)
+    let journal_path = stage.join(RECORDS);
+    let recovery =
+        format!("rerun with --restart to discard {} and start over (or delete that folder)", stage.display());
+    if is_empty_dir(stage) || (journal_path.is_file() && !has_a_line(&journal_path)) {
+        // Killed before its journal's header was complete: nothing was evaluated yet.
+        return Ok(Vec::new());
+    }
+    if std::fs::symlink_metadata(&journal_path).is_err() {
+        return Err(format!(
+            "{} holds no journal ({RECORDS}): it is not an unfinished exploration; {recovery}",
+            stage.display()
+        ));
+    }
+    let (j, complete) = read_journal_file(&journal_path)
+        .map_err(|e| format!("{e}\nthe journal of an interrupted run is damaged; {recovery}"))?;
+    let expected = parse_journal("header", header).map_err(|e| e.to_string())?.header;
+    if j.header != expected {
+        crate::diag!(
+            "explore: {} holds an unfinished run of another space file or shard; starting over",
+            stage.display()
+        );
+        return Ok(Vec::new());
+    }
+    for r in &j.records {
+        check_record(space, r).map_err(|m| {
+            format!("journal {}: {m}\nthe journal is not this space's; {recovery}", journal_path.display())
+        })?;
+    }
+    // Cut a torn last line, so appends start on a fresh line.
+    let len = std::fs::metadata(&journal_path).map(|m| m.len()).unwrap_or(complete);
+    if len != complete {
+        let f = std::fs::OpenOptions::new()
+            .write(true)
+            .open(&journal_path)
+            .and_then(|f| f.set_len(complete).map(|()| f))
             .map_err(|e| format!("cannot repair {}: {e}", journal_path.display()))?;
+        drop(f);
     }
     if !j.records.is_empty() {
         crate::diag!(
@@ -194,6 +263,33 @@ fn resume(journal_path: &Path, header: &str) -> Result<Vec<Record>, String> {
         );
     }
     Ok(j.records)
+}
+
+fn is_empty_dir(dir: &Path) -> bool {
+    std::fs::read_dir(dir).is_ok_and(|mut d| d.next().is_none())
+}
+
+/// Whether the file holds a complete first line (a journal's header written to its end).
+fn has_a_line(path: &Path) -> bool {
+    use std::io::{BufRead, Read};
+    let Ok(f) = std::fs::File::open(path) else { return false };
+    let mut buf = Vec::new();
+    let limit = workspace_sweep::explore::shard::MAX_HEADER_BYTES as u64 + 1;
+    std::io::BufReader::new(f).take(limit).read_until(b'\n', &mut buf).is_ok() && buf.ends_with(b"\n")
+}
+
+/// Whether `stage` is a staging folder a merge may clear: empty, or holding a journal whose
+/// header reads (one of explore's); anything else is the user's.
+fn is_explore_stage(stage: &Path) -> bool {
+    if is_empty_dir(stage) {
+        return true;
+    }
+    let Ok(f) = std::fs::File::open(stage.join(RECORDS)) else { return false };
+    let mut first = String::new();
+    let limit = workspace_sweep::explore::shard::MAX_HEADER_BYTES as u64 + 1;
+    use std::io::{BufRead, Read};
+    std::io::BufReader::new(f).take(limit).read_line(&mut first).is_ok()
+        && serde_json::from_str::<workspace_sweep::explore::shard::JournalHeader>(&first).is_ok()
 }
 
 fn write_result(
@@ -209,27 +305,27 @@ fn write_result(
 
 /// Merges shard folders into `out`.
 pub fn merge_dirs(dirs: &[PathBuf], out: &Path) -> Result<(), String> {
+    let out = &output::target(out)?;
     let journals = dirs
         .iter()
-        .map(|d| {
-            let p = d.join(RECORDS);
-            let text =
-                std::fs::read_to_string(&p).map_err(|e| format!("cannot read {}: {e}", p.display()))?;
-            parse_journal(&p.display().to_string(), &text).map_err(|e| e.to_string())
-        })
+        .map(|d| read_journal_file(&d.join(RECORDS)).map(|(j, _)| j))
         .collect::<Result<Vec<_>, _>>()?;
     let first = journals.first().ok_or("--merge needs at least one folder")?;
     let name = first.header.space_file.clone();
     let file = DesignFile { path: name.clone(), text: first.header.space.clone() };
     let space = Space::parse(&file, &mechanisms()).map_err(|e| e.to_string())?;
-    let (paper, records) = merge(&journals, space.file.designs).map_err(|e| e.to_string())?;
+    let count = journals.len();
+    let (paper, records) = merge(journals, &space).map_err(|e| e.to_string())?;
     let stage = staging(out);
-    if stage.exists() {
-        std::fs::remove_dir_all(&stage).map_err(|e| format!("cannot clear {}: {e}", stage.display()))?;
+    if std::fs::symlink_metadata(&stage).is_ok() && !is_explore_stage(&stage) {
+        return Err(format!(
+            "{} exists and is not an unfinished exploration's folder: remove it, or merge into another --out",
+            stage.display()
+        ));
     }
-    std::fs::create_dir_all(&stage).map_err(|e| format!("cannot create {}: {e}", stage.display()))?;
+    output::fresh_stage(&stage)?;
     write_result(&space, &name, paper, records, &stage)?;
     output::commit(&stage, out)?;
-    crate::diag!("explore: merged {} shards -> {}", journals.len(), out.display());
+    crate::diag!("explore: merged {count} shards -> {}", out.display());
     Ok(())
 }

@@ -240,12 +240,24 @@ pub fn figures(root: &Path, args: &FiguresArgs) -> Result<()> {
     Ok(())
 }
 
-/// `cargo xtask figures --check`: recomputes the selected figures of the paper at full
-/// resolution and compares them with the committed set in `committed`: every CSV byte for byte
-/// (the CSVs hold each number at its printed precision), and every headline of `summary.json`
-/// to 1e-9 relative (JSON prints all 17 digits, which differ across libms only in the last).
-/// SVGs are drawn from the same tables and are not compared.
-pub fn check(root: &Path, only: &[String]) -> Result<()> {
+/// How `figures --check` compares the numbers of `summary.json`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Compare {
+    /// To 1e-9 relative: for a check on another machine, whose libm may differ in the last bit.
+    #[default]
+    Tolerant,
+    /// Bit for bit: on the machine class that wrote the committed set (what CI runs, and what a
+    /// change claiming "same bits" must pass).
+    Exact,
+}
+
+/// `cargo xtask figures --check [--exact]`: recomputes the selected figures of the paper at
+/// full resolution and compares them with the committed set in `committed`: every CSV byte for
+/// byte (the CSVs hold each number at its printed precision), and every number of
+/// `summary.json` to 1e-9 relative, or with [`Compare::Exact`] bit for bit (JSON prints all 17
+/// digits, which differ across libms only in the last). SVGs are drawn from the same tables and
+/// are not compared.
+pub fn check(root: &Path, only: &[String], compare: Compare) -> Result<()> {
     let committed = root.join("docs/figures");
     let summary = read_summary(&committed);
     crate::spans::check(root, &summary)?;
@@ -262,12 +274,20 @@ pub fn check(root: &Path, only: &[String]) -> Result<()> {
         }
         let entry = summary_entry(c, None, false);
         let old = &summary["figures"][c.spec.id];
-        if let Some(d) = json_difference(old, &entry, c.spec.id) {
+        if let Some(d) = json_difference(old, &entry, c.spec.id, compare) {
             diffs.push(format!("  summary.json: {d}"));
         }
     }
     if diffs.is_empty() {
-        crate::diag!("figures --check: {} figures agree with {}", computed.len(), committed.display());
+        let how = match compare {
+            Compare::Exact => "bit for bit",
+            Compare::Tolerant => "numbers to 1e-9 relative",
+        };
+        crate::diag!(
+            "figures --check: {} figures agree with {} ({how})",
+            computed.len(),
+            committed.display()
+        );
         Ok(())
     } else {
         Err(XtaskError::FiguresDiffer { count: diffs.len(), details: diffs.join("\n") })
@@ -293,14 +313,24 @@ fn first_difference(old: &str, new: &str) -> String {
     format!("{} committed lines, {} computed", a.len(), b.len())
 }
 
-/// Where two JSON values differ (numbers to 1e-9 relative), if they do.
-fn json_difference(old: &serde_json::Value, new: &serde_json::Value, at: &str) -> Option<String> {
+/// Where two JSON values differ (numbers to 1e-9 relative, or bit for bit), if they do. The
+/// committed numbers are read exactly (serde_json's `float_roundtrip`, which workspace-sweep
+/// enables), so a bit-for-bit comparison sees the last digit.
+pub fn json_difference(
+    old: &serde_json::Value,
+    new: &serde_json::Value,
+    at: &str,
+    compare: Compare,
+) -> Option<String> {
     use serde_json::Value as J;
     match (old, new) {
         (J::Number(a), J::Number(b)) => {
-            let (a, b) = (a.as_f64()?, b.as_f64()?);
-            let close = (a - b).abs() <= 1e-9 * a.abs().max(b.abs()).max(1e-300);
-            (!close).then(|| format!("{at}: committed {a}, computed {b}"))
+            let (x, y) = (a.as_f64()?, b.as_f64()?);
+            let same = match compare {
+                Compare::Exact => a == b || x.to_bits() == y.to_bits(),
+                Compare::Tolerant => (x - y).abs() <= 1e-9 * x.abs().max(y.abs()).max(1e-300),
+            };
+            (!same).then(|| format!("{at}: committed {a}, computed {b}"))
         }
         (J::Object(a), J::Object(b)) => {
             let keys: std::collections::BTreeSet<&String> = a.keys().chain(b.keys()).collect();
@@ -309,12 +339,15 @@ fn json_difference(old: &serde_json::Value, new: &serde_json::Value, at: &str) -
                     a.get(k).unwrap_or(&J::Null),
                     b.get(k).unwrap_or(&J::Null),
                     &format!("{at}.{k}"),
+                    compare,
                 )
             })
         }
-        (J::Array(a), J::Array(b)) if a.len() == b.len() => {
-            a.iter().zip(b).enumerate().find_map(|(i, (x, y))| json_difference(x, y, &format!("{at}[{i}]")))
-        }
+        (J::Array(a), J::Array(b)) if a.len() == b.len() => a
+            .iter()
+            .zip(b)
+            .enumerate()
+            .find_map(|(i, (x, y))| json_difference(x, y, &format!("{at}[{i}]"), compare)),
         _ => (old != new).then(|| format!("{at}: committed {old}, computed {new}")),
     }
 }

@@ -4,8 +4,9 @@
 //!   computes the registered figures and writes `DIR/ID.csv`, `DIR/ID.svg` and
 //!   `DIR/summary.json` as one atomic set. `DIR` defaults to `target/figures/paper` (or
 //!   `target/figures/<design stem>`); `--out docs/figures` refreshes the committed figures.
-//! * `cargo xtask figures --check [--only ID]...` recomputes the paper's figures at full
-//!   resolution and fails on any difference from `docs/figures/`.
+//! * `cargo xtask figures --check [--exact] [--only ID]...` recomputes the paper's figures at
+//!   full resolution and fails on any difference from `docs/figures/` (summary.json's numbers
+//!   to 1e-9 relative, or with `--exact` bit for bit).
 //! * `cargo xtask figures --list` lists the figure ids with their paper and description.
 //! * `cargo xtask urdf MODEL [--design FILE] [--out FILE]` prints (or writes) the URDF of a
 //!   serial chain (`korayem`, or `chain` with a design).
@@ -45,6 +46,10 @@ enum Command {
         /// Recompute the paper's figures at full resolution and compare with docs/figures.
         #[arg(long, conflicts_with_all = ["out", "design", "snapshot", "list"])]
         check: bool,
+        /// With --check: every number of summary.json bit for bit (on the machine class that
+        /// wrote docs/figures, as CI does), instead of to 1e-9 relative (another machine).
+        #[arg(long, requires = "check")]
+        exact: bool,
         /// A user's design (TOML or JSON) instead of the paper's.
         #[arg(long)]
         design: Option<PathBuf>,
@@ -102,7 +107,11 @@ fn main() -> ExitCode {
     let root = project_root();
     let result = match cli.command {
         Command::Figures { list: true, .. } => list_figures(),
-        Command::Figures { check: true, only, .. } => figures::check(&root, &only),
+        Command::Figures { check: true, only, exact, .. } => figures::check(
+            &root,
+            &only,
+            if exact { figures::Compare::Exact } else { figures::Compare::Tolerant },
+        ),
         Command::Figures { out, only, design, mechanism, snapshot, .. } => {
             figures::figures(&root, &FiguresArgs { out, only, design, mechanism, snapshot })
         }

@@ -7,7 +7,17 @@
 //!   swaps the two folders in one `renameat2(RENAME_EXCHANGE)` (Linux), then deletes the old
 //!   set. Where the exchange is not supported, each file is renamed into place after the whole
 //!   set is complete. Dropping an uncommitted staging folder deletes it.
-//! * [`write_file_atomic`]: one file through a temporary name beside it and a rename.
+//! * [`write_file_atomic`]: one file through a temporary name beside it and a rename; it replaces
+//!   only a regular file (or the regular file a symlink names), and refuses a directory, a
+//!   device, a fifo, a socket or a dangling symlink before writing anything.
+//! * [`out_dir`]: a folder output's target, checked before any work: an existing non-directory
+//!   is an error, a symlink to a folder stands for that folder. [`swap_dir_into`] puts a
+//!   complete folder in place by the same exchange as [`StagedDir::commit`].
+//! * Nothing here moves, truncates or deletes a file it did not create: staging folders and
+//!   temporary files are hidden siblings named `.NAME.KIND-PID`, made with `create_new`.
+//! * [`write_staged`] and [`append_synced`] are the writes of every output and journal; the
+//!   hidden test hook `XTASK_FAIL_AT=enospc:NAME[@K]` makes the (K-th) write of file `NAME` stop
+//!   half-way with "no space left on device", as a full disk does.
 //! * [`interrupt`]: SIGINT deletes the current staging folder and exits with status 130, except
 //!   while a commit is under way, which then completes first.
 
@@ -102,14 +112,15 @@ fn sibling(target: &Path, kind: &str) -> PathBuf {
 }
 
 /// Deletes staging folders and temporary files that killed runs left beside `target`
-/// (`.NAME.staging-PID`, `.NAME.tmp-PID`): one writer per output at a time is assumed.
+/// (`.NAME.staging-PID`, `.NAME.tmp-PID`, `.NAME.trash-PID`): one writer per output at a time
+/// is assumed.
 fn remove_stale(target: &Path) {
     let name = target.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
     let parent = target.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
     let Ok(entries) = std::fs::read_dir(parent) else { return };
     for e in entries.flatten() {
         let n = e.file_name().to_string_lossy().into_owned();
-        if n.starts_with(&format!(".{name}.staging-")) || n.starts_with(&format!(".{name}.tmp-")) {
+        if ["staging", "tmp", "trash"].iter().any(|k| n.starts_with(&format!(".{name}.{k}-"))) {
             let _ = std::fs::remove_dir_all(e.path());
             let _ = std::fs::remove_file(e.path());
         }
@@ -127,8 +138,9 @@ pub struct StagedDir {
 
 impl StagedDir {
     /// Creates the staging folder beside `target` (creating `target`'s parent if needed) as a
-    /// copy of `target`'s files.
+    /// copy of `target`'s files; `target` must be a folder or absent ([`out_dir`]).
     pub fn new(target: &Path) -> Result<Self> {
+        let target = &out_dir(target)?;
         if let Some(parent) = target.parent().filter(|p| !p.as_os_str().is_empty()) {
             std::fs::create_dir_all(parent).map_err(XtaskError::io("cannot create", parent))?;
         }
@@ -155,7 +167,7 @@ impl StagedDir {
     pub fn write(&mut self, name: &str, bytes: &[u8]) -> Result<()> {
         self.written.push(name.to_string());
         let path = self.staging.join(name);
-        guarded(|_| std::fs::write(&path, bytes).map_err(XtaskError::io("cannot write", &path)))
+        guarded(|_| write_staged(&path, bytes))
     }
 
     /// The current text of `name` (the target's copy, or what this run wrote), if any.
@@ -166,14 +178,7 @@ impl StagedDir {
     /// Puts the whole set into place, then deletes the staging folder.
     pub fn commit(mut self) -> Result<()> {
         crate::fail_point("commit")?;
-        if STATE.compare_exchange(IDLE, COMMITTING, Ordering::SeqCst, Ordering::SeqCst).is_err() {
-            // SIGINT is deleting the staging folders and exiting: never swap a half-deleted set in.
-            loop {
-                std::thread::park();
-            }
-        }
-        let result = self.swap_in();
-        STATE.store(IDLE, Ordering::SeqCst);
+        let result = committing(|| self.swap_in());
         self.committed = result.is_ok();
         result
     }
@@ -207,6 +212,158 @@ impl Drop for StagedDir {
     }
 }
 
+/// Runs `f`, a commit, with SIGINT held back until it is done (the command then exits 130).
+fn committing<T>(f: impl FnOnce() -> Result<T>) -> Result<T> {
+    if STATE.compare_exchange(IDLE, COMMITTING, Ordering::SeqCst, Ordering::SeqCst).is_err() {
+        // SIGINT is deleting the staging folders and exiting: never swap a half-deleted set in.
+        loop {
+            std::thread::park();
+        }
+    }
+    let result = f();
+    STATE.store(IDLE, Ordering::SeqCst);
+    result
+}
+
+/// What a path is, for messages: `a regular file`, `a directory`, `a character device`, ...
+fn kind(t: std::fs::FileType) -> &'static str {
+    use std::os::unix::fs::FileTypeExt;
+    if t.is_file() {
+        "a regular file"
+    } else if t.is_dir() {
+        "a directory"
+    } else if t.is_symlink() {
+        "a symbolic link"
+    } else if t.is_char_device() {
+        "a character device"
+    } else if t.is_block_device() {
+        "a block device"
+    } else if t.is_fifo() {
+        "a fifo"
+    } else if t.is_socket() {
+        "a socket"
+    } else {
+        "not a regular file"
+    }
+}
+
+/// The folder an output folder `out` names: `out` itself (absent or a directory), or the
+/// directory a symlink `out` points to. Anything else that exists at `out` (a regular file, a
+/// device, a fifo, a socket, a symlink to one of them or to nothing) is an error, before any
+/// work: a folder of outputs never replaces it.
+pub fn out_dir(out: &Path) -> Result<PathBuf> {
+    let Ok(meta) = std::fs::symlink_metadata(out) else { return Ok(out.to_path_buf()) };
+    let refuse = |what: &'static str| XtaskError::OutNotFolder { path: out.to_path_buf(), what };
+    if meta.is_dir() {
+        return Ok(out.to_path_buf());
+    }
+    if !meta.file_type().is_symlink() {
+        return Err(refuse(kind(meta.file_type())));
+    }
+    match std::fs::metadata(out) {
+        Ok(m) if m.is_dir() => std::fs::canonicalize(out).map_err(XtaskError::io("cannot resolve", out)),
+        Ok(m) => Err(refuse(match kind(m.file_type()) {
+            "a regular file" => "a symbolic link to a regular file",
+            _ => "a symbolic link to something other than a folder",
+        })),
+        Err(_) => Err(refuse("a dangling symbolic link")),
+    }
+}
+
+/// The regular file a single-file output `path` replaces: `path` itself (absent or a regular
+/// file), or the regular file a symlink `path` points to; anything else is an error.
+fn out_file(path: &Path) -> Result<PathBuf> {
+    let Ok(meta) = std::fs::symlink_metadata(path) else { return Ok(path.to_path_buf()) };
+    let refuse = |what: &'static str| XtaskError::OutNotFile { path: path.to_path_buf(), what };
+    if meta.is_file() {
+        return Ok(path.to_path_buf());
+    }
+    if !meta.file_type().is_symlink() {
+        return Err(refuse(kind(meta.file_type())));
+    }
+    match std::fs::metadata(path) {
+        Ok(m) if m.is_file() => std::fs::canonicalize(path).map_err(XtaskError::io("cannot resolve", path)),
+        Ok(m) => Err(refuse(match kind(m.file_type()) {
+            "a directory" => "a symbolic link to a directory",
+            _ => "a symbolic link to something other than a regular file",
+        })),
+        Err(_) => Err(refuse("a dangling symbolic link")),
+    }
+}
+
+/// Writes so far to the file the hidden test hook names.
+static HOOKED_WRITES: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+
+/// Whether this write to `path` is the one the hidden test hook `XTASK_FAIL_AT=enospc:NAME`
+/// (the first write to a file named `NAME`) or `enospc:NAME@K` (the K-th) makes fail.
+fn disk_full_at(path: &Path) -> bool {
+    let Ok(hook) = std::env::var("XTASK_FAIL_AT") else { return false };
+    let Some(spec) = hook.strip_prefix("enospc:") else { return false };
+    let (name, nth) = match spec.split_once('@') {
+        Some((name, k)) => (name, k.parse().unwrap_or(1)),
+        None => (spec, 1),
+    };
+    path.file_name().is_some_and(|n| n.to_string_lossy() == name)
+        && HOOKED_WRITES.fetch_add(1, Ordering::SeqCst) + 1 == nth
+}
+
+/// Writes `bytes` to `w`, or, under the test hook, half of them and then "no space left".
+fn write_or_fill(w: &mut impl std::io::Write, path: &Path, bytes: &[u8]) -> std::io::Result<()> {
+    if disk_full_at(path) {
+        w.write_all(&bytes[..bytes.len() / 2])?;
+        return Err(std::io::Error::from(std::io::ErrorKind::StorageFull));
+    }
+    w.write_all(bytes)
+}
+
+/// Writes a file inside a staging folder (one this run made, so truncating a file there
+/// touches nothing of the user's), synced to disk.
+pub fn write_staged(path: &Path, bytes: &[u8]) -> Result<()> {
+    let mut f = std::fs::File::create(path).map_err(XtaskError::io("cannot write", path))?;
+    write_or_fill(&mut f, path, bytes)
+        .and_then(|()| f.sync_data())
+        .map_err(XtaskError::io("cannot write", path))
+}
+
+/// Appends `bytes` to an open journal `file` (at `path`) and syncs it: a failure part-way
+/// leaves a torn last line, which a resumed run drops.
+pub fn append_synced(file: &mut std::fs::File, path: &Path, bytes: &[u8]) -> Result<()> {
+    write_or_fill(file, path, bytes)
+        .and_then(|()| file.sync_data())
+        .map_err(XtaskError::io("cannot append to", path))
+}
+
+/// Puts the complete folder `stage` in place at `out` (absent or a folder, [`out_dir`]): a
+/// rename, or an exchange with the previous set, which is then deleted; a kill at any moment
+/// leaves `out` the old set or the new one. Without the exchange (not Linux), the old set is
+/// moved to a hidden sibling this run names, the new one renamed in, the old one deleted.
+pub fn swap_dir_into(stage: &Path, out: &Path) -> Result<()> {
+    let out = &out_dir(out)?;
+    if let Some(parent) = out.parent().filter(|p| !p.as_os_str().is_empty()) {
+        std::fs::create_dir_all(parent).map_err(XtaskError::io("cannot create", parent))?;
+    }
+    crate::fail_point("commit")?;
+    remove_stale(out);
+    committing(|| {
+        if std::fs::symlink_metadata(out).is_err() {
+            return std::fs::rename(stage, out).map_err(XtaskError::io("cannot rename into", out));
+        }
+        let trash = sibling(out, "trash");
+        if exchange(stage, out).is_ok() {
+            // `stage` holds the previous set: out of the way at once, then deleted.
+            let _ = std::fs::rename(stage, &trash);
+        } else {
+            std::fs::rename(out, &trash).map_err(XtaskError::io("cannot move aside", out))?;
+            if let Err(e) = std::fs::rename(stage, out) {
+                let _ = std::fs::rename(&trash, out);
+                return Err(XtaskError::io("cannot rename into", out)(e));
+            }
+        }
+        let _ = std::fs::remove_dir_all(&trash);
+        Ok(())
+    })
+}
+
 /// Exchanges two paths atomically (Linux `renameat2(RENAME_EXCHANGE)`).
 #[cfg(all(target_os = "linux", target_env = "gnu"))]
 fn exchange(a: &Path, b: &Path) -> std::io::Result<()> {
@@ -220,17 +377,31 @@ fn exchange(_: &Path, _: &Path) -> std::io::Result<()> {
 }
 
 /// Writes `bytes` to `path` through a temporary sibling and a rename: `path` holds either its
-/// previous contents or all of `bytes`, never a part.
+/// previous contents or all of `bytes`, never a part. `path` must be absent or a regular file
+/// (a symlink to a regular file replaces that file): a directory, a device, a fifo, a socket
+/// or a dangling symlink is an error before anything is written.
 pub fn write_file_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
+    let path = &out_file(path)?;
     if let Some(parent) = path.parent().filter(|p| !p.as_os_str().is_empty()) {
         std::fs::create_dir_all(parent).map_err(XtaskError::io("cannot create", parent))?;
     }
     let tmp = sibling(path, "tmp");
     remove_stale(path);
     let result = register_and_create(&tmp, || {
-        std::fs::write(&tmp, bytes).map_err(XtaskError::io("cannot write", &tmp))
+        let mut f = std::fs::OpenOptions::new()
+            .write(true)
+            .create_new(true)
+            .open(&tmp)
+            .map_err(XtaskError::io("cannot create", &tmp))?;
+        write_or_fill(&mut f, path, bytes)
+            .and_then(|()| f.sync_data())
+            .map_err(XtaskError::io("cannot write", &tmp))
     })
-    .and_then(|()| std::fs::rename(&tmp, path).map_err(XtaskError::io("cannot rename into", path)));
+    .and_then(|()| {
+        // Checked again just before the rename: a device or folder put there meanwhile stays.
+        out_file(path)?;
+        std::fs::rename(&tmp, path).map_err(XtaskError::io("cannot rename into", path))
+    });
     if result.is_err() {
         let _ = std::fs::remove_file(&tmp);
     }

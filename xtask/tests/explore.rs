@@ -84,7 +84,7 @@ fn shards_merge_and_resume_into_the_bytes_of_a_single_run() {
     let shards: Vec<PathBuf> = (1..=3)
         .map(|i| {
             let out = d.join(format!("shard{i}"));
-            explore(&space, &out, Shard { index: i, count: 3 }, false).unwrap();
+            explore(&space, &out, Shard::new(i, 3).unwrap(), false).unwrap();
             out
         })
         .collect();

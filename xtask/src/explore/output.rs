@@ -12,7 +12,21 @@ use workspace_sweep::figure::{
 use super::RECORDS;
 
 fn write(path: &Path, text: &str) -> Result<(), String> {
-    std::fs::write(path, text).map_err(|e| format!("cannot write {}: {e}", path.display()))
+    crate::output::write_staged(path, text.as_bytes()).map_err(|e| e.to_string())
+}
+
+/// The output folder `out` stands for, checked before any work ([`crate::output::out_dir`]).
+pub fn target(out: &Path) -> Result<std::path::PathBuf, String> {
+    crate::output::out_dir(out).map_err(|e| e.to_string())
+}
+
+/// An empty staging folder `stage` (an unfinished run's is deleted first: the caller has
+/// checked it is a folder of explore's).
+pub fn fresh_stage(stage: &Path) -> Result<(), String> {
+    if std::fs::symlink_metadata(stage).is_ok() {
+        std::fs::remove_dir_all(stage).map_err(|e| format!("cannot clear {}: {e}", stage.display()))?;
+    }
+    std::fs::create_dir_all(stage).map_err(|e| format!("cannot create {}: {e}", stage.display()))
 }
 
 /// A progress bar on standard error: designs evaluated of those to do.
@@ -148,25 +162,8 @@ fn plot_pair(path: &Path, space: &Space, o: &Outcome, a: Option<usize>, b: usize
     crate::plot::render_svg(path, &spec, &table, &plot).map_err(|e| e.to_string())
 }
 
-/// Renames the complete staging folder into place (the previous `out`, if any, is moved aside
-/// first and removed after).
+/// Puts the complete staging folder in place ([`crate::output::swap_dir_into`]: the old set
+/// or the new one at every moment, nothing of the user's moved or deleted).
 pub fn commit(stage: &Path, out: &Path) -> Result<(), String> {
-    let mut old = out.as_os_str().to_owned();
-    old.push(".old");
-    let old = std::path::PathBuf::from(old);
-    if let Some(parent) = out.parent() {
-        std::fs::create_dir_all(parent).map_err(|e| format!("cannot create {}: {e}", parent.display()))?;
-    }
-    if old.exists() {
-        std::fs::remove_dir_all(&old).map_err(|e| format!("cannot remove {}: {e}", old.display()))?;
-    }
-    if out.exists() {
-        std::fs::rename(out, &old).map_err(|e| format!("cannot move {} aside: {e}", out.display()))?;
-    }
-    std::fs::rename(stage, out)
-        .map_err(|e| format!("cannot rename {} to {}: {e}", stage.display(), out.display()))?;
-    if old.exists() {
-        std::fs::remove_dir_all(&old).map_err(|e| format!("cannot remove {}: {e}", old.display()))?;
-    }
-    Ok(())
+    crate::output::swap_dir_into(stage, out).map_err(|e| e.to_string())
 }

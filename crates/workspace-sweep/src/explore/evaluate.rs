@@ -136,7 +136,7 @@ pub fn evaluate_at(space: &Space, origin: Origin, x: Vec<f64>, res: MetricResolu
     Record { origin, parameters: x, metrics, status }
 }
 
-fn constraint_status(space: &Space, metrics: &[Option<f64>]) -> Status {
+pub(crate) fn constraint_status(space: &Space, metrics: &[Option<f64>]) -> Status {
     let mut broken = Vec::new();
     for c in &space.constraints {
         let name = space.metrics[c.column].name;

@@ -38,8 +38,9 @@ use super::field::{FieldPath, merge_overrides};
 use super::metric::{MechanismSpec, MetricResolution};
 use crate::figure::DesignFile;
 
-/// Most designs one space may sample (the Sobol generator's index range).
-pub const MAX_DESIGNS: usize = 1 << 16;
+/// Most designs one space may sample: 2^20, a cluster run (through shards) of a million
+/// designs; the non-dominated sort is O(N log N) for two objectives (see [`super::pareto`]).
+pub const MAX_DESIGNS: usize = 1 << 20;
 /// Most parameters.
 pub const MAX_PARAMETERS: usize = 32;
 /// Most objectives.

@@ -156,7 +156,7 @@ fn bit_identical_at_any_thread_count_and_through_shards() {
     assert_eq!(one, three);
     let journals: Vec<Journal> = (1..=4)
         .map(|i| {
-            let shard = Shard { index: i, count: 4 };
+            let shard = Shard::new(i, 4).unwrap();
             let mut records = vec![evaluate_paper(&s)];
             records.extend(evaluate_samples(&s, &shard.indices(61)));
             Journal {
@@ -166,10 +166,25 @@ fn bit_identical_at_any_thread_count_and_through_shards() {
         })
         .rev()
         .collect();
-    let (paper, records) = merge(&journals, 61).unwrap();
+    let (paper, records) = merge(journals.clone(), &s).unwrap();
     let merged = finish(&s, paper, records);
     assert_eq!(designs_csv(&s, &merged), designs_csv(&s, &one));
     assert_eq!(pareto_csv(&s, &merged), pareto_csv(&s, &one));
     assert_eq!(summary(&s, &merged), summary(&s, &one));
-    assert!(merge(&journals[..3], 61).unwrap_err().to_string().contains("missing"));
+    assert!(merge(journals[..3].to_vec(), &s).unwrap_err().to_string().contains("missing"));
+    // A record moved to another shard, a design twice, a forged number: each an error.
+    let mut moved = journals.clone();
+    let r = moved[0].records.pop().unwrap();
+    moved[1].records.push(r);
+    assert!(merge(moved, &s).unwrap_err().to_string().contains("belongs to another shard"));
+    let mut twice = journals.clone();
+    let r = twice[0].records[1].clone();
+    twice[0].records.push(r);
+    assert!(merge(twice, &s).unwrap_err().to_string().contains("twice"));
+    let mut forged = journals.clone();
+    forged[2].records[1].parameters[0] += 1e-9;
+    assert!(merge(forged, &s).unwrap_err().to_string().contains("parameters are not"));
+    let mut short = journals;
+    short[3].records[1].metrics.pop();
+    assert!(merge(short, &s).unwrap_err().to_string().contains("metrics, the space has"));
 }
