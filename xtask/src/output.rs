@@ -364,6 +364,16 @@ pub fn swap_dir_into(stage: &Path, out: &Path) -> Result<()> {
     })
 }
 
+/// Deletes the folder `dir` (one this command's kind made: a staging folder) so that a kill
+/// never leaves it half deleted: it is renamed to a hidden sibling first (`.NAME.trash-PID`,
+/// which a later run clears), then removed.
+pub fn discard_dir(dir: &Path) -> Result<()> {
+    remove_stale(dir);
+    let trash = sibling(dir, "trash");
+    std::fs::rename(dir, &trash).map_err(XtaskError::io("cannot move aside", dir))?;
+    std::fs::remove_dir_all(&trash).map_err(XtaskError::io("cannot remove", &trash))
+}
+
 /// Exchanges two paths atomically (Linux `renameat2(RENAME_EXCHANGE)`).
 #[cfg(all(target_os = "linux", target_env = "gnu"))]
 fn exchange(a: &Path, b: &Path) -> std::io::Result<()> {

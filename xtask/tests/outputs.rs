@@ -235,3 +235,55 @@ fn a_damaged_staging_journal_names_the_file_and_restart_starts_over() {
     assert!(stderr(&o).contains("holds no journal"), "{}", stderr(&o));
     assert!(d.join("out.partial/notes").is_file());
 }
+
+/// Writes `files` as the whole content of the folder `root`.
+fn restore(root: &Path, files: &[(String, Vec<u8>)]) {
+    let _ = std::fs::remove_dir_all(root);
+    for (name, bytes) in files {
+        let p = root.join(name);
+        std::fs::create_dir_all(p.parent().unwrap()).unwrap();
+        std::fs::write(p, bytes).unwrap();
+    }
+}
+
+#[test]
+fn a_kill_at_any_moment_of_explore_leaves_the_old_or_the_new_results() {
+    let d = dir("explore-kill");
+    std::fs::write(d.join("space.toml"), SPACE).unwrap();
+    std::fs::write(d.join("other.toml"), SPACE.replace("seed = 5", "seed = 6")).unwrap();
+    assert!(xtask(&["explore", "space.toml", "--out", "new"], &d).status.success());
+    assert!(xtask(&["explore", "other.toml", "--out", "out"], &d).status.success());
+    let (old, new) = (tree(&d.join("out")), tree(&d.join("new")));
+    let (mut saw_old, mut saw_new) = (0, 0);
+    let mut x = 0x9E37_79B9_7F4A_7C15u64;
+    for _ in 0..10 {
+        x ^= x << 13;
+        x ^= x >> 7;
+        x ^= x << 17;
+        let ms = x % 1200;
+        // Each run starts afresh (--restart), so that the kill can land anywhere in it.
+        let mut child = Command::new(env!("CARGO_BIN_EXE_xtask"))
+            .args(["explore", "space.toml", "--out", "out", "--restart"])
+            .current_dir(&d)
+            .stderr(std::process::Stdio::null())
+            .spawn()
+            .unwrap();
+        std::thread::sleep(std::time::Duration::from_millis(ms));
+        let _ = child.kill();
+        let status = child.wait().unwrap();
+        let now = tree(&d.join("out"));
+        if now == old {
+            saw_old += 1;
+        } else if now == new {
+            saw_new += 1;
+            restore(&d.join("out"), &old);
+        } else {
+            panic!("a kill after {ms} ms ({status}) left neither the old nor the new results");
+        }
+    }
+    eprintln!("SIGKILL: {saw_old} runs left the old results, {saw_new} the new");
+    // Whatever the last kill left in out.partial, a rerun finishes to the bytes of a clean run.
+    let o = xtask(&["explore", "space.toml", "--out", "out"], &d);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(tree(&d.join("out")) == new);
+}

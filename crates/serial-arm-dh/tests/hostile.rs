@@ -401,6 +401,12 @@ fn korayem_entry_points() {
     check("JointSpline::new + eval", (knots(), hostile_in(0.0, 1.0)), |(k, s)| {
         Outcome::of(JointSpline::new(&k).and_then(|sp| sp.eval(s)))
     });
+    // Durations from hostile_f64 (subnormals among them: 1/T² overflowed, issue 29).
+    check("spline_states", (knots(), hostile_f64(), 0usize..30), |(k, d, n)| {
+        Outcome::of(
+            spline_states(&k, d, n).map(|v| v.iter().flat_map(|s| [s.qdd, s.joints.qd]).collect::<Vec<_>>()),
+        )
+    });
     let chain = korayem_dynamic_chain_with(&KorayemGeometry::default(), &BodyParams::default()).unwrap();
     check(
         "spline_states + propulsion_torques",

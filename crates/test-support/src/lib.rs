@@ -17,6 +17,12 @@
 //! CI runs [`CI_CASES`] cases per entry point; `HOSTILE_CASES=10000 cargo test` runs the full
 //! count.
 //!
+//! **Overflow checks.** `cargo test` builds every crate of the workspace with the `test`
+//! profile, which sets `overflow-checks = true` (the workspace's Cargo.toml; dev's default,
+//! stated there so that a change is deliberate): every hostile suite, at CI's reduced
+//! [`CI_CASES`], runs with integer overflow as a panic, which [`check`] reports as a failure.
+//! `overflow_checks_are_on` (a test of this crate) fails if the profile stops doing so.
+//!
 //! ```
 //! use test_support::{check, hostile_f64, Outcome};
 //! let report = check("sqrt", hostile_f64(), |x: f64| {
@@ -322,6 +328,13 @@ mod tests {
             assert!(x.is_finite(), "boom");
             Outcome::Err
         });
+    }
+
+    #[test]
+    fn overflow_checks_are_on() {
+        let add = |a: u8, b: u8| std::hint::black_box(a) + std::hint::black_box(b);
+        let overflowed = catch_unwind(|| add(u8::MAX, 1));
+        assert!(overflowed.is_err(), "the test profile must build with overflow-checks = true");
     }
 
     #[test]

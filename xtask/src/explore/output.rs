@@ -24,7 +24,7 @@ pub fn target(out: &Path) -> Result<std::path::PathBuf, String> {
 /// checked it is a folder of explore's).
 pub fn fresh_stage(stage: &Path) -> Result<(), String> {
     if std::fs::symlink_metadata(stage).is_ok() {
-        std::fs::remove_dir_all(stage).map_err(|e| format!("cannot clear {}: {e}", stage.display()))?;
+        crate::output::discard_dir(stage).map_err(|e| e.to_string())?;
     }
     std::fs::create_dir_all(stage).map_err(|e| format!("cannot create {}: {e}", stage.display()))
 }

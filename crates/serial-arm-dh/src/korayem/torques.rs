@@ -157,17 +157,25 @@ pub fn spline_states<const N: usize>(
     duration_s: f64,
     samples: usize,
 ) -> Result<Vec<PathSample<N>>> {
-    input::positive("push duration (s)", duration_s, crate::error::MAX_LENGTH_M)?;
+    // The range PropulsionPath::validate gives a push: a subnormal duration squared is zero,
+    // and the accelerations 1/T² infinite.
+    input::in_range("push duration (s)", duration_s, 1e-3, 1e3)?;
     input::count("time samples", samples, 2, MAX_TIME_SAMPLES)?;
     let spline = JointSpline::new(knots)?;
-    Ok((0..samples)
+    let states: Vec<PathSample<N>> = (0..samples)
         .map(|k| {
             let t = duration_s * k as f64 / (samples - 1) as f64;
             let (s, sd, sdd) = time_law(t, duration_s);
             let (q, q1, q2) = spline.at(s);
             PathSample { t, s, joints: JointState { q, qd: q1 * sd }, qdd: q2 * (sd * sd) + q1 * sdd }
         })
-        .collect())
+        .collect();
+    let finite =
+        |st: &PathSample<N>| st.joints.q.iter().chain(&st.joints.qd).chain(&st.qdd).all(|v| v.is_finite());
+    if !states.iter().all(finite) {
+        return Err(DynamicsError::Overflow { what: "spline joint rates" });
+    }
+    Ok(states)
 }
 
 /// Korayem Eq. (5-1) solved for the torques (by Newton-Euler) at every state of the push.
