@@ -2,7 +2,8 @@
 //! under a second, so that a cluster run's front costs less than one design's metrics.
 //!
 //! `pareto/ranks/2_objectives/1000000` is the goal (O(N log N)); three objectives (O(N log² N))
-//! at 10⁵ and 10⁶ points, and four (ENS-BS) at 10⁵, show the other paths. Costs are
+//! at 10⁵ and 10⁶ points, and four (ENS-BS, quadratic in the size of a front) at 10⁴, show the
+//! other paths. Costs are
 //! deterministic pseudo-random points in the unit square or cube (a SplitMix64 stream), where
 //! the fronts are many and short, as in a sampled design space. `calibration/libm_six_sin_cos`
 //! rescales the timings to another machine (`test_support::bench`).
@@ -28,7 +29,7 @@ fn bench(c: &mut Criterion) {
     test_support::bench::calibration(c);
     let mut g = c.benchmark_group("pareto/ranks");
     g.sample_size(10);
-    for (m, n) in [(2, 100_000), (2, 1_000_000), (3, 100_000), (3, 1_000_000), (4, 100_000)] {
+    for (m, n) in [(2, 100_000), (2, 1_000_000), (3, 100_000), (3, 1_000_000), (4, 10_000)] {
         let pts = points(n, m);
         g.bench_with_input(BenchmarkId::new(format!("{m}_objectives"), n), &pts, |b, p| {
             b.iter(|| ranks(black_box(p)))

@@ -48,25 +48,45 @@ pub fn dominates(a: &[f64], b: &[f64]) -> bool {
 /// ```
 pub fn ranks(points: &[Option<Vec<f64>>]) -> Vec<Option<usize>> {
     let m = points.iter().flatten().next().map_or(0, Vec::len);
-    // The ranked points, their costs flat (-0 as +0, so that the sort's total order agrees
-    // with the comparisons of `dominates`).
-    let ranked: Vec<usize> = (0..points.len())
-        .filter(|&i| points[i].as_ref().is_some_and(|c| c.len() == m && !c.iter().any(|x| x.is_nan())))
-        .collect();
+    let mut rank = vec![None; points.len()];
+    // The ranked points' costs (-0 as +0, so that the sort's total order agrees with the
+    // comparisons of `dominates`), each with its index, sorted lexicographically: up to three
+    // costs inline (the sort moves them, reading memory in order), more in one flat array.
+    let usable = |c: &&Vec<f64>| c.len() == m && !c.iter().any(|x| x.is_nan());
+    let lex = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| x.total_cmp(y)).find(|o| o.is_ne());
+    let mut fronts = Fronts::new(m);
+    if m <= 3 {
+        let mut keyed: Vec<([f64; 3], usize)> = Vec::new();
+        for (i, c) in points.iter().enumerate() {
+            if let Some(c) = c.as_ref().filter(usable) {
+                let mut k = [0.0; 3];
+                k.iter_mut().zip(c).for_each(|(k, x)| *k = x + 0.0);
+                keyed.push((k, i));
+            }
+        }
+        keyed.sort_unstable_by(|a, b| lex(&a.0, &b.0).unwrap_or(a.1.cmp(&b.1)));
+        let mut start = 0;
+        while start < keyed.len() {
+            // A run of identical vectors: one rank for all.
+            let p = keyed[start].0;
+            let end = start + keyed[start..].iter().take_while(|k| k.0 == p).count();
+            let r = fronts.insert(&p[..m.max(1)], 0, &[]);
+            keyed[start..end].iter().for_each(|k| rank[k.1] = Some(r));
+            start = end;
+        }
+        return rank;
+    }
+    let ranked: Vec<usize> =
+        (0..points.len()).filter(|&i| points[i].as_ref().is_some_and(|c| usable(&c))).collect();
     let mut costs = Vec::with_capacity(ranked.len() * m);
     for &i in &ranked {
         costs.extend(points[i].iter().flatten().map(|x| x + 0.0));
     }
     let at = |k: usize| &costs[k * m..(k + 1) * m];
     let mut order: Vec<usize> = (0..ranked.len()).collect();
-    order.sort_unstable_by(|&a, &b| {
-        at(a).iter().zip(at(b)).map(|(x, y)| x.total_cmp(y)).find(|o| o.is_ne()).unwrap_or(a.cmp(&b))
-    });
-    let mut rank = vec![None; points.len()];
-    let mut fronts = Fronts::new(m);
+    order.sort_unstable_by(|&a, &b| lex(at(a), at(b)).unwrap_or(a.cmp(&b)));
     let mut start = 0;
     while start < order.len() {
-        // A run of identical vectors: one rank for all.
         let p = at(order[start]);
         let end = start + order[start..].iter().take_while(|&&k| at(k) == p).count();
         let r = fronts.insert(p, order[start], &costs);
@@ -111,7 +131,7 @@ impl Fronts {
         // exactly when it is at most p in the others.
         match self {
             Fronts::Last(last) => {
-                let two = [p.first().copied().unwrap_or(0.0), p.get(1).copied().unwrap_or(0.0)];
+                let two = [p[0], p.get(1).copied().unwrap_or(0.0)];
                 let r = last.partition_point(|q| q[1] <= two[1]);
                 if r == last.len() {
                     last.push(two);
