@@ -113,7 +113,9 @@ pub enum XtaskError {
     #[error("injected failure at {0} (XTASK_FAIL_AT)")]
     Injected(String),
     /// `cargo xtask urdf` was given a mechanism it has no URDF for.
-    #[error("mechanism `{0}` has no URDF; the URDF models are: serial-arm-dh (or korayem), chain (with --design FILE), and the closed loops' spanning trees parallel-shoulder (or lenarcic), actuated-arm (or suh)")]
+    #[error(
+        "mechanism `{0}` has no URDF; the URDF models are: serial-arm-dh (or korayem), chain (with --design FILE), and the closed loops' spanning trees parallel-shoulder (or lenarcic), actuated-arm (or suh)"
+    )]
     UnknownModel(String),
     /// `cargo xtask urdf chain` without `--design`.
     #[error("model \"chain\" needs --design FILE (a chain file with [chain] and [[inertia]])")]
