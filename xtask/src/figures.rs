@@ -86,7 +86,7 @@ struct Run {
 
 /// One figure's outcome: computed, or skipped because it does not apply to the design.
 enum Outcome {
-    Computed(Computed),
+    Computed(Box<Computed>),
     Skipped(FigureSpec, String),
 }
 
@@ -126,7 +126,7 @@ fn compute_all(specs: &[FigureSpec], ctx: &FigureContext) -> Result<Run> {
         };
         check_finite(spec.id, &figure)?;
         progress.println(&format!("{:<28} {:>8.2} s  {} rows", spec.id, secs, figure.table.rows.len()));
-        Ok(Outcome::Computed(Computed { spec: *spec, figure, secs }))
+        Ok(Outcome::Computed(Box::new(Computed { spec: *spec, figure, secs })))
     };
     // Each group stops at its first error; the first error in registry order is reported.
     let mut done: Vec<(usize, Result<Outcome>)> = groups
@@ -148,7 +148,7 @@ fn compute_all(specs: &[FigureSpec], ctx: &FigureContext) -> Result<Run> {
     let (mut computed, mut skipped) = (Vec::new(), Vec::new());
     for (_, outcome) in done {
         match outcome? {
-            Outcome::Computed(c) => computed.push(c),
+            Outcome::Computed(c) => computed.push(*c),
             Outcome::Skipped(spec, why) => skipped.push((spec, why)),
         }
     }

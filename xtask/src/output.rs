@@ -225,11 +225,19 @@ impl Drop for StagedDir {
 }
 
 /// Runs `f`, a commit, with SIGINT held back until it is done (the command then exits 130).
+///
+/// Commits are one at a time: a second one (another thread of the same process, as when the
+/// library is called from several threads) waits for the first to finish.
 fn committing<T>(f: impl FnOnce() -> Result<T>) -> Result<T> {
-    if STATE.compare_exchange(IDLE, COMMITTING, Ordering::SeqCst, Ordering::SeqCst).is_err() {
-        // SIGINT is deleting the staging folders and exiting: never swap a half-deleted set in.
-        loop {
-            std::thread::park();
+    loop {
+        match STATE.compare_exchange(IDLE, COMMITTING, Ordering::SeqCst, Ordering::SeqCst) {
+            Ok(_) => break,
+            // SIGINT is deleting the staging folders and exiting: never swap a half-deleted set in.
+            Err(EXITING) => loop {
+                std::thread::park();
+            },
+            // Another thread's commit is under way.
+            Err(_) => std::thread::sleep(std::time::Duration::from_millis(1)),
         }
     }
     let result = f();
