@@ -451,7 +451,14 @@ fn bad_input_is_a_clear_error() {
     let bad = workspace_sweep::figure::DesignFile { path: "d.toml".into(), text: "nonsense = 1".into() };
     assert!(xtask::mjcf::export("suh", Some(&bad), 0).is_err());
     assert!(xtask::mjcf::export("korayem", Some(&bad), 0).is_err());
-    assert!(xtask::mjcf::export("<x>", None, 0).unwrap_err().contains("\"<x>\""));
+    let unknown = xtask::mjcf::export("<x>", None, 0).unwrap_err();
+    assert!(unknown.contains("`<x>`") && unknown.contains("parallel-shoulder (or lenarcic)"), "{unknown}");
+    // The canonical names and the aliases name the same model.
+    assert_eq!(
+        xtask::mjcf::export("actuated-arm", None, 0).unwrap().mjcf,
+        xtask::mjcf::export("suh", None, 0).unwrap().mjcf
+    );
+    assert!(xtask::mjcf::export("chain", None, 0).unwrap_err().contains("no MJCF model"));
 }
 
 /// The closed loops' URDF (issue 28): the MJCF's tree, link for body, a ball as three
