@@ -109,7 +109,9 @@ def test_gil_is_released_during_a_long_batch():
     chain = sk.Chain.korayem()
     lim = chain.limits
     rng = np.random.default_rng(5)
-    targets = chain.position_batch(lim[:, 0] + (lim[:, 1] - lim[:, 0]) * rng.uniform(0.1, 0.9, (3000, 6)))
+    base = lim[:, 0] + (lim[:, 1] - lim[:, 0]) * rng.uniform(0.1, 0.9, (3000, 6))
+    # Long enough to tell on an idle machine too (3000 targets took under 50 ms there).
+    targets = np.tile(chain.position_batch(base), (20, 1))
     ticks = []
     running = threading.Event()
     stop = threading.Event()
