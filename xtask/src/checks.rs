@@ -337,7 +337,7 @@ mod tests {
 
     #[test]
     fn code_and_doc_tests_are_uses() {
-        let code = "fn f<'a>(x: &'a u8) -> faer::Mat<f64> { todo!() }";
+        let code = "fn f<'a>(x: &'a u8) -> faer::Mat<f64> { faer::Mat::zeros(1, 1) }";
         assert!(names_crate(&code_only(code, false), "faer"));
         let doc = "/// ```\n/// use approx::assert_relative_eq;\n/// ```\nfn f() {}";
         assert!(names_crate(&code_only(doc, true), "approx"));
