@@ -161,7 +161,7 @@ impl ActuatedArm {
         resolution: &str,
         groups: Option<Vec<String>>,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let v = workspace_sweep::explore::metric::design_to_value(self.arm.design());
+        let v = serde_json::to_value(self.arm.design()).map_err(|e| crate::errors::input(e.to_string()))?;
         crate::explore::metrics_of(py, "actuated-arm", &v, resolution, groups)
     }
 

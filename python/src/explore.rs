@@ -7,37 +7,23 @@ use rayon::prelude::*;
 use serde_json::Value;
 use workspace_sweep::explore::evaluate::{Origin, Record, evaluate_at, evaluate_paper, evaluate_samples};
 use workspace_sweep::explore::field::merge_overrides;
-use workspace_sweep::explore::metric::{MechanismSpec, MetricResolution};
+use workspace_sweep::explore::metric::MetricResolution;
 use workspace_sweep::explore::report::{designs_csv, finish, pareto_csv, summary};
 use workspace_sweep::explore::shard::Shard;
 use workspace_sweep::figure::DesignFile;
+use workspace_sweep::mechanism::Mechanism;
+use xtask::registry::MECHANISMS;
 
 use crate::arrays::{self, Matrix};
 use crate::design::{design_file, to_py};
 use crate::errors::{Fault, IntoPy, detached, input};
 
-/// One mechanism: the xtask's canonical name, the short alias the CLI's other commands use,
-/// and its crate's registration.
-pub struct Entry {
-    /// The crate's name, as `cargo xtask explore` and space files spell it.
-    pub name: &'static str,
-    /// The paper's first author (`cargo xtask mjcf` spells the models so).
-    pub alias: &'static str,
-    /// The crate's registration.
-    pub spec: fn() -> MechanismSpec,
-}
-
-/// Every mechanism the package knows, in the xtask's order (`xtask::explore::mechanisms`).
-pub const MECHANISMS: [Entry; 3] = [
-    Entry { name: "parallel-shoulder", alias: "lenarcic", spec: parallel_shoulder::metrics::mechanism },
-    Entry { name: "serial-arm-dh", alias: "korayem", spec: serial_arm_dh::korayem::metrics::mechanism },
-    Entry { name: "actuated-arm", alias: "suh", spec: actuated_arm::metrics::mechanism },
-];
-
-/// The registration of a mechanism by its name or alias.
-pub fn mechanism(name: &str) -> PyResult<MechanismSpec> {
-    MECHANISMS.iter().find(|e| e.name == name || e.alias == name).map(|e| (e.spec)()).ok_or_else(|| {
-        let known: Vec<String> = MECHANISMS.iter().map(|e| format!("{} ({})", e.name, e.alias)).collect();
+/// The registered mechanism `name` (canonical or alias) that has metrics, from the xtask's one
+/// list ([`xtask::registry::MECHANISMS`]).
+pub fn mechanism(name: &str) -> PyResult<&'static dyn Mechanism> {
+    let with_metrics = || MECHANISMS.iter().filter(|m| !m.groups().is_empty());
+    with_metrics().find(|m| m.names().matches(name)).copied().ok_or_else(|| {
+        let known: Vec<String> = with_metrics().map(|m| m.names().listed()).collect();
         input(format!("unknown mechanism {name:?}; known: {}", known.join(", ")))
     })
 }
@@ -52,15 +38,17 @@ fn resolution(name: &str) -> PyResult<MetricResolution> {
 }
 
 /// The indices of the groups named (every group when None).
-fn group_indices(spec: &MechanismSpec, groups: Option<Vec<String>>) -> PyResult<Vec<usize>> {
+fn group_indices(spec: &dyn Mechanism, groups: Option<Vec<String>>) -> PyResult<Vec<usize>> {
+    let all = spec.groups();
     match groups {
-        None => Ok((0..spec.groups.len()).collect()),
+        None => Ok((0..all.len()).collect()),
         Some(names) => names
             .iter()
             .map(|n| {
-                spec.groups.iter().position(|g| g.name == n).ok_or_else(|| {
-                    let known: Vec<&str> = spec.groups.iter().map(|g| g.name).collect();
-                    input(format!("unknown metric group {n:?} of {}; known: {}", spec.name, known.join(", ")))
+                all.iter().position(|g| g.name == n).ok_or_else(|| {
+                    let known: Vec<&str> = all.iter().map(|g| g.name).collect();
+                    let name = spec.names().canonical;
+                    input(format!("unknown metric group {n:?} of {name}; known: {}", known.join(", ")))
                 })
             })
             .collect(),
@@ -69,19 +57,14 @@ fn group_indices(spec: &MechanismSpec, groups: Option<Vec<String>>) -> PyResult<
 
 /// The metrics of the groups of one design: (name, value) in registry order.
 fn evaluate_design(
-    spec: &MechanismSpec,
+    spec: &dyn Mechanism,
     design: &Value,
     res: MetricResolution,
     groups: &[usize],
 ) -> Result<Vec<(&'static str, f64)>, String> {
-    (spec.check)(design).map_err(|e| format!("design validation: {e}"))?;
-    let mut out = Vec::new();
-    for &g in groups {
-        let group = &spec.groups[g];
-        let values = (group.eval)(design, res).map_err(|e| format!("{} metrics: {e}", group.name))?;
-        out.extend(group.metrics.iter().map(|m| m.name).zip(values));
-    }
-    Ok(out)
+    let values = spec.evaluate(design, groups, res).map_err(|e| e.to_string())?;
+    let all = spec.groups();
+    Ok(groups.iter().zip(values).flat_map(|(&g, v)| all[g].metrics.iter().map(|m| m.name).zip(v)).collect())
 }
 
 /// One design's metrics as a dict (the `metrics` method of each mechanism class).
@@ -94,8 +77,8 @@ pub fn metrics_of<'py>(
 ) -> PyResult<Bound<'py, PyDict>> {
     let spec = mechanism(mech)?;
     let res = resolution(res)?;
-    let groups = group_indices(&spec, groups)?;
-    let values = detached(py, || evaluate_design(&spec, design, res, &groups).map_err(Fault::input))?;
+    let groups = group_indices(spec, groups)?;
+    let values = detached(py, || evaluate_design(spec, design, res, &groups).map_err(Fault::input))?;
     let d = PyDict::new(py);
     for (k, v) in values {
         d.set_item(k, v)?;
@@ -106,7 +89,7 @@ pub fn metrics_of<'py>(
 /// The mechanisms' canonical names.
 #[pyfunction]
 pub fn mechanisms() -> Vec<&'static str> {
-    MECHANISMS.iter().map(|e| e.name).collect()
+    MECHANISMS.iter().filter(|m| !m.groups().is_empty()).map(|m| m.names().canonical).collect()
 }
 
 /// A mechanism's metrics: a list of dicts with name, unit, description and group.
@@ -114,13 +97,14 @@ pub fn mechanisms() -> Vec<&'static str> {
 pub fn metric_specs<'py>(py: Python<'py>, mechanism: &str) -> PyResult<Vec<Bound<'py, PyDict>>> {
     let spec = self::mechanism(mechanism)?;
     let mut out = Vec::new();
-    for g in &spec.groups {
-        for m in &g.metrics {
+    for g in spec.groups() {
+        for m in g.metrics {
             let d = PyDict::new(py);
             d.set_item("name", m.name)?;
             d.set_item("unit", m.unit)?;
             d.set_item("description", m.description)?;
             d.set_item("group", g.name)?;
+            d.set_item("better", m.better.name())?;
             out.push(d);
         }
     }
@@ -130,13 +114,13 @@ pub fn metric_specs<'py>(py: Python<'py>, mechanism: &str) -> PyResult<Vec<Bound
 /// A mechanism's paper design as a dict (the base that `evaluate`'s dicts override).
 #[pyfunction]
 pub fn paper_design<'py>(py: Python<'py>, mechanism: &str) -> PyResult<Bound<'py, PyAny>> {
-    to_py(py, &(self::mechanism(mechanism)?.paper_design)())
+    to_py(py, &self::mechanism(mechanism)?.paper_design())
 }
 
 /// The design values of a list of override dicts, each merged onto the paper's design.
 fn overrides(
     py: Python<'_>,
-    spec: &MechanismSpec,
+    spec: &dyn Mechanism,
     designs: &Bound<'_, PyList>,
 ) -> PyResult<Vec<Result<Value, String>>> {
     let n = designs.len();
@@ -151,12 +135,12 @@ fn overrides(
         .enumerate()
         .map(|(i, d)| {
             let file = design_file(py, Some(&d)).map_err(|e| input(format!("design {i}: {e}")))?;
-            let Some(file) = file else { return Ok(Ok((spec.paper_design)())) };
+            let Some(file) = file else { return Ok(Ok(spec.paper_design())) };
             let over: Value = match file.parse::<Value>() {
                 Ok(v) => v,
                 Err(e) => return Ok(Err(e.to_string())),
             };
-            let mut base = (spec.paper_design)();
+            let mut base = spec.paper_design();
             Ok(merge_overrides(&mut base, &over, "").map(|()| base).map_err(|e| e.to_string()))
         })
         .collect()
@@ -205,18 +189,18 @@ pub fn evaluate<'py>(
         mechanism.extract().map_err(|_| input("mechanism: expected a mechanism name or a Space"))?;
     let spec = self::mechanism(&name)?;
     let res = self::resolution(resolution.unwrap_or("default"))?;
-    let groups = group_indices(&spec, groups)?;
+    let groups = group_indices(spec, groups)?;
     let list = designs.cast::<PyList>().map_err(|_| input("designs: expected a list of dicts"))?;
-    let values = overrides(py, &spec, list)?;
-    let names: Vec<&str> =
-        groups.iter().flat_map(|&g| spec.groups[g].metrics.iter().map(|m| m.name)).collect();
+    let values = overrides(py, spec, list)?;
+    let all = spec.groups();
+    let names: Vec<&str> = groups.iter().flat_map(|&g| all[g].metrics.iter().map(|m| m.name)).collect();
     let rows = detached(py, || {
         Ok(values
             .par_iter()
             .with_max_len(1)
             .map(|v| {
                 let v = v.as_ref().map_err(|e| format!("design: {e}"))?;
-                evaluate_design(&spec, v, res, &groups).map(|m| m.into_iter().map(|(_, x)| x).collect())
+                evaluate_design(spec, v, res, &groups).map(|m| m.into_iter().map(|(_, x)| x).collect())
             })
             .collect::<Vec<_>>())
     })?;
@@ -292,14 +276,13 @@ impl Space {
             (None, Some(t)) => DesignFile { path: name.into(), text: t },
             _ => return Err(input("give a path or text, not both")),
         };
-        let list: Vec<MechanismSpec> = MECHANISMS.iter().map(|e| (e.spec)()).collect();
-        Ok(Space { space: workspace_sweep::explore::Space::parse(&file, &list).py()? })
+        Ok(Space { space: workspace_sweep::explore::Space::parse(&file, &MECHANISMS).py()? })
     }
 
     /// The mechanism's canonical name.
     #[getter]
     fn mechanism(&self) -> &'static str {
-        self.space.mechanism.name
+        self.space.mechanism.names().canonical
     }
 
     /// The parameters' field paths, in column order.
@@ -366,6 +349,6 @@ impl Space {
     }
 
     fn __repr__(&self) -> String {
-        format!("Space({}, parameters={:?})", self.space.mechanism.name, self.parameters())
+        format!("Space({}, parameters={:?})", self.space.mechanism.names().canonical, self.parameters())
     }
 }

@@ -242,7 +242,7 @@ impl ParallelShoulder {
         resolution: &str,
         groups: Option<Vec<String>>,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let v = workspace_sweep::explore::metric::design_to_value(self.m.design());
+        let v = serde_json::to_value(self.m.design()).map_err(|e| crate::errors::input(e.to_string()))?;
         crate::explore::metrics_of(py, "parallel-shoulder", &v, resolution, groups)
     }
 

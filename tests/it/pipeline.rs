@@ -3,16 +3,19 @@
 
 use std::collections::BTreeSet;
 
-use workspace_sweep::figure::{DesignFile, FigureContext, FigureError, Mechanism, Resolution};
+use workspace_sweep::figure::{DesignFile, FigureContext, FigureError, Resolution};
 
 #[test]
 fn figure_ids_are_unique_and_described() {
-    let all = xtask::registry::all();
     let mut ids = BTreeSet::new();
-    for f in &all {
+    for xtask::registry::Entry { mechanism, spec: f } in xtask::registry::entries() {
         assert!(ids.insert(f.id), "figure id {} registered twice", f.id);
         assert!(!f.description.is_empty() && !f.paper.is_empty(), "{} lacks a description", f.id);
-        assert_eq!(f.mechanism.name().parse::<Mechanism>(), Ok(f.mechanism), "{}", f.id);
+        assert!(
+            mechanism == xtask::registry::PIPELINE || xtask::registry::resolve(mechanism).is_ok(),
+            "{}: {mechanism}",
+            f.id
+        );
         assert!(f.id.chars().all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_'), "{}", f.id);
     }
 }
@@ -35,7 +38,9 @@ fn a_figure_renders_to_csv_and_svg() {
 fn malformed_design_files_name_the_line() {
     let bad = DesignFile { path: "user.toml".into(), text: "# my design\nthis is = not toml\n".into() };
     let ctx = FigureContext { resolution: Resolution::Snapshot, design: Some(bad) };
-    for spec in xtask::registry::all().into_iter().filter(|f| f.mechanism != Mechanism::KinCore) {
+    for xtask::registry::Entry { spec, .. } in
+        xtask::registry::entries().into_iter().filter(|f| f.mechanism != xtask::registry::PIPELINE)
+    {
         match (spec.run)(&ctx) {
             Err(FigureError::Design { message, .. }) => {
                 assert!(message.contains("line 2"), "{}: message does not name the line: {message}", spec.id)

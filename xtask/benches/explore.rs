@@ -29,7 +29,7 @@ fn space_reporting(file: &str, designs: usize, extra: &[&str]) -> Space {
         &format!("designs = {designs}"),
         1,
     );
-    Space::parse(&DesignFile { path: file.into(), text }, &xtask::explore::mechanisms()).unwrap()
+    Space::parse(&DesignFile { path: file.into(), text }, &xtask::registry::MECHANISMS).unwrap()
 }
 
 const EXAMPLES: [(&str, &str); 3] = [
@@ -46,19 +46,15 @@ fn one_design(c: &mut Criterion) {
         g.bench_function(format!("{name}/example_metrics"), |b| {
             b.iter(|| black_box(evaluate_samples(&s, &[0])))
         });
-        let mech = xtask::explore::mechanisms().into_iter().find(|m| m.name == name).unwrap();
-        let v = (mech.paper_design)();
+        let mech = xtask::registry::resolve(name).unwrap();
+        let v = mech.paper_design();
         g.bench_function(format!("{name}/all_metrics"), |b| {
-            b.iter(|| {
-                for grp in &mech.groups {
-                    black_box((grp.eval)(&v, MetricResolution::Default).unwrap());
-                }
-            })
+            b.iter(|| black_box(mech.evaluate_all(&v, MetricResolution::Default).unwrap()))
         });
         // Each group on its own: which one an exploration pays for.
-        for grp in &mech.groups {
+        for (k, grp) in mech.groups().iter().enumerate() {
             g.bench_function(format!("{name}/group/{}", grp.name), |b| {
-                b.iter(|| black_box((grp.eval)(&v, MetricResolution::Default).unwrap()))
+                b.iter(|| black_box(mech.evaluate(&v, &[k], MetricResolution::Default).unwrap()))
             });
         }
     }

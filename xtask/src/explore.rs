@@ -25,27 +25,31 @@ use workspace_sweep::explore::report::finish;
 use workspace_sweep::explore::shard::{
     Journal, check_record, header_line, merge, parse_journal, read_journal, record_line,
 };
-use workspace_sweep::explore::{MechanismSpec, Origin, Record, Shard, Space};
+use workspace_sweep::explore::{Origin, Record, Shard, Space};
 use workspace_sweep::figure::DesignFile;
 
 /// The journal's file name inside an output folder.
 pub const RECORDS: &str = "records.jsonl";
 
-/// Every mechanism that registers metrics.
-pub fn mechanisms() -> Vec<MechanismSpec> {
-    vec![
-        parallel_shoulder::metrics::mechanism(),
-        serial_arm_dh::korayem::metrics::mechanism(),
-        actuated_arm::metrics::mechanism(),
-    ]
-}
-
 /// The command line of `cargo xtask explore`.
 #[derive(Debug, Clone, clap::Args)]
 pub struct ExploreArgs {
     /// The design-space file (TOML or JSON).
-    #[arg(required_unless_present = "merge")]
+    #[arg(required_unless_present_any = ["merge", "fields", "metrics", "reference", "list"])]
     pub space: Option<PathBuf>,
+    /// List the mechanisms a space file can name, with their aliases.
+    #[arg(long, conflicts_with_all = ["space", "merge", "fields", "metrics", "reference"])]
+    pub list: bool,
+    /// List every number of mechanism NAME's design a space can vary: path, unit, the paper's
+    /// value and the valid range.
+    #[arg(long, value_name = "NAME", conflicts_with_all = ["space", "merge", "metrics", "reference"])]
+    pub fields: Option<String>,
+    /// List every metric of mechanism NAME: unit, which way is better, group, resolution.
+    #[arg(long, value_name = "NAME", conflicts_with_all = ["space", "merge", "reference"])]
+    pub metrics: Option<String>,
+    /// Print the space-file reference (docs/explore/space-file.md), or write it to --out.
+    #[arg(long, conflicts_with_all = ["space", "merge"])]
+    pub reference: bool,
     /// Output folder (default: `target/explore/<space stem>`, with -shard-I-of-N for a shard).
     #[arg(long)]
     pub out: Option<PathBuf>,
@@ -62,6 +66,20 @@ pub struct ExploreArgs {
 
 /// Runs `cargo xtask explore`.
 pub fn run(args: &ExploreArgs, root: &Path) -> Result<(), String> {
+    if let Some(text) = describe(args, root)? {
+        return match &args.out {
+            Some(path) if args.reference => {
+                crate::output::write_file_atomic(path, text.as_bytes()).map_err(|e| e.to_string())
+            }
+            _ => {
+                use std::io::Write as _;
+                let mut out = std::io::stdout().lock();
+                out.write_all(text.as_bytes())
+                    .and_then(|()| out.flush())
+                    .map_err(|e| format!("standard output: {e}"))
+            }
+        };
+    }
     if !args.merge.is_empty() {
         let out = args.out.clone().unwrap_or_else(|| root.join("target/explore/merged"));
         return merge_dirs(&args.merge, &out);
@@ -80,12 +98,44 @@ pub fn run(args: &ExploreArgs, root: &Path) -> Result<(), String> {
     explore_with(space_path, &out, &how)
 }
 
+/// The text of `--list`, `--fields`, `--metrics` or `--reference`, if one was asked for.
+fn describe(args: &ExploreArgs, root: &Path) -> Result<Option<String>, String> {
+    use crate::reference::{EXAMPLE, explorable, fields_table, metrics_table, space_reference};
+    let explorable_named = |name: &str| -> Result<_, String> {
+        let m = crate::registry::resolve(name).map_err(|e| e.to_string())?;
+        if m.groups().is_empty() {
+            let known: Vec<String> = explorable().map(|m| m.names().listed()).collect();
+            return Err(format!(
+                "mechanism `{}` has no metrics to explore; the explorable mechanisms are: {}",
+                m.names().canonical,
+                known.join(", ")
+            ));
+        }
+        Ok(m)
+    };
+    Ok(if args.list {
+        Some(explorable().map(|m| format!("{}\n", m.names().listed())).collect())
+    } else if let Some(name) = &args.fields {
+        Some(fields_table(explorable_named(name)?))
+    } else if let Some(name) = &args.metrics {
+        Some(metrics_table(explorable_named(name)?))
+    } else if args.reference {
+        let path = root.join(EXAMPLE);
+        let example =
+            std::fs::read_to_string(&path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+        Some(space_reference(&example))
+    } else {
+        None
+    })
+}
+
 fn read_space(path: &Path) -> Result<(Space, String), String> {
     let text = std::fs::read_to_string(path)
         .map_err(|e| format!("cannot read space file {}: {e}", path.display()))?;
     let name = path.file_name().map_or_else(|| "space.toml".into(), |n| n.to_string_lossy().into_owned());
     let file = DesignFile { path: name.clone(), text };
-    let space = Space::parse(&file, &mechanisms()).map_err(|e| format!("{}: {e}", path.display()))?;
+    let space =
+        Space::parse(&file, &crate::registry::MECHANISMS).map_err(|e| format!("{}: {e}", path.display()))?;
     Ok((space, name))
 }
 
@@ -313,7 +363,7 @@ pub fn merge_dirs(dirs: &[PathBuf], out: &Path) -> Result<(), String> {
     let first = journals.first().ok_or("--merge needs at least one folder")?;
     let name = first.header.space_file.clone();
     let file = DesignFile { path: name.clone(), text: first.header.space.clone() };
-    let space = Space::parse(&file, &mechanisms()).map_err(|e| e.to_string())?;
+    let space = Space::parse(&file, &crate::registry::MECHANISMS).map_err(|e| e.to_string())?;
     let count = journals.len();
     let (paper, records) = merge(journals, &space).map_err(|e| e.to_string())?;
     let stage = staging(out);

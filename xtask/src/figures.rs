@@ -6,14 +6,13 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use workspace_sweep::figure::{
-    DesignFile, Figure, FigureContext, FigureError, FigureSpec, Mechanism, Resolution, Value,
-};
+use workspace_sweep::figure::{DesignFile, Figure, FigureContext, FigureError, Resolution, Value};
 
 use crate::error::{Result, XtaskError};
 use crate::output::StagedDir;
+use crate::plot;
 use crate::progress::RunProgress;
-use crate::{plot, registry};
+use crate::registry::{self, Entry};
 
 /// What `cargo xtask figures` was asked for.
 #[derive(Debug, Clone, Default)]
@@ -30,30 +29,32 @@ pub struct FiguresArgs {
     pub snapshot: bool,
 }
 
-/// The figures `only`, `design` and `mechanism` select, in registry order.
-pub fn select(only: &[String], design: bool, mechanism: Option<&str>) -> Result<Vec<FigureSpec>> {
-    let all = registry::all();
-    if let Some(id) = only.iter().find(|id| !all.iter().any(|f| f.id == id.as_str())) {
+/// The figures `only`, `design` and `mechanism` select, in registry order. With a design, the
+/// mechanism (a canonical name or an alias; without one, that of the `--only` figures) picks its
+/// figures; a `--mechanism` without a design is refused (the paper's figures need none).
+pub fn select(only: &[String], design: bool, mechanism: Option<&str>) -> Result<Vec<Entry>> {
+    let all = registry::entries();
+    if let Some(id) = only.iter().find(|id| !all.iter().any(|f| f.spec.id == id.as_str())) {
         return Err(XtaskError::UnknownFigure(id.clone()));
     }
-    let mut chosen: Vec<FigureSpec> =
-        all.into_iter().filter(|f| only.is_empty() || only.iter().any(|o| o == f.id)).collect();
+    let mut chosen: Vec<Entry> =
+        all.into_iter().filter(|f| only.is_empty() || only.iter().any(|o| o == f.spec.id)).collect();
     if design {
-        let mech: Mechanism = match mechanism {
-            Some(m) => registry::figure_mechanism(m)?,
+        let mech: &'static str = match mechanism {
+            Some(m) => registry::resolve(m)?.names().canonical,
             None => {
-                let mut ms: Vec<Mechanism> = chosen.iter().map(|f| f.mechanism).collect();
+                let mut ms: Vec<&str> = chosen.iter().map(|f| f.mechanism).collect();
                 ms.sort_unstable();
                 ms.dedup();
                 match ms.as_slice() {
-                    [m] => *m,
+                    [m] if *m != registry::PIPELINE => m,
                     _ => return Err(XtaskError::DesignNeedsMechanism),
                 }
             }
         };
         chosen.retain(|f| f.mechanism == mech);
         if chosen.is_empty() {
-            return Err(XtaskError::NoFigureOfMechanism(mech.name().to_string()));
+            return Err(XtaskError::NoFigureOfMechanism(mech.to_string()));
         }
     }
     Ok(chosen)
@@ -70,7 +71,7 @@ pub fn default_out(root: &Path, design: Option<&Path>) -> PathBuf {
 
 /// One computed figure with its time.
 struct Computed {
-    spec: FigureSpec,
+    spec: Entry,
     figure: Figure,
     /// Its own wall time (s), overlapping the figures of other mechanisms.
     secs: f64,
@@ -80,14 +81,14 @@ struct Computed {
 struct Run {
     computed: Vec<Computed>,
     /// The figures that do not apply to the design ([`FigureError::NotApplicable`]), with why.
-    skipped: Vec<(FigureSpec, String)>,
+    skipped: Vec<(Entry, String)>,
     wall: f64,
 }
 
 /// One figure's outcome: computed, or skipped because it does not apply to the design.
 enum Outcome {
     Computed(Box<Computed>),
-    Skipped(FigureSpec, String),
+    Skipped(Entry, String),
 }
 
 /// Computes every figure of `specs`, checking each for non-finite numbers; prints the
@@ -99,18 +100,19 @@ enum Outcome {
 /// overlap another's sweeps on the second core. Every figure is a pure function of its
 /// context, so the numbers do not depend on this schedule; the per-figure times overlap, and
 /// the total is the wall time of the whole computation.
-fn compute_all(specs: &[FigureSpec], ctx: &FigureContext) -> Result<Run> {
+fn compute_all(specs: &[Entry], ctx: &FigureContext) -> Result<Run> {
     use rayon::prelude::*;
     let start = Instant::now();
     let progress = RunProgress::start(specs.len());
-    let mut groups: Vec<Vec<(usize, FigureSpec)>> = Vec::new();
-    for (k, spec) in specs.iter().enumerate() {
-        match groups.iter_mut().find(|g| g[0].1.mechanism == spec.mechanism) {
-            Some(g) => g.push((k, *spec)),
-            None => groups.push(vec![(k, *spec)]),
+    let mut groups: Vec<Vec<(usize, Entry)>> = Vec::new();
+    for (k, entry) in specs.iter().enumerate() {
+        match groups.iter_mut().find(|g| g[0].1.mechanism == entry.mechanism) {
+            Some(g) => g.push((k, *entry)),
+            None => groups.push(vec![(k, *entry)]),
         }
     }
-    let one = |spec: &FigureSpec| -> Result<Outcome> {
+    let one = |entry: &Entry| -> Result<Outcome> {
+        let spec = &entry.spec;
         crate::fail_point(spec.id)?;
         progress.started(spec.id);
         let begin = Instant::now();
@@ -120,13 +122,13 @@ fn compute_all(specs: &[FigureSpec], ctx: &FigureContext) -> Result<Run> {
         let figure = match figure {
             Err(FigureError::NotApplicable(why)) => {
                 progress.println(&format!("{:<28} skipped: does not apply to this design: {why}", spec.id));
-                return Ok(Outcome::Skipped(*spec, why));
+                return Ok(Outcome::Skipped(*entry, why));
             }
             other => other.map_err(|source| XtaskError::Figure { id: spec.id, source })?,
         };
         check_finite(spec.id, &figure)?;
         progress.println(&format!("{:<28} {:>8.2} s  {} rows", spec.id, secs, figure.table.rows.len()));
-        Ok(Outcome::Computed(Box::new(Computed { spec: *spec, figure, secs })))
+        Ok(Outcome::Computed(Box::new(Computed { spec: *entry, figure, secs })))
     };
     // Each group stops at its first error; the first error in registry order is reported.
     let mut done: Vec<(usize, Result<Outcome>)> = groups
@@ -198,8 +200,8 @@ pub fn check_finite(id: &'static str, fig: &Figure) -> Result<()> {
 /// The `summary.json` entry of one figure.
 fn summary_entry(c: &Computed, design: Option<&DesignFile>, snapshot: bool) -> serde_json::Value {
     serde_json::json!({
-        "paper": c.spec.paper,
-        "description": c.spec.description,
+        "paper": c.spec.spec.paper,
+        "description": c.spec.spec.description,
         "mechanism": c.spec.mechanism,
         "design": design.map(|d| d.path.clone()).unwrap_or_else(|| "paper".into()),
         "resolution": if snapshot { "snapshot" } else { "full" },
@@ -218,26 +220,26 @@ fn stage_all(stage: &mut StagedDir, run: &Run, design: Option<&DesignFile>, snap
         .and_then(|v| serde_json::from_value(v).ok())
         .unwrap_or_default();
     for c in computed {
-        stage.write(&format!("{}.csv", c.spec.id), c.figure.table.to_csv().as_bytes())?;
+        stage.write(&format!("{}.csv", c.spec.spec.id), c.figure.table.to_csv().as_bytes())?;
         if let Some(p) = &c.figure.plot {
-            let svg = plot::svg_for(&c.spec, &c.figure.table, p, design.map(|d| d.path.as_str()))?;
-            stage.write(&format!("{}.svg", c.spec.id), svg.as_bytes())?;
+            let svg = plot::svg_for(&c.spec.spec, &c.figure.table, p, design.map(|d| d.path.as_str()))?;
+            stage.write(&format!("{}.svg", c.spec.spec.id), svg.as_bytes())?;
         }
-        summary.insert(c.spec.id.to_string(), summary_entry(c, design, snapshot));
+        summary.insert(c.spec.spec.id.to_string(), summary_entry(c, design, snapshot));
     }
     for (spec, why) in &run.skipped {
         for ext in ["csv", "svg"] {
-            stage.remove(&format!("{}.{ext}", spec.id))?;
+            stage.remove(&format!("{}.{ext}", spec.spec.id))?;
         }
         let entry = serde_json::json!({
-            "paper": spec.paper,
-            "description": spec.description,
+            "paper": spec.spec.paper,
+            "description": spec.spec.description,
             "mechanism": spec.mechanism,
             "design": design.map(|d| d.path.clone()).unwrap_or_else(|| "paper".into()),
             "resolution": if snapshot { "snapshot" } else { "full" },
             "skipped": format!("does not apply to this design: {why}"),
         });
-        summary.insert(spec.id.to_string(), entry);
+        summary.insert(spec.spec.id.to_string(), entry);
     }
     if design.is_none() {
         stage.write("README.md", crate::gallery::markdown().as_bytes())?;
@@ -313,10 +315,10 @@ pub fn check(root: &Path, only: &[String], compare: Compare) -> Result<()> {
     let mut diffs: Vec<String> = run
         .skipped
         .iter()
-        .map(|(spec, why)| format!("  {}: skipped on the paper's design: {why}", spec.id))
+        .map(|(spec, why)| format!("  {}: skipped on the paper's design: {why}", spec.spec.id))
         .collect();
     for c in &computed {
-        let name = format!("{}.csv", c.spec.id);
+        let name = format!("{}.csv", c.spec.spec.id);
         let fresh = c.figure.table.to_csv();
         match std::fs::read_to_string(committed.join(&name)) {
             Ok(old) if old == fresh => {}
@@ -324,8 +326,8 @@ pub fn check(root: &Path, only: &[String], compare: Compare) -> Result<()> {
             Err(e) => diffs.push(format!("  {name}: {e}")),
         }
         let entry = summary_entry(c, None, false);
-        let old = &summary["figures"][c.spec.id];
-        if let Some(d) = json_difference(old, &entry, c.spec.id, compare) {
+        let old = &summary["figures"][c.spec.spec.id];
+        if let Some(d) = json_difference(old, &entry, c.spec.spec.id, compare) {
             diffs.push(format!("  summary.json: {d}"));
         }
     }

@@ -32,6 +32,7 @@ pub mod mjcf;
 pub mod output;
 pub mod plot;
 pub mod progress;
+pub mod reference;
 pub mod registry;
 pub mod spans;
 pub mod urdf;

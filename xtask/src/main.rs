@@ -143,8 +143,8 @@ fn main() -> ExitCode {
 
 fn list_figures() -> Result<()> {
     let mut out = std::io::stdout().lock();
-    for f in registry::all() {
-        writeln!(out, "{:<28} {:<18} {}\n{:<28} {}", f.id, f.mechanism.name(), f.paper, "", f.description)
+    for registry::Entry { mechanism, spec: f } in registry::entries() {
+        writeln!(out, "{:<28} {:<18} {}\n{:<28} {}", f.id, mechanism, f.paper, "", f.description)
             .map_err(XtaskError::Stdout)?;
     }
     out.flush().map_err(XtaskError::Stdout)

@@ -1,69 +1,71 @@
-//! Every registered figure, in `--list` order (the pipeline's own check, then each paper's), and
-//! the names every command (`figures`, `explore`, `urdf`, `mjcf`) knows the mechanisms by.
+//! The one list of mechanisms: every command (`figures`, `explore`, `urdf`, `mjcf`) finds a
+//! mechanism here by its canonical name or an alias, and the figure list is the pipeline's own
+//! check followed by each mechanism's figures. Each entry is the mechanism crate's own
+//! registration (`workspace_sweep::mechanism::Registration`); adding a mechanism is one line
+//! here (docs/ARCHITECTURE.md, "Adding a mechanism").
 
-use workspace_sweep::figure::{FigureSpec, Mechanism};
+use workspace_sweep::figure::FigureSpec;
+use workspace_sweep::mechanism::Mechanism;
 
 use crate::error::{Result, XtaskError};
 
-/// All figures.
-pub fn all() -> Vec<FigureSpec> {
-    let mut v = workspace_sweep::figures::figures();
-    v.extend(parallel_shoulder::figures::figures());
-    v.extend(serial_arm_dh::korayem::figures::figures());
-    v.extend(actuated_arm::figures::figures());
-    v
-}
-
-/// One mechanism's names: the canonical one (its crate's) and the aliases every command takes
-/// as well (the paper's first author).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct Names {
-    /// The crate's name: what `summary.json`, space files and the figure list write.
-    pub canonical: &'static str,
-    /// Other names for it.
-    pub aliases: &'static [&'static str],
-}
-
 /// The mechanisms, in registry order; `chain` is the general DH chain of `serial-arm-dh` (a
-/// chain file), which only `urdf` exports.
-pub const MECHANISMS: [Names; 4] = [
-    Names { canonical: "parallel-shoulder", aliases: &["lenarcic"] },
-    Names { canonical: "serial-arm-dh", aliases: &["korayem"] },
-    Names { canonical: "actuated-arm", aliases: &["suh"] },
-    Names { canonical: "chain", aliases: &[] },
+/// chain file), which has no figures or metrics of its own.
+pub const MECHANISMS: [&dyn Mechanism; 4] = [
+    parallel_shoulder::registration::MECHANISM,
+    serial_arm_dh::korayem::registration::MECHANISM,
+    actuated_arm::registration::MECHANISM,
+    serial_arm_dh::korayem::registration::CHAIN,
 ];
+
+/// What owns the pipeline's own check (`so3_coverage`, kin-core's samplers), as `summary.json`
+/// and `--list` name it: it takes no design file.
+pub const PIPELINE: &str = "kin-core";
+
+/// One registered figure and the canonical name of the mechanism it belongs to ([`PIPELINE`]
+/// for the pipeline's check).
+#[derive(Debug, Clone, Copy)]
+pub struct Entry {
+    /// The mechanism's canonical name, or [`PIPELINE`].
+    pub mechanism: &'static str,
+    /// The figure.
+    pub spec: FigureSpec,
+}
+
+/// Every figure with its mechanism, in `--list` order.
+pub fn entries() -> Vec<Entry> {
+    let pipeline =
+        workspace_sweep::figures::figures().into_iter().map(|spec| Entry { mechanism: PIPELINE, spec });
+    let mechanisms = MECHANISMS
+        .iter()
+        .flat_map(|m| m.figures().into_iter().map(|spec| Entry { mechanism: m.names().canonical, spec }));
+    pipeline.chain(mechanisms).collect()
+}
+
+/// All figures, in `--list` order.
+pub fn all() -> Vec<FigureSpec> {
+    entries().into_iter().map(|e| e.spec).collect()
+}
 
 /// The mechanisms and their aliases, as an error message lists them.
 pub fn known() -> String {
-    MECHANISMS
-        .iter()
-        .map(|m| match m.aliases {
-            [] => m.canonical.to_string(),
-            a => format!("{} (or {})", m.canonical, a.join(", ")),
-        })
-        .collect::<Vec<_>>()
-        .join(", ")
+    MECHANISMS.iter().map(|m| m.names().listed()).collect::<Vec<_>>().join(", ")
 }
 
 /// The mechanism `name` (canonical or alias) names; an unknown name is an error listing them.
 ///
 /// ```
 /// use xtask::registry::resolve;
-/// assert_eq!(resolve("suh").unwrap().canonical, "actuated-arm");
-/// assert_eq!(resolve("serial-arm-dh").unwrap().aliases, &["korayem"]);
+/// assert_eq!(resolve("suh").unwrap().names().canonical, "actuated-arm");
+/// assert_eq!(resolve("serial-arm-dh").unwrap().names().aliases, &["korayem"]);
 /// assert!(resolve("kin-core").unwrap_err().to_string().contains("parallel-shoulder (or lenarcic)"));
 /// ```
-pub fn resolve(name: &str) -> Result<&'static Names> {
+pub fn resolve(name: &str) -> Result<&'static dyn Mechanism> {
     MECHANISMS
         .iter()
-        .find(|m| m.canonical == name || m.aliases.contains(&name))
-        .ok_or_else(|| XtaskError::UnknownMechanism { name: name.to_string(), known: known() })
-}
-
-/// The figures' mechanism of `name` (canonical or alias); `chain` has no figures of its own.
-pub fn figure_mechanism(name: &str) -> Result<Mechanism> {
-    let names = resolve(name)?;
-    names.canonical.parse().map_err(|_| XtaskError::NoFigureOfMechanism(names.canonical.to_string()))
+        .copied()
+        .find(|m| m.names().matches(name))
+        .ok_or_else(|| XtaskError::UnknownMechanism { name: name.chars().take(60).collect(), known: known() })
 }
 
 #[cfg(test)]
@@ -71,18 +73,23 @@ mod tests {
     use super::*;
 
     #[test]
-    fn every_figure_mechanism_has_names_and_every_name_is_unique() {
-        for f in all().iter().filter(|f| f.mechanism != Mechanism::KinCore) {
-            assert_eq!(figure_mechanism(f.mechanism.name()).unwrap(), f.mechanism);
+    fn every_figure_has_a_mechanism_and_every_name_is_unique() {
+        for e in entries().iter().filter(|e| e.mechanism != PIPELINE) {
+            assert_eq!(resolve(e.mechanism).unwrap().names().canonical, e.mechanism);
         }
         let mut all_names: Vec<&str> = MECHANISMS
             .iter()
-            .flat_map(|m| std::iter::once(m.canonical).chain(m.aliases.iter().copied()))
+            .flat_map(|m| std::iter::once(m.names().canonical).chain(m.names().aliases.iter().copied()))
             .collect();
         let n = all_names.len();
         all_names.sort_unstable();
         all_names.dedup();
         assert_eq!(all_names.len(), n);
-        assert!(matches!(figure_mechanism("chain"), Err(XtaskError::NoFigureOfMechanism(_))));
+        assert!(resolve("chain").unwrap().figures().is_empty());
+        let mut ids: Vec<&str> = all().iter().map(|f| f.id).collect();
+        let n = ids.len();
+        ids.sort_unstable();
+        ids.dedup();
+        assert_eq!(ids.len(), n, "figure ids must be unique");
     }
 }

@@ -12,7 +12,7 @@ use crate::error::{Result, XtaskError};
 /// with one; the spanning trees of the closed loops `parallel-shoulder` (or `lenarcic`) and
 /// `actuated-arm` (or `suh`), optionally with a design.
 pub fn urdf_text(model: &str, design: Option<&Path>) -> Result<String> {
-    let model = match crate::registry::resolve(model)?.canonical {
+    let model = match crate::registry::resolve(model)?.names().canonical {
         "serial-arm-dh" => "korayem",
         "parallel-shoulder" => "lenarcic",
         "actuated-arm" => "suh",

@@ -21,6 +21,7 @@ fn mechanism_of(path: &Path) -> Option<(&'static str, &'static str)> {
         ("actuated-arm", "actuated-arm", "suh"),
         ("korayem", "serial-arm-dh", "korayem"),
         ("serial-arm-dh", "serial-arm-dh", "korayem"),
+        ("chain", "chain", "chain"),
     ]
     .into_iter()
     .find(|(key, _, _)| {
@@ -60,13 +61,22 @@ fn run(mut cmd: Command, what: &str) -> Result<String, String> {
 }
 
 /// One design through `figures --snapshot` (every figure of its mechanism, no `--only`) and
-/// through the MJCF export (and the URDF, for the tree).
+/// through the MJCF export (and the URDF, for the tree); a chain file through the URDF export.
 fn check_design(file: &Path, scratch: &Path) -> Result<(), String> {
     let (mechanism, model) = mechanism_of(file).ok_or_else(|| format!("{}: no mechanism", file.display()))?;
     let stem = file.file_stem().unwrap().to_string_lossy().into_owned();
     let tag =
         format!("{}-{stem}", file.parent().unwrap().parent().unwrap().file_name().unwrap().to_string_lossy());
     let out = scratch.join(&tag);
+    if model == "chain" {
+        // A chain file has no figures of its own; its export is the URDF.
+        let mut urdf = Command::new(env!("CARGO_BIN_EXE_xtask"));
+        urdf.args(["urdf", "chain", "--design"])
+            .arg(file)
+            .arg("--out")
+            .arg(scratch.join(format!("{tag}.urdf")));
+        return run(urdf, &format!("urdf chain --design {}", file.display())).map(|_| ());
+    }
     let mut figures = Command::new(env!("CARGO_BIN_EXE_xtask"));
     figures
         .args(["figures", "--snapshot", "--mechanism", mechanism, "--design"])

@@ -8,7 +8,7 @@ use test_support::{Outcome, check, hostile_f64};
 use workspace_sweep::explore::shard::{Shard, parse_journal};
 use workspace_sweep::explore::{MetricResolution, Space};
 use workspace_sweep::figure::DesignFile;
-use xtask::explore::mechanisms;
+use xtask::registry::MECHANISMS;
 
 /// Every numeric leaf of a design value, as (path through objects and arrays).
 fn leaves(v: &Value, at: &mut Vec<Value>, out: &mut Vec<Vec<Value>>) {
@@ -42,25 +42,18 @@ fn set(v: &mut Value, path: &[Value], x: f64) {
 
 #[test]
 fn hostile_metric_groups() {
-    for mech in mechanisms() {
-        let paper = (mech.paper_design)();
+    for mech in MECHANISMS.iter().filter(|m| !m.groups().is_empty()) {
+        let paper = mech.paper_design();
         let mut paths = Vec::new();
         leaves(&paper, &mut Vec::new(), &mut paths);
         let n = paths.len();
-        check(mech.name, (0..n, hostile_f64()), |(k, x)| {
+        check(mech.names().canonical, (0..n, hostile_f64()), |(k, x)| {
             let mut v = paper.clone();
             set(&mut v, &paths[k], x);
-            if (mech.check)(&v).is_err() {
-                return Outcome::Err;
+            match mech.evaluate_all(&v, MetricResolution::Test) {
+                Ok(values) => Outcome::Ok(values.into_iter().map(|(_, x)| x).collect()),
+                Err(_) => Outcome::Err,
             }
-            let mut all = Vec::new();
-            for g in &mech.groups {
-                match (g.eval)(&v, MetricResolution::Test) {
-                    Ok(values) => all.extend(values),
-                    Err(_) => return Outcome::Err,
-                }
-            }
-            Outcome::Ok(all)
         });
     }
 }
@@ -77,7 +70,7 @@ fn hostile_space_files() {
             .replace("MAX", &format!("{hi:?}"))
             .replace("BOUND", &format!("{bound:?}"));
         let file = DesignFile { path: "s.toml".into(), text };
-        match Space::parse(&file, &mechanisms()) {
+        match Space::parse(&file, &MECHANISMS) {
             Ok(s) => {
                 let p = &s.parameters[0];
                 Outcome::Ok(vec![p.min, p.max, s.constraints[0].at_least])

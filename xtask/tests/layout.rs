@@ -60,7 +60,7 @@ fn every_exploration_plot_lays_out_cleanly() {
         let space_path = dir.join(format!("{name}-space.toml"));
         let text = std::fs::read_to_string(&space_path).unwrap();
         let file = DesignFile { path: space_path.display().to_string(), text };
-        let space = Space::parse(&file, &xtask::explore::mechanisms()).unwrap();
+        let space = Space::parse(&file, &xtask::registry::MECHANISMS).unwrap();
         let read = |f: &str| std::fs::read_to_string(dir.join(f)).unwrap();
         let (designs, pareto) = (read("designs.csv"), read("pareto.csv"));
         let mut lines = designs.lines();

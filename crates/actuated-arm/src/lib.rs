@@ -63,6 +63,7 @@ pub mod figures;
 pub mod forward;
 pub mod max_tilt;
 pub mod metrics;
+pub mod registration;
 pub mod revolute;
 pub mod sensitivity;
 pub mod shoulder;

@@ -15,9 +15,7 @@
 use core::f64::consts::PI;
 
 use kin_core::so3::super_fibonacci;
-use workspace_sweep::explore::metric::{
-    DesignError, MechanismSpec, MetricGroup, MetricResolution, MetricSpec, design_from_value, design_to_value,
-};
+use workspace_sweep::explore::metric::{Better, DesignError, MetricGroup, MetricResolution, MetricSpec};
 use workspace_sweep::sweep::{Coverage, Reduce, Stats, reduce};
 
 use crate::arm::Arm;
@@ -36,19 +34,16 @@ pub fn default_scan() -> (usize, ScanResolution) {
     (24, ScanResolution { tilt_steps: 360, twist_steps: 24 })
 }
 
-fn valid(v: &serde_json::Value) -> Result<Design, DesignError> {
-    let d: Design = design_from_value(v)?;
-    d.validate()?;
-    Ok(d)
+const fn metric(
+    name: &'static str,
+    unit: &'static str,
+    better: Better,
+    description: &'static str,
+) -> MetricSpec {
+    MetricSpec::new(name, unit, better, description)
 }
 
-fn checked(group: &'static str, values: Result<Vec<f64>, DesignError>) -> Result<Vec<f64>, DesignError> {
-    workspace_sweep::explore::metric::checked_group(group, values)
-}
-
-const fn metric(name: &'static str, unit: &'static str, description: &'static str) -> MetricSpec {
-    MetricSpec::new(name, unit, description)
-}
+use Better::{Either, Higher, Lower};
 
 /// Per rotation: in stroke, clearance >= 0, clearance >= 5 mm, lengths, weight.
 struct Acc {
@@ -84,12 +79,7 @@ impl Reduce<Item> for Acc {
 }
 
 /// The `dexterity` group.
-pub fn dexterity(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<f64>, DesignError> {
-    checked("dexterity", dexterity_values(v, res))
-}
-
-fn dexterity_values(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<f64>, DesignError> {
-    let d = valid(v)?;
+pub fn dexterity(d: &Design, res: MetricResolution) -> Result<Vec<f64>, DesignError> {
     let shoulder = Shoulder::new(&d.shoulder)?;
     let bodies = ShoulderBodies::new(&d.shoulder, &d.bodies)?;
     let n = res.pick(2_000, DEFAULT_ROTATIONS, 1_000_000);
@@ -121,12 +111,7 @@ fn dexterity_values(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<
 }
 
 /// The `cone` group: the smallest boundary tilt over the azimuths, any twist.
-pub fn cone(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<f64>, DesignError> {
-    checked("cone", cone_values(v, res))
-}
-
-fn cone_values(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<f64>, DesignError> {
-    let d = valid(v)?;
+pub fn cone(d: &Design, res: MetricResolution) -> Result<Vec<f64>, DesignError> {
     let shoulder = Shoulder::new(&d.shoulder)?;
     let bodies = ShoulderBodies::new(&d.shoulder, &d.bodies)?;
     let (n_az, scan) = res.pick(
@@ -145,97 +130,93 @@ fn cone_values(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<f64>,
 }
 
 /// The `joints` group (closed form: no resolution).
-pub fn joints(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<f64>, DesignError> {
-    checked("joints", joints_values(v, res))
-}
-
-fn joints_values(v: &serde_json::Value, _res: MetricResolution) -> Result<Vec<f64>, DesignError> {
-    let arm = Arm::new(&valid(v)?)?;
+pub fn joints(d: &Design, _res: MetricResolution) -> Result<Vec<f64>, DesignError> {
+    let arm = Arm::new(d)?;
     let [e0, e1] = arm.elbow().allowed_hull();
     let [w0, w1] = arm.wrist().allowed_hull();
     Ok(vec![e0, e1, e1 - e0, w0, w1, w1 - w0])
 }
 
-/// This crate's registration for `cargo xtask explore`.
-pub fn mechanism() -> MechanismSpec {
-    MechanismSpec {
-        name: "actuated-arm",
-        design_type: "actuated_arm::design::Design",
-        paper_design: || design_to_value(&Design::default()),
-        check: |v| valid(v).map(|_| ()),
-        groups: vec![
-            MetricGroup {
-                name: "dexterity",
-                resolution: "2 000 / 20 000 / 1 000 000 super-Fibonacci rotations",
-                metrics: vec![
-                    metric(
-                        "dexterity_fraction",
-                        "1",
-                        "Haar fraction of SO(3) with every shoulder actuator in stroke (Algorithm 1)",
-                    ),
-                    metric(
-                        "collision_free_fraction",
-                        "1",
-                        "Haar fraction in stroke and free of collisions (clearance >= 0)",
-                    ),
-                    metric(
-                        "collision_free_fraction_5mm",
-                        "1",
-                        "Haar fraction in stroke with clearance >= 5 mm",
-                    ),
-                    metric(
-                        "shoulder_stroke_used",
-                        "1",
-                        "largest share of a shoulder actuator's stroke used over the collision-free set",
-                    ),
-                ],
-                eval: dexterity,
-            },
-            MetricGroup {
-                name: "cone",
-                resolution: "24 x (60, 16) / 24 x (360, 24) / 120 x (360, 72) azimuths x (tilts, twists)",
-                metrics: vec![
-                    metric(
-                        "cone_half_angle",
-                        "rad",
-                        "tilt reached in every direction with some twist, strokes only",
-                    ),
-                    metric(
-                        "cone_half_angle_free",
-                        "rad",
-                        "tilt reached in every direction with some twist, collision-free",
-                    ),
-                ],
-                eval: cone,
-            },
-            MetricGroup {
-                name: "joints",
-                resolution: "exact (closed-form stroke roots)",
-                metrics: vec![
-                    metric(
-                        "elbow_range_lo",
-                        "rad",
-                        "lower end of the elbow's allowed range (L1, L2 in stroke)",
-                    ),
-                    metric("elbow_range_hi", "rad", "upper end of the elbow's allowed range"),
-                    metric("elbow_range", "rad", "width of the elbow's allowed range"),
-                    metric("wrist_range_lo", "rad", "lower end of the wrist's allowed range (L3 in stroke)"),
-                    metric("wrist_range_hi", "rad", "upper end of the wrist's allowed range"),
-                    metric("wrist_range", "rad", "width of the wrist's allowed range"),
-                ],
-                eval: joints,
-            },
+/// The metric groups of this crate's registration ([`crate::registration::ActuatedArm`]), on
+/// a validated [`Design`].
+pub const GROUPS: &[MetricGroup<Design>] = &[
+    MetricGroup {
+        name: "dexterity",
+        resolution: "2 000 / 20 000 / 1 000 000 super-Fibonacci rotations",
+        metrics: &[
+            metric(
+                "dexterity_fraction",
+                "1",
+                Higher,
+                "Haar fraction of SO(3) with every shoulder actuator in stroke (Algorithm 1)",
+            ),
+            metric(
+                "collision_free_fraction",
+                "1",
+                Higher,
+                "Haar fraction in stroke and free of collisions (clearance >= 0)",
+            ),
+            metric(
+                "collision_free_fraction_5mm",
+                "1",
+                Higher,
+                "Haar fraction in stroke with clearance >= 5 mm",
+            ),
+            metric(
+                "shoulder_stroke_used",
+                "1",
+                Either,
+                "largest share of a shoulder actuator's stroke used over the collision-free set",
+            ),
         ],
-    }
-}
+        eval: dexterity,
+    },
+    MetricGroup {
+        name: "cone",
+        resolution: "24 x (60, 16) / 24 x (360, 24) / 120 x (360, 72) azimuths x (tilts, twists)",
+        metrics: &[
+            metric(
+                "cone_half_angle",
+                "rad",
+                Higher,
+                "tilt reached in every direction with some twist, strokes only",
+            ),
+            metric(
+                "cone_half_angle_free",
+                "rad",
+                Higher,
+                "tilt reached in every direction with some twist, collision-free",
+            ),
+        ],
+        eval: cone,
+    },
+    MetricGroup {
+        name: "joints",
+        resolution: "exact (closed-form stroke roots)",
+        metrics: &[
+            metric(
+                "elbow_range_lo",
+                "rad",
+                Lower,
+                "lower end of the elbow's allowed range (L1, L2 in stroke)",
+            ),
+            metric("elbow_range_hi", "rad", Higher, "upper end of the elbow's allowed range"),
+            metric("elbow_range", "rad", Higher, "width of the elbow's allowed range"),
+            metric("wrist_range_lo", "rad", Lower, "lower end of the wrist's allowed range (L3 in stroke)"),
+            metric("wrist_range_hi", "rad", Higher, "upper end of the wrist's allowed range"),
+            metric("wrist_range", "rad", Higher, "width of the wrist's allowed range"),
+        ],
+        eval: joints,
+    },
+];
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
     fn all(res: MetricResolution) -> Vec<(&'static str, f64)> {
-        let spec = mechanism();
-        spec.evaluate(&(spec.paper_design)(), res).unwrap()
+        let m = crate::registration::MECHANISM;
+        m.evaluate_all(&m.paper_design(), res).unwrap()
     }
 
     #[test]

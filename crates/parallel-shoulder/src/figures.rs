@@ -31,28 +31,24 @@ pub fn figures() -> Vec<FigureSpec> {
     vec![
         FigureSpec {
             id: "lenarcic_fig6",
-            mechanism: workspace_sweep::figure::Mechanism::ParallelShoulder,
             paper: "Lenarčič et al., Fig. 6",
             description: "minimum over the workspace of the sensitivity norms delta_F, delta_A, delta_R (Eqs. 20-22) vs phi_R0",
             run: fig6,
         },
         FigureSpec {
             id: "lenarcic_fig7",
-            mechanism: workspace_sweep::figure::Mechanism::ParallelShoulder,
             paper: "Lenarčič et al., Fig. 7",
             description: "minimum and maximum leg lengths and overlap o_i = 2 l_imin - l_imax (Eq. 23) vs phi_R0",
             run: fig7,
         },
         FigureSpec {
             id: "lenarcic_fig8",
-            mechanism: workspace_sweep::figure::Mechanism::ParallelShoulder,
             paper: "Lenarčič et al., Fig. 8",
             description: "minimum distances between outer legs and between outer legs and the central leg (Eqs. 25-30) vs phi_R0",
             run: fig8,
         },
         FigureSpec {
             id: "lenarcic_dk_counts",
-            mechanism: workspace_sweep::figure::Mechanism::ParallelShoulder,
             paper: "Lenarčič et al., Sec. 5 (eight assemblies, one in the workspace)",
             description: "direct kinematics over random workspace poses: real assemblies, assemblies inside the workspace",
             run: dk_counts,

@@ -13,12 +13,10 @@
 //! `cargo xtask figures --snapshot --design FILE` exactly; the default level lies within 1% of
 //! the full level on the paper's design (test `default_resolution_is_within_one_percent`).
 
-use workspace_sweep::explore::metric::{
-    DesignError, MechanismSpec, MetricGroup, MetricResolution, MetricSpec, design_from_value, design_to_value,
-};
+use workspace_sweep::explore::metric::{Better, DesignError, MetricGroup, MetricResolution, MetricSpec};
 use workspace_sweep::sweep::{Stats, reduce};
 
-use crate::design::{Design, Mechanism};
+use crate::design::Mechanism;
 use crate::human_shoulder::{BaseMounting, HumanMapping};
 use crate::jacobian::{CentralLeg, Conditioning};
 use crate::workspace::WorkspaceGrid;
@@ -43,43 +41,41 @@ pub fn grid(res: MetricResolution) -> WorkspaceGrid {
     )
 }
 
-fn mechanism_of(v: &serde_json::Value) -> Result<Mechanism, DesignError> {
-    let d: Design = design_from_value(v)?;
-    Ok(d.build()?)
+const fn metric(
+    name: &'static str,
+    unit: &'static str,
+    better: Better,
+    description: &'static str,
+) -> MetricSpec {
+    MetricSpec::new(name, unit, better, description)
 }
 
-fn checked(group: &'static str, values: Result<Vec<f64>, DesignError>) -> Result<Vec<f64>, DesignError> {
-    workspace_sweep::explore::metric::checked_group(group, values)
-}
-
-const fn metric(name: &'static str, unit: &'static str, description: &'static str) -> MetricSpec {
-    MetricSpec::new(name, unit, description)
-}
+use Better::{Either, Higher};
 
 const SURVEY: [MetricSpec; 14] = [
-    metric("min_delta_f", "h/rad", "minimum over the workspace of delta_F (Eq. 20, l0 fixed as printed)"),
-    metric("min_delta_a", "h/rad", "minimum over the workspace of delta_A (Eq. 21)"),
-    metric("min_delta_r", "h/rad", "minimum over the workspace of delta_R (Eq. 22)"),
-    metric("l0_min", "h", "shortest central leg over the workspace (Eq. 12)"),
-    metric("l0_max", "h", "longest central leg"),
-    metric("l1_min", "h", "shortest leg 1 (Eq. 13)"),
-    metric("l1_max", "h", "longest leg 1"),
-    metric("l2_min", "h", "shortest leg 2"),
-    metric("l2_max", "h", "longest leg 2"),
-    metric("l3_min", "h", "shortest leg 3"),
-    metric("l3_max", "h", "longest leg 3"),
-    metric("overlap_min", "h", "smallest overlap o_i = 2 l_imin - l_imax of the four legs (Eq. 23)"),
-    metric("min_leg_leg_distance", "h", "smallest distance between two outer legs (Eqs. 25-30)"),
-    metric("min_leg_central_distance", "h", "smallest distance of an outer leg to the central leg"),
+    metric(
+        "min_delta_f",
+        "h/rad",
+        Higher,
+        "minimum over the workspace of delta_F (Eq. 20, l0 fixed as printed)",
+    ),
+    metric("min_delta_a", "h/rad", Higher, "minimum over the workspace of delta_A (Eq. 21)"),
+    metric("min_delta_r", "h/rad", Higher, "minimum over the workspace of delta_R (Eq. 22)"),
+    metric("l0_min", "h", Either, "shortest central leg over the workspace (Eq. 12)"),
+    metric("l0_max", "h", Either, "longest central leg"),
+    metric("l1_min", "h", Either, "shortest leg 1 (Eq. 13)"),
+    metric("l1_max", "h", Either, "longest leg 1"),
+    metric("l2_min", "h", Either, "shortest leg 2"),
+    metric("l2_max", "h", Either, "longest leg 2"),
+    metric("l3_min", "h", Either, "shortest leg 3"),
+    metric("l3_max", "h", Either, "longest leg 3"),
+    metric("overlap_min", "h", Higher, "smallest overlap o_i = 2 l_imin - l_imax of the four legs (Eq. 23)"),
+    metric("min_leg_leg_distance", "h", Higher, "smallest distance between two outer legs (Eqs. 25-30)"),
+    metric("min_leg_central_distance", "h", Higher, "smallest distance of an outer leg to the central leg"),
 ];
 
 /// The `survey` group: one [`Mechanism::survey`] over the grid.
-pub fn survey(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<f64>, DesignError> {
-    checked("survey", survey_values(v, res))
-}
-
-fn survey_values(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<f64>, DesignError> {
-    let m = mechanism_of(v)?;
+pub fn survey(m: &Mechanism, res: MetricResolution) -> Result<Vec<f64>, DesignError> {
     let s = m.survey(&grid(res));
     let h = m.h();
     let n = s.min_norms;
@@ -95,15 +91,10 @@ fn survey_values(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<f64
 }
 
 /// The `conditioning` group: the smallest σ_min(J) over the grid (J of Eq. 15, l0 fixed).
-pub fn conditioning(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<f64>, DesignError> {
-    checked("conditioning", conditioning_values(v, res))
-}
-
-fn conditioning_values(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<f64>, DesignError> {
-    let m = mechanism_of(v)?;
+pub fn conditioning(m: &Mechanism, res: MetricResolution) -> Result<Vec<f64>, DesignError> {
     let g = grid(res);
     let s: Stats = reduce(g.len(), Stats::default, |i| {
-        g.sample(&m, i)
+        g.sample(m, i)
             .and_then(|pose| m.jacobian(&pose, CentralLeg::Fixed))
             .and_then(|(_, j)| Conditioning::of(&j))
             .map_or(f64::NAN, |c| c.sigma_min)
@@ -116,102 +107,90 @@ fn conditioning_values(v: &serde_json::Value, res: MetricResolution) -> Result<V
 
 /// The `direct` group: the share of random workspace poses with exactly one assembly in the
 /// workspace (Sec. 5's "only one solution").
-pub fn direct(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<f64>, DesignError> {
-    checked("direct", direct_values(v, res))
-}
-
-fn direct_values(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<f64>, DesignError> {
-    let m = mechanism_of(v)?;
+pub fn direct(m: &Mechanism, res: MetricResolution) -> Result<Vec<f64>, DesignError> {
     let n = res.pick(200, DEFAULT_DK_POSES, 20_000);
-    let t = crate::direct::tally_workspace(&m, n, DK_SEED)?;
+    let t = crate::direct::tally_workspace(m, n, DK_SEED)?;
     Ok(vec![t.one_in_workspace() as f64 / n as f64])
 }
 
 /// The `human` group: coverage of the human shoulder's ranges (Tbs. 1-3) by the workspace.
-pub fn human(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<f64>, DesignError> {
-    checked("human", human_values(v, res))
-}
-
-fn human_values(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<f64>, DesignError> {
-    let m = mechanism_of(v)?;
+pub fn human(m: &Mechanism, res: MetricResolution) -> Result<Vec<f64>, DesignError> {
     let n = res.pick(5, DEFAULT_HUMAN_STEPS, 121);
     let c = m.human_coverage(&BaseMounting::default(), HumanMapping::PlatformOrientation, n)?;
     Ok(vec![c.combined, c.frontal, c.horizontal, c.sagittal])
 }
 
-/// This crate's registration for `cargo xtask explore`.
-pub fn mechanism() -> MechanismSpec {
-    MechanismSpec {
-        name: "parallel-shoulder",
-        design_type: "parallel_shoulder::design::Design",
-        paper_design: || design_to_value(&Design::default()),
-        check: |v| mechanism_of(v).map(|_| ()),
-        groups: vec![
-            MetricGroup {
-                name: "survey",
-                resolution: "workspace grid 6x12x6 / 13x24x9 / 25x64x64",
-                metrics: SURVEY.to_vec(),
-                eval: survey,
-            },
-            MetricGroup {
-                name: "conditioning",
-                resolution: "workspace grid 6x12x6 / 13x24x9 / 25x64x64",
-                metrics: vec![metric(
-                    "sigma_min",
-                    "h/rad",
-                    "smallest singular value of J (Eq. 15) over the workspace",
-                )],
-                eval: conditioning,
-            },
-            MetricGroup {
-                name: "direct",
-                resolution: "200 / 64 / 20000 random workspace poses (seed 2026)",
-                metrics: vec![metric(
-                    "dk_unique_fraction",
-                    "1",
-                    "share of workspace poses whose direct kinematics has exactly one assembly in the workspace",
-                )],
-                eval: direct,
-            },
-            MetricGroup {
-                name: "human",
-                resolution: "5 / 41 / 121 steps per human range (the box at n^3)",
-                metrics: vec![
-                    metric(
-                        "human_coverage",
-                        "1",
-                        "share of the box of the human ranges (Tbs. 1-3) in the workspace",
-                    ),
-                    metric("human_coverage_frontal", "1", "share of the frontal range (Tb. 1)"),
-                    metric("human_coverage_horizontal", "1", "share of the horizontal range (Tb. 2)"),
-                    metric("human_coverage_sagittal", "1", "share of the sagittal range (Tb. 3)"),
-                ],
-                eval: human,
-            },
+/// The metric groups of this crate's registration ([`crate::registration::ParallelShoulder`]).
+pub const GROUPS: &[MetricGroup<Mechanism>] = &[
+    MetricGroup {
+        name: "survey",
+        resolution: "workspace grid 6x12x6 / 13x24x9 / 25x64x64",
+        metrics: &SURVEY,
+        eval: survey,
+    },
+    MetricGroup {
+        name: "conditioning",
+        resolution: "workspace grid 6x12x6 / 13x24x9 / 25x64x64",
+        metrics: &[metric(
+            "sigma_min",
+            "h/rad",
+            Higher,
+            "smallest singular value of J (Eq. 15) over the workspace",
+        )],
+        eval: conditioning,
+    },
+    MetricGroup {
+        name: "direct",
+        resolution: "200 / 64 / 20000 random workspace poses (seed 2026)",
+        metrics: &[metric(
+            "dk_unique_fraction",
+            "1",
+            Higher,
+            "share of workspace poses whose direct kinematics has exactly one assembly in the workspace",
+        )],
+        eval: direct,
+    },
+    MetricGroup {
+        name: "human",
+        resolution: "5 / 41 / 121 steps per human range (the box at n^3)",
+        metrics: &[
+            metric(
+                "human_coverage",
+                "1",
+                Higher,
+                "share of the box of the human ranges (Tbs. 1-3) in the workspace",
+            ),
+            metric("human_coverage_frontal", "1", Higher, "share of the frontal range (Tb. 1)"),
+            metric("human_coverage_horizontal", "1", Higher, "share of the horizontal range (Tb. 2)"),
+            metric("human_coverage_sagittal", "1", Higher, "share of the sagittal range (Tb. 3)"),
         ],
-    }
-}
+        eval: human,
+    },
+];
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
+    use crate::design::Design;
+
     fn all(res: MetricResolution) -> Vec<(&'static str, f64)> {
-        let spec = mechanism();
-        spec.evaluate(&(spec.paper_design)(), res).unwrap()
+        let m = crate::registration::MECHANISM;
+        m.evaluate_all(&m.paper_design(), res).unwrap()
     }
 
     #[test]
     fn survey_metrics_are_the_surveys_numbers() {
         let m = Design::default().build().unwrap();
         let s = m.survey(&grid(MetricResolution::Test));
-        let v = survey(&design_to_value(&Design::default()), MetricResolution::Test).unwrap();
+        let v = survey(&m, MetricResolution::Test).unwrap();
         assert_eq!(v[2], s.min_norms.delta_r);
         // The workspace's edge pose has φ = φ_max to within an ulp of the inclination's arccosine.
         approx::assert_relative_eq!(v[3], m.l0_min(), max_relative = 4.0 * f64::EPSILON);
         assert_eq!(v.len(), SURVEY.len());
         let bad = serde_json::json!({"d_over_h": 1.5});
-        assert!(survey(&bad, MetricResolution::Test).unwrap_err().to_string().contains("d_over_h"));
+        let e = crate::registration::MECHANISM.evaluate(&bad, &[0], MetricResolution::Test).unwrap_err();
+        assert!(e.to_string().contains("d_over_h"), "{e}");
     }
 
     #[test]

@@ -18,7 +18,6 @@ use crate::sweep::{Coverage, reduce};
 pub fn figures() -> Vec<FigureSpec> {
     vec![FigureSpec {
         id: "so3_coverage",
-        mechanism: crate::figure::Mechanism::KinCore,
         paper: "pipeline check (Haar measure; used by Suh et al., Algorithm 1)",
         description: "SO(3) grid and random coverage of rotations within angle alpha vs the exact (alpha - sin alpha)/pi",
         run: so3_coverage,

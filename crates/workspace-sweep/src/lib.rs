@@ -7,6 +7,10 @@
 //! * [`voxel`]: occupancy and volume of point sets, and their convergence at halving voxel sizes.
 //! * [`figure`]: tables with units, plots and headline numbers that mechanism crates compute and
 //!   the xtask writes out.
+//! * [`mechanism`]: the one registration a mechanism crate implements ([`mechanism::Registration`]:
+//!   names, design, figures, metric groups), and the `dyn` [`mechanism::Mechanism`] every command
+//!   uses.
+//! * [`explore`]: design-space exploration over any registered mechanism's metrics.
 //!
 //! **Invariant:** every result is bit-identical whatever the thread count: chunks are fixed
 //! ([`sweep::CHUNK`]) and merged in index order; voxel sets are emitted sorted.
@@ -27,5 +31,6 @@
 pub mod explore;
 pub mod figure;
 pub mod figures;
+pub mod mechanism;
 pub mod sweep;
 pub mod voxel;

@@ -3,7 +3,7 @@
 
 use proptest::prelude::*;
 use test_support::{Outcome, array, check, hostile_f64, hostile_in};
-use workspace_sweep::figure::{Column, DesignFile, Mechanism, Table, format_fixed};
+use workspace_sweep::figure::{Column, DesignFile, Table, format_fixed};
 use workspace_sweep::sweep::{Coverage, Extremum, Histogram, Stats, linspace, reduce};
 
 #[test]
@@ -84,5 +84,4 @@ fn design_files() {
             Outcome::of(f.parse::<D>().map(|d| d.h))
         },
     );
-    check("Mechanism::from_str", "[a-z-]{0,20}", |s| Outcome::of(s.parse::<Mechanism>().map(|_| ())));
 }

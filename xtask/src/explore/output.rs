@@ -172,22 +172,18 @@ pub fn pareto_figure(
         if unit.is_empty() || unit == "1" { literal(name) } else { format!("{} ({unit})", literal(name)) }
     };
     let plot = Plot::new(
-        &format!("{}: {} against {}", space.mechanism.name, literal(metric(b).name), literal(&x_name)),
+        &format!(
+            "{}: {} against {}",
+            space.mechanism.names().canonical,
+            literal(metric(b).name),
+            literal(&x_name)
+        ),
         &with_unit(&x_name, &x_unit),
         &with_unit(metric(b).name, metric(b).unit),
         series,
     );
-    let spec = FigureSpec {
-        id: "pareto",
-        mechanism: space
-            .mechanism
-            .name
-            .parse()
-            .map_err(|e: workspace_sweep::figure::UnknownMechanism| e.to_string())?,
-        paper: "design exploration",
-        description: "Pareto front",
-        run: no_run,
-    };
+    let spec =
+        FigureSpec { id: "pareto", paper: "design exploration", description: "Pareto front", run: no_run };
     Ok((spec, table, plot))
 }
 

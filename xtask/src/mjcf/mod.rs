@@ -61,7 +61,7 @@ pub fn export(model: &str, design: Option<&DesignFile>, poses: usize) -> Result<
     if poses > MAX_POSES {
         return Err(format!("--poses {poses} is above the limit {MAX_POSES}"));
     }
-    let out = match crate::registry::resolve(model).map_err(|e| e.to_string())?.canonical {
+    let out = match crate::registry::resolve(model).map_err(|e| e.to_string())?.names().canonical {
         "parallel-shoulder" => lenarcic::export(design, poses),
         "actuated-arm" => suh::export(design, poses),
         "serial-arm-dh" => korayem::export(design, poses),

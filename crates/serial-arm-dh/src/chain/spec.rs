@@ -63,27 +63,20 @@ impl ChainSpec {
         self.joints.len()
     }
 
-    /// The chain, checked: exactly `N` joints, finite parameters, limits of the right unit and
-    /// not crossed.
-    pub fn build<const N: usize>(&self) -> Result<SerialChain<N>> {
+    /// The links and limits, checked: 1 to [`MAX_JOINTS`] joints, finite parameters, limits of
+    /// the right unit and not crossed (the joint count need not be known at compile time).
+    pub fn links_and_limits(&self) -> Result<(Vec<DhLink>, Vec<JointLimits>)> {
         kin_core::input::count("joints of the chain file", self.joints.len(), 1, MAX_JOINTS)?;
-        if self.joints.len() != N {
-            return Err(ArmError::InvalidChain {
-                reason: format!("chain '{}' has {} joints, {N} expected", self.name, self.joints.len()),
-            });
-        }
-        let mut links = [DhLink {
-            params: DhParams::new(0.0, 0.0, 0.0, 0.0),
-            joint: JointKind::Revolute,
-            convention: DhConvention::Standard,
-        }; N];
-        let mut limits = [JointLimits::unlimited(); N];
+        let mut links = Vec::with_capacity(self.joints.len());
+        let mut limits = Vec::with_capacity(self.joints.len());
         for (i, j) in self.joints.iter().enumerate() {
-            links[i] = DhLink {
+            let link = DhLink {
                 params: DhParams::new(j.a_m, j.alpha_deg.to_radians(), j.d_m, j.theta_deg.to_radians()),
                 joint: j.joint,
                 convention: j.convention,
             };
+            super::check_link(i, &link)?;
+            links.push(link);
             let range = match (j.joint, j.range_deg, j.range_m) {
                 (JointKind::Revolute, Some(r), None) => Some([r[0].to_radians(), r[1].to_radians()]),
                 (JointKind::Prismatic, None, Some(r)) => Some(r),
@@ -97,10 +90,24 @@ impl ChainSpec {
                     });
                 }
             };
-            if let Some([lo, hi]) = range {
-                limits[i] = JointLimits::new(lo, hi)?;
-            }
+            limits.push(match range {
+                Some([lo, hi]) => JointLimits::new(lo, hi)?,
+                None => JointLimits::unlimited(),
+            });
         }
+        Ok((links, limits))
+    }
+
+    /// The chain, checked: exactly `N` joints, finite parameters, limits of the right unit and
+    /// not crossed.
+    pub fn build<const N: usize>(&self) -> Result<SerialChain<N>> {
+        let (links, limits) = self.links_and_limits()?;
+        let (Ok(links), Ok(limits)) = (<[DhLink; N]>::try_from(links), <[JointLimits; N]>::try_from(limits))
+        else {
+            return Err(ArmError::InvalidChain {
+                reason: format!("chain '{}' has {} joints, {N} expected", self.name, self.joints.len()),
+            });
+        };
         SerialChain::new(&self.name, links, limits)
     }
 }

@@ -76,12 +76,13 @@ pub const NEEDS_KORAYEM_ARM: &str =
 
 impl Design {
     /// Checks every part but a general `chain`: the lengths and the body through the dynamic
-    /// chain they build, the path and the torso. A `chain` is checked where it is built for its
+    /// chain they build, the path, the torso and the rim force. A `chain` is checked where it is built for its
     /// joint count ([`ChainSpec::build`]).
     pub fn validate(&self) -> Result<(), DynamicsError> {
         korayem_dynamic_chain_with(&self.geometry, &self.body)?;
         self.path.validate()?;
         self.torso.validate()?;
+        self.rim_force.validate()?;
         Ok(())
     }
 

@@ -34,12 +34,10 @@
 //! reachable for the torques to exist. The test level is the figures' snapshot resolution
 //! (`korayem_fig7_torques --snapshot` gives the same peak shoulder torque).
 
-use workspace_sweep::explore::metric::{
-    DesignError, MechanismSpec, MetricGroup, MetricResolution, MetricSpec, design_from_value, design_to_value,
-};
+use workspace_sweep::explore::metric::{Better, DesignError, MetricGroup, MetricResolution, MetricSpec};
 
 use super::anthropometry::korayem_dynamic_chain_with;
-use super::design::{Design, NEEDS_KORAYEM_ARM};
+use super::design::Design;
 use super::path::JointTrajectory;
 use super::torques::{PropulsionSample, propulsion_torques, spline_states};
 use super::{arm_with, base_position};
@@ -54,30 +52,19 @@ pub const DEFAULT_CLOSURE_STARTS: usize = 16;
 /// Time samples of the default torques.
 pub const DEFAULT_TIME_SAMPLES: usize = 101;
 
-fn valid(v: &serde_json::Value) -> Result<Design, DesignError> {
-    let d: Design = design_from_value(v)?;
-    if !d.is_korayem_arm() {
-        return Err(format!("the exploration metrics {NEEDS_KORAYEM_ARM}").into());
-    }
-    d.validate()?;
-    Ok(d)
+const fn metric(
+    name: &'static str,
+    unit: &'static str,
+    better: Better,
+    description: &'static str,
+) -> MetricSpec {
+    MetricSpec::new(name, unit, better, description)
 }
 
-fn checked(group: &'static str, values: Result<Vec<f64>, DesignError>) -> Result<Vec<f64>, DesignError> {
-    workspace_sweep::explore::metric::checked_group(group, values)
-}
-
-const fn metric(name: &'static str, unit: &'static str, description: &'static str) -> MetricSpec {
-    MetricSpec::new(name, unit, description)
-}
+use Better::{Higher, Lower};
 
 /// The `workspace` group.
-pub fn workspace(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<f64>, DesignError> {
-    checked("workspace", workspace_values(v, res))
-}
-
-fn workspace_values(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<f64>, DesignError> {
-    let d = valid(v)?;
+pub fn workspace(d: &Design, res: MetricResolution) -> Result<Vec<f64>, DesignError> {
     let arm = arm_with(&d.geometry)?;
     let spec = WorkspaceSpec {
         samples: res.pick(2_000, DEFAULT_WORKSPACE_SAMPLES, 1_000_000),
@@ -92,12 +79,7 @@ fn workspace_values(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<
 }
 
 /// The `path` group.
-pub fn path(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<f64>, DesignError> {
-    checked("path", path_values(v, res))
-}
-
-fn path_values(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<f64>, DesignError> {
-    let d = valid(v)?;
+pub fn path(d: &Design, res: MetricResolution) -> Result<Vec<f64>, DesignError> {
     let arm = arm_with(&d.geometry)?;
     let chain = korayem_dynamic_chain_with(&d.geometry, &d.body)?;
     let trajectory = JointTrajectory::new(&arm, &d.path, &base_position())?;
@@ -113,76 +95,75 @@ fn path_values(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<f64>,
     Ok(vec![step, peak, rms, elbow])
 }
 
-/// This crate's registration for `cargo xtask explore` (Korayem's arm).
-pub fn mechanism() -> MechanismSpec {
-    MechanismSpec {
-        name: "serial-arm-dh",
-        design_type: "serial_arm_dh::korayem::Design",
-        paper_design: || design_to_value(&Design::default()),
-        check: |v| valid(v).map(|_| ()),
-        groups: vec![
-            MetricGroup {
-                name: "workspace",
-                resolution: "(2 000, 4) / (5 000, 16) / (1 000 000, 32) (Halton joint samples, closure starts per voxel), 0.08 m voxels",
-                metrics: vec![
-                    metric(
-                        "workspace_volume",
-                        "m^3",
-                        "wrist workspace volume at 0.08 m voxels (sampled, then closed), no torso",
-                    ),
-                    metric(
-                        "workspace_volume_torso",
-                        "m^3",
-                        "wrist workspace volume at 0.08 m voxels (sampled, then closed), arm clear of the torso",
-                    ),
-                ],
-                eval: workspace,
-            },
-            MetricGroup {
-                name: "path",
-                resolution: "11 / 101 / 1001 time samples of the push (the IK continuation is fixed: 16 steps per arc interval)",
-                metrics: vec![
-                    metric(
-                        "path_max_joint_step",
-                        "rad",
-                        "largest joint change between consecutive digitised points of the arc",
-                    ),
-                    metric(
-                        "peak_shoulder_torque",
-                        "N m",
-                        "peak |torque| of joints 3-5 along the push, with the rim force (Eq. 5-1)",
-                    ),
-                    metric(
-                        "rms_shoulder_torque",
-                        "N m",
-                        "RMS over the push of the norm of the joint 3-5 torques, with the rim force",
-                    ),
-                    metric(
-                        "peak_elbow_torque",
-                        "N m",
-                        "peak |torque| of joint 6 along the push, with the rim force",
-                    ),
-                ],
-                eval: path,
-            },
+/// The metric groups of Korayem's registration ([`super::registration::Korayem`]), on a
+/// validated design of Korayem's arm.
+pub const GROUPS: &[MetricGroup<Design>] = &[
+    MetricGroup {
+        name: "workspace",
+        resolution: "(2 000, 4) / (5 000, 16) / (1 000 000, 32) (Halton joint samples, closure starts per voxel), 0.08 m voxels",
+        metrics: &[
+            metric(
+                "workspace_volume",
+                "m^3",
+                Higher,
+                "wrist workspace volume at 0.08 m voxels (sampled, then closed), no torso",
+            ),
+            metric(
+                "workspace_volume_torso",
+                "m^3",
+                Higher,
+                "wrist workspace volume at 0.08 m voxels (sampled, then closed), arm clear of the torso",
+            ),
         ],
-    }
-}
+        eval: workspace,
+    },
+    MetricGroup {
+        name: "path",
+        resolution: "11 / 101 / 1001 time samples of the push (the IK continuation is fixed: 16 steps per arc interval)",
+        metrics: &[
+            metric(
+                "path_max_joint_step",
+                "rad",
+                Lower,
+                "largest joint change between consecutive digitised points of the arc",
+            ),
+            metric(
+                "peak_shoulder_torque",
+                "N m",
+                Lower,
+                "peak |torque| of joints 3-5 along the push, with the rim force (Eq. 5-1)",
+            ),
+            metric(
+                "rms_shoulder_torque",
+                "N m",
+                Lower,
+                "RMS over the push of the norm of the joint 3-5 torques, with the rim force",
+            ),
+            metric(
+                "peak_elbow_torque",
+                "N m",
+                Lower,
+                "peak |torque| of joint 6 along the push, with the rim force",
+            ),
+        ],
+        eval: path,
+    },
+];
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
     fn all(res: MetricResolution) -> Vec<(&'static str, f64)> {
-        let spec = mechanism();
-        spec.evaluate(&(spec.paper_design)(), res).unwrap()
+        let m = super::super::registration::MECHANISM;
+        m.evaluate_all(&m.paper_design(), res).unwrap()
     }
 
     #[test]
     fn an_axle_out_of_reach_is_a_clear_error() {
-        let mut v = (mechanism().paper_design)();
-        v["path"]["centre_m"][2] = serde_json::json!(1.5);
-        let e = path(&v, MetricResolution::Test).unwrap_err().to_string();
+        let mut d = Design::default();
+        d.path.centre_m[2] = 1.5;
+        let e = path(&d, MetricResolution::Test).unwrap_err().to_string();
         assert!(e.contains("reach"), "{e}");
         let m = all(MetricResolution::Test);
         assert!(m.iter().all(|(_, x)| x.is_finite() && *x > 0.0), "{m:?}");

@@ -21,6 +21,7 @@ pub mod figures;
 pub mod metrics;
 pub mod model;
 pub mod path;
+pub mod registration;
 pub mod torques;
 pub mod urdf;
 

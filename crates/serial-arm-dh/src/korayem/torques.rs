@@ -105,13 +105,19 @@ impl Default for HandRimForce {
 }
 
 impl HandRimForce {
-    /// The rim's force on the hand (N, base frame) at arc parameter `s` of `path`.
-    pub fn on_hand(&self, path: &PropulsionPath, s: f64) -> Result<Vector3<f64>> {
+    /// Checks the peaks: finite, of magnitude at most [`MAX_FORCE_N`].
+    pub fn validate(&self) -> Result<()> {
         input::bounded_all(
             "hand-rim force peaks (N)",
             &[self.peak_tangential_n, self.peak_radial_n, self.peak_lateral_n],
             MAX_FORCE_N,
         )?;
+        Ok(())
+    }
+
+    /// The rim's force on the hand (N, base frame) at arc parameter `s` of `path`.
+    pub fn on_hand(&self, path: &PropulsionPath, s: f64) -> Result<Vector3<f64>> {
+        self.validate()?;
         input::finite("arc parameter s", s)?;
         path.validate()?;
         let (p, dp, _) = path.point(s);

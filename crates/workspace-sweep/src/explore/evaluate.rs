@@ -112,23 +112,16 @@ pub fn evaluate_at(space: &Space, origin: Origin, x: Vec<f64>, res: MetricResolu
         Ok(d) => d,
         Err(e) => return invalid(x, e.to_string()),
     };
-    if let Err(e) = (space.mechanism.check)(&design) {
-        return invalid(x, format!("design validation: {e}"));
-    }
+    let groups = space.groups();
+    let values = match space.mechanism.evaluate(&design, &groups, res) {
+        Ok(v) => v,
+        Err(e) => return invalid(x, e.to_string()),
+    };
     let mut metrics = vec![None; space.metrics.len()];
-    for g in space.groups() {
-        let group = &space.mechanism.groups[g];
-        let values = match (group.eval)(&design, res) {
-            Ok(v) => v,
-            Err(e) => return invalid(x, format!("{} metrics: {e}", group.name)),
-        };
+    for (g, values) in groups.iter().zip(&values) {
         for (slot, m) in metrics.iter_mut().zip(&space.metrics) {
-            if m.group == g {
-                match values.get(m.index) {
-                    Some(v) if v.is_finite() => *slot = Some(*v),
-                    Some(v) => return invalid(x, format!("metric {} is not finite ({})", m.name, Sci(*v))),
-                    None => return invalid(x, format!("group {} returned too few values", group.name)),
-                }
+            if m.group == *g {
+                *slot = values.get(m.index).copied();
             }
         }
     }

@@ -142,6 +142,183 @@ pub fn merge_overrides(base: &mut Value, overrides: &Value, at: &str) -> Result<
     }
 }
 
+/// One number of a design that a space file can name: its path, its unit (read off the key's
+/// suffix, the naming convention of every design type), its value in the base design, and the
+/// interval around that value the design's validation accepts with every other field held.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FieldInfo {
+    /// The field path (`shoulder.base_mm[0][2]`).
+    pub path: String,
+    /// The unit by the key's suffix ([`unit_of`]).
+    pub unit: &'static str,
+    /// The value in the base design.
+    pub value: f64,
+    /// Whether the design stores an integer here (a count): a space varies real numbers, so an
+    /// integer field can be overridden in `[design]` but not varied.
+    pub integer: bool,
+    /// The valid interval around `value`, the other fields held ([`valid_interval`]); `None`
+    /// for an integer field.
+    pub valid: Option<(f64, f64)>,
+}
+
+/// The unit a design key's suffix states: `_mm` mm, `_m` m, `_deg` deg, `_rad` rad, `_s` s,
+/// `_kg` kg, `_n` N, `_over_h` h (a length divided by the shoulder size h); the key `h` itself
+/// (that size) is a `length` in the design's own unit; no suffix: `1` (a ratio, a direction's
+/// component or a count).
+///
+/// ```
+/// use workspace_sweep::explore::field::unit_of;
+/// assert_eq!(unit_of("shoulder.base_mm[0][2]"), "mm");
+/// assert_eq!(unit_of("r_b_over_h"), "h");
+/// assert_eq!(unit_of("path.up[1]"), "1");
+/// ```
+pub fn unit_of(path: &str) -> &'static str {
+    let key = path.rsplit('.').next().unwrap_or(path);
+    let key = key.split('[').next().unwrap_or(key);
+    if key == "h" {
+        return "length";
+    }
+    const SUFFIXES: [(&str, &str); 8] = [
+        ("_over_h", "h"),
+        ("_mm", "mm"),
+        ("_deg", "deg"),
+        ("_rad", "rad"),
+        ("_kg", "kg"),
+        ("_m", "m"),
+        ("_s", "s"),
+        ("_n", "N"),
+    ];
+    SUFFIXES.iter().find(|(s, _)| key.ends_with(s)).map_or("1", |(_, u)| u)
+}
+
+/// Every number of a design value, with its field path, in the order of the serialised design
+/// (booleans, names and absent options are not numbers and are left out).
+pub fn numeric_fields(design: &Value) -> Vec<(String, &serde_json::Number)> {
+    fn walk<'a>(v: &'a Value, at: String, out: &mut Vec<(String, &'a serde_json::Number)>) {
+        match v {
+            Value::Number(n) => out.push((at, n)),
+            Value::Object(o) => {
+                for (k, x) in o {
+                    walk(x, if at.is_empty() { k.clone() } else { format!("{at}.{k}") }, out);
+                }
+            }
+            Value::Array(a) => {
+                for (i, x) in a.iter().enumerate() {
+                    walk(x, format!("{at}[{i}]"), out);
+                }
+            }
+            _ => {}
+        }
+    }
+    let mut out = Vec::new();
+    walk(design, String::new(), &mut out);
+    out
+}
+
+/// The interval around `value` (the number at `path` in `base`, which `accepts`) over which
+/// `accepts` holds with every other field of `base` unchanged: each end found by widening steps
+/// (×4 from 10⁻⁶ of the value's scale) until the design is refused or the step passes 10³⁰⁰,
+/// then by bisection to a relative width of 10⁻⁹. An end that is never refused is infinite; an
+/// end within 10⁻¹² of the value's scale from zero is 0 (the validation may refuse 0 itself).
+/// It reads the validation as it is: where the accepted set has a gap, the interval stops at it.
+pub fn valid_interval(
+    base: &Value,
+    path: &FieldPath,
+    value: f64,
+    accepts: &dyn Fn(&Value) -> bool,
+) -> (f64, f64) {
+    let at = |x: f64| {
+        let mut v = base.clone();
+        path.set_number(&mut v, x).is_ok() && accepts(&v)
+    };
+    let end = |sign: f64| -> f64 {
+        let scale = value.abs().max(1.0);
+        let mut good = value;
+        let mut step = 1e-6 * scale;
+        let bad = loop {
+            let x = value + sign * step;
+            if !x.is_finite() || step > 1e300 {
+                return sign * f64::INFINITY;
+            }
+            if !at(x) {
+                break x;
+            }
+            good = x;
+            step *= 4.0;
+        };
+        let (mut good, mut bad) = (good, bad);
+        for _ in 0..200 {
+            if (bad - good).abs() <= 1e-9 * good.abs().max(bad.abs()).max(1e-300) {
+                break;
+            }
+            let mid = 0.5 * (good + bad);
+            if at(mid) {
+                good = mid;
+            } else {
+                bad = mid;
+            }
+        }
+        // An end that closes in on zero (a "positive" check) is zero itself, not the last
+        // bisection step; otherwise the shortest decimal between the last accepted and the
+        // first refused value that is accepted (`1e6`, not `999999.9999995`).
+        if good.abs() <= 1e-12 * scale {
+            return 0.0;
+        }
+        let (lo, hi) = (good.min(bad), good.max(bad));
+        (0..17)
+            .filter_map(|digits| format!("{good:.digits$e}").parse::<f64>().ok())
+            .find(|&x| (lo..=hi).contains(&x) && at(x))
+            .unwrap_or(good)
+    };
+    (end(-1.0), end(1.0))
+}
+
+/// Every number of `base` as a [`FieldInfo`], its valid interval read off `accepts`.
+pub fn field_infos(base: &Value, accepts: &dyn Fn(&Value) -> bool) -> Vec<FieldInfo> {
+    numeric_fields(base)
+        .into_iter()
+        .map(|(path, n)| {
+            let integer = !n.is_f64();
+            let value = n.as_f64().unwrap_or(f64::NAN);
+            let valid = (!integer)
+                .then(|| FieldPath::parse(&path).ok())
+                .flatten()
+                .map(|p| valid_interval(base, &p, value, accepts));
+            FieldInfo { unit: unit_of(&path), path, value, integer, valid }
+        })
+        .collect()
+}
+
+/// Up to three of `candidates` nearest to `path` (by edit distance, ties in the candidates'
+/// order), for a "did you mean" in an unknown-field error.
+///
+/// ```
+/// use workspace_sweep::explore::field::nearest;
+/// let c = ["r_b_over_h".to_string(), "r_p_over_h".into(), "h".into()];
+/// assert_eq!(nearest("r_b", &c)[0], "r_b_over_h");
+/// ```
+pub fn nearest<'a>(path: &str, candidates: &'a [String]) -> Vec<&'a str> {
+    let mut scored: Vec<(usize, usize, &str)> =
+        candidates.iter().enumerate().map(|(i, c)| (edit_distance(path, c), i, c.as_str())).collect();
+    scored.sort_unstable();
+    scored.into_iter().take(3).map(|(_, _, c)| c).collect()
+}
+
+/// Levenshtein distance over characters (paths are at most [`MAX_PATH_LEN`] long).
+fn edit_distance(a: &str, b: &str) -> usize {
+    let a: Vec<char> = a.chars().take(MAX_PATH_LEN).collect();
+    let b: Vec<char> = b.chars().take(MAX_PATH_LEN).collect();
+    let mut prev: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.iter().enumerate() {
+        let mut cur = vec![i + 1; b.len() + 1];
+        for (j, cb) in b.iter().enumerate() {
+            cur[j + 1] = (prev[j] + usize::from(ca != cb)).min(prev[j + 1] + 1).min(cur[j] + 1);
+        }
+        prev = cur;
+    }
+    prev[b.len()]
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -171,5 +348,23 @@ mod tests {
         assert!(e.contains("a.x"), "{e}");
         assert!(merge_overrides(&mut v, &json!({"a": {"b": [1.0]}}), "").is_err());
         assert!(merge_overrides(&mut v, &json!({"c": "five"}), "").is_err());
+    }
+
+    #[test]
+    fn intervals_are_the_validations() {
+        let base = json!({"a": 1.0, "b": {"c": [2.0, 3]}, "n": "x"});
+        let accepts = |v: &Value| {
+            let a = v["a"].as_f64().unwrap_or(f64::NAN);
+            let c = v["b"]["c"][0].as_f64().unwrap_or(f64::NAN);
+            (0.5..=7.25).contains(&a) && c > -1e6
+        };
+        let f = field_infos(&base, &accepts);
+        assert_eq!(f.iter().map(|f| f.path.as_str()).collect::<Vec<_>>(), ["a", "b.c[0]", "b.c[1]"]);
+        let (lo, hi) = f[0].valid.unwrap();
+        assert!((lo - 0.5).abs() < 1e-8 && (hi - 7.25).abs() < 1e-8, "{lo} {hi}");
+        let (lo, hi) = f[1].valid.unwrap();
+        assert!((lo + 1e6).abs() < 1e-2 && hi == f64::INFINITY, "{lo} {hi}");
+        assert!(f[2].integer && f[2].valid.is_none());
+        assert_eq!(nearest("b.c[O]", &f.iter().map(|f| f.path.clone()).collect::<Vec<_>>())[0], "b.c[0]");
     }
 }

@@ -1,10 +1,10 @@
 //! The metric registry: what a mechanism crate registers so that designs of its mechanism can
 //! be explored, the way it registers its figures ([`crate::figure::FigureSpec`]).
 //!
-//! A [`MechanismSpec`] names the mechanism, gives its paper design as a serde value and a check
-//! that a value is a valid design, and lists [`MetricGroup`]s: each group is one pass of the
-//! crate's own machinery (one workspace survey, one dexterity search, ...) that yields several
-//! named [`MetricSpec`]s at once, so that metrics sharing a sweep never repeat it.
+//! A mechanism's [`crate::mechanism::Registration`] lists [`MetricGroup`]s: each group is one
+//! pass of the crate's own machinery (one workspace survey, one dexterity search, ...) over the
+//! prepared design that yields several named [`MetricSpec`]s at once, so that metrics sharing a
+//! sweep never repeat it.
 
 use serde::{Deserialize, Serialize};
 
@@ -42,6 +42,31 @@ impl MetricResolution {
     }
 }
 
+/// Which way a metric is better, as a designer reads it (a space file's objective may still
+/// go either way).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Better {
+    /// Larger is better (a volume, a coverage, a clearance).
+    Higher,
+    /// Smaller is better (a torque, a joint step).
+    Lower,
+    /// Neither by itself: a size or range whose right value depends on the goal (a leg's
+    /// shortest length).
+    Either,
+}
+
+impl Better {
+    /// `higher`, `lower`, `either`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Better::Higher => "higher",
+            Better::Lower => "lower",
+            Better::Either => "either",
+        }
+    }
+}
+
 /// One named metric of a design.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct MetricSpec {
@@ -49,100 +74,38 @@ pub struct MetricSpec {
     pub name: &'static str,
     /// Its unit (`1` for a pure number or fraction).
     pub unit: &'static str,
+    /// Which way it is better.
+    pub better: Better,
     /// What it is, with the paper's equation where there is one.
     pub description: &'static str,
 }
 
 impl MetricSpec {
-    /// A metric's name, unit and description.
-    pub const fn new(name: &'static str, unit: &'static str, description: &'static str) -> Self {
-        Self { name, unit, description }
+    /// A metric's name, unit, direction and description.
+    pub const fn new(
+        name: &'static str,
+        unit: &'static str,
+        better: Better,
+        description: &'static str,
+    ) -> Self {
+        Self { name, unit, better, description }
     }
 }
 
-/// A group's values, or an error naming the group when one is not finite (a design at the edge
-/// of what a mechanism's machinery handles, e.g. an enormous length scale): the guard every
-/// mechanism's metric groups pass their results through, so that `Ok` is always finite.
-pub fn checked_group(
-    group: &'static str,
-    values: Result<Vec<f64>, DesignError>,
-) -> Result<Vec<f64>, DesignError> {
-    let values = values?;
-    kin_core::input::finite_output(group, &values)?;
-    Ok(values)
-}
+/// Evaluates every metric of a group for one prepared design `B` (a mechanism's
+/// [`crate::mechanism::Registration::Built`]); one value per [`MetricGroup::metrics`].
+pub type GroupEval<B> = fn(&B, MetricResolution) -> Result<Vec<f64>, DesignError>;
 
-/// Evaluates every metric of a group for one design (a serde value of the mechanism's design
-/// type, already checked by [`MechanismSpec::check`]); one value per [`MetricGroup::metrics`].
-pub type GroupEval = fn(&serde_json::Value, MetricResolution) -> Result<Vec<f64>, DesignError>;
-
-/// Metrics computed together by one pass of the mechanism crate's machinery.
-#[derive(Debug, Clone)]
-pub struct MetricGroup {
+/// Metrics computed together by one pass of the mechanism crate's machinery, on the prepared
+/// design `B`. The registry checks that a group returns one finite value per metric.
+#[derive(Debug)]
+pub struct MetricGroup<B: 'static> {
     /// Short name, used in messages (`survey`, `dexterity`, ...).
     pub name: &'static str,
     /// What the three resolution levels mean for this group.
     pub resolution: &'static str,
     /// The metrics, in the order `eval` returns them.
-    pub metrics: Vec<MetricSpec>,
+    pub metrics: &'static [MetricSpec],
     /// Computes them.
-    pub eval: GroupEval,
-}
-
-/// A mechanism whose designs can be explored.
-#[derive(Debug, Clone)]
-pub struct MechanismSpec {
-    /// The mechanism crate's name, as in [`crate::figure::FigureSpec::mechanism`].
-    pub name: &'static str,
-    /// The design type's path (for messages and docs), e.g. `parallel_shoulder::design::Design`.
-    pub design_type: &'static str,
-    /// The paper's design as a serde value (the design type serialised).
-    pub paper_design: fn() -> serde_json::Value,
-    /// Deserialises a value into the design type and validates it.
-    pub check: fn(&serde_json::Value) -> Result<(), DesignError>,
-    /// The metric groups.
-    pub groups: Vec<MetricGroup>,
-}
-
-impl MechanismSpec {
-    /// Every metric of `design` at `resolution`, `(name, value)` in registry order: each group
-    /// evaluated once.
-    pub fn evaluate(
-        &self,
-        design: &serde_json::Value,
-        resolution: MetricResolution,
-    ) -> Result<Vec<(&'static str, f64)>, DesignError> {
-        let mut out = Vec::new();
-        for g in &self.groups {
-            let values = (g.eval)(design, resolution)?;
-            out.extend(g.metrics.iter().map(|m| m.name).zip(values));
-        }
-        Ok(out)
-    }
-
-    /// Every metric with its group index and its index inside the group, in registry order.
-    pub fn metrics(&self) -> impl Iterator<Item = (usize, usize, &MetricSpec)> {
-        self.groups
-            .iter()
-            .enumerate()
-            .flat_map(|(g, group)| group.metrics.iter().enumerate().map(move |(k, m)| (g, k, m)))
-    }
-
-    /// The group and in-group index of metric `name`.
-    pub fn find(&self, name: &str) -> Option<(usize, usize)> {
-        self.metrics().find(|(_, _, m)| m.name == name).map(|(g, k, _)| (g, k))
-    }
-}
-
-/// Deserialises a design value into its type (the common first step of every check and group
-/// evaluation).
-pub fn design_from_value<T: serde::de::DeserializeOwned>(
-    value: &serde_json::Value,
-) -> Result<T, DesignError> {
-    Ok(T::deserialize(value)?)
-}
-
-/// The serde value of a design (the common body of every `paper_design`).
-pub fn design_to_value<T: Serialize>(design: &T) -> serde_json::Value {
-    serde_json::to_value(design).unwrap_or(serde_json::Value::Null)
+    pub eval: GroupEval<B>,
 }

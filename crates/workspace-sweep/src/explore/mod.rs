@@ -1,8 +1,8 @@
 //! Design exploration: quasi-random search of a mechanism's design space, the Pareto front of
 //! its objectives under constraints, and a local refinement of the best designs.
 //!
-//! Mechanism-agnostic: a mechanism crate registers a [`metric::MechanismSpec`] (its paper design
-//! as a serde value, a check, and groups of named metrics computed by its own machinery), and a
+//! Mechanism-agnostic: a mechanism crate's [`crate::mechanism::Registration`] gives its paper
+//! design, its validation and groups of named metrics computed by its own machinery, and a
 //! design-space file ([`space`]) names the fields to vary, the objectives and the constraints.
 //!
 //! | step | module |
@@ -33,7 +33,7 @@ pub mod space;
 mod tests;
 
 pub use evaluate::{Origin, Record, Status};
-pub use metric::{DesignError, MechanismSpec, MetricGroup, MetricResolution, MetricSpec};
+pub use metric::{Better, DesignError, MetricGroup, MetricResolution, MetricSpec};
 pub use report::Outcome;
 pub use shard::Shard;
 pub use space::Space;

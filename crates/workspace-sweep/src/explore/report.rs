@@ -141,8 +141,8 @@ pub fn summary(space: &Space, o: &Outcome) -> Value {
         })
         .collect();
     json!({
-        "mechanism": space.mechanism.name,
-        "design_type": space.mechanism.design_type,
+        "mechanism": space.mechanism.names().canonical,
+        "design_type": space.mechanism.design_type(),
         "designs": space.file.designs,
         "seed": space.file.seed,
         "resolution": space.file.resolution.name(),

@@ -35,8 +35,9 @@ use serde_json::Value;
 
 use super::ExploreError;
 use super::field::{FieldPath, merge_overrides};
-use super::metric::{MechanismSpec, MetricResolution};
+use super::metric::MetricResolution;
 use crate::figure::DesignFile;
+use crate::mechanism::Mechanism;
 
 /// Most designs one space may sample: 2^20, a cluster run (through shards) of a million
 /// designs; the non-dominated sort is O(N log N) for two objectives (see [`super::pareto`]).
@@ -142,7 +143,7 @@ impl Default for RefineSpec {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SpaceFile {
-    /// Mechanism crate name.
+    /// The mechanism: its canonical name or an alias (`parallel-shoulder` or `lenarcic`).
     pub mechanism: String,
     /// Number of Sobol designs.
     pub designs: usize,
@@ -170,6 +171,107 @@ pub struct SpaceFile {
     /// Refinement.
     #[serde(default)]
     pub refine: RefineSpec,
+}
+
+/// One key of a space file, as the reference (`docs/explore/space-file.md`) lists it.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct KeyDoc {
+    /// The key, with its table (`[[parameter]] field`).
+    pub key: &'static str,
+    /// What it takes, with its limits.
+    pub takes: String,
+    /// Its default (`required` if none).
+    pub default: &'static str,
+    /// What it does.
+    pub meaning: &'static str,
+}
+
+/// Every key of [`SpaceFile`] and its tables, with the limits of this module: the one source of
+/// the space-file reference (a test holds it to the keys the parser takes).
+pub fn keys() -> Vec<KeyDoc> {
+    let k = |key, takes: String, default, meaning| KeyDoc { key, takes, default, meaning };
+    vec![
+        k(
+            "mechanism",
+            "a name".into(),
+            "required",
+            "the mechanism, by its canonical name or an alias (the tables below)",
+        ),
+        k(
+            "designs",
+            format!("integer, 1 to {MAX_DESIGNS}"),
+            "required",
+            "Sobol designs to sample and evaluate",
+        ),
+        k("seed", "integer, 0 to 4294967295".into(), "0", "scrambling seed of the Sobol sequence"),
+        k(
+            "resolution",
+            "`test`, `default` or `full`".into(),
+            "`default`",
+            "the metric resolution (what each level means: the group's resolution below)",
+        ),
+        k(
+            "report",
+            format!("list of metric names, at most {MAX_CONSTRAINTS}"),
+            "`[]`",
+            "further metrics to record in `designs.csv` beside the objectives and constraints",
+        ),
+        k(
+            "[design]",
+            "a table of the design type's fields".into(),
+            "none",
+            "overrides of the paper's design, nested as in a design file (integers and names too); an unknown field is an error",
+        ),
+        k(
+            "[[parameter]] field",
+            format!("a field path, at most {MAX_PARAMETERS} parameters"),
+            "required",
+            "a real number of the design to vary (the fields tables below), e.g. `shoulder.base_mm[0][2]`",
+        ),
+        k(
+            "[[parameter]] min, max",
+            "finite numbers, min < max".into(),
+            "required",
+            "the range; the design with either end (the others at the base design) must pass the validation",
+        ),
+        k(
+            "[[parameter]] linked",
+            "list of `{ field = PATH, scale = NUMBER }`".into(),
+            "`[]`",
+            "fields set to scale times the parameter's value (symmetric designs)",
+        ),
+        k(
+            "[[objective]] metric",
+            format!("a metric name, 1 to {MAX_OBJECTIVES} objectives"),
+            "required",
+            "a metric to optimise (the metrics tables below)",
+        ),
+        k("[[objective]] direction", "`minimize` or `maximize`".into(), "required", "which way is better"),
+        k(
+            "[[constraint]] metric",
+            format!("a metric name, at most {MAX_CONSTRAINTS} constraints"),
+            "required",
+            "a metric to bound; a design outside its bounds is infeasible and kept with the reason",
+        ),
+        k(
+            "[[constraint]] at_least, at_most",
+            "finite numbers, at_least <= at_most".into(),
+            "at least one of them",
+            "the bounds",
+        ),
+        k(
+            "[refine] designs",
+            format!("integer, 0 to {MAX_REFINE_DESIGNS}"),
+            "2",
+            "Nelder-Mead refinements, from the best feasible design of each objective in turn (0: none)",
+        ),
+        k(
+            "[refine] iterations",
+            format!("integer, 0 to {MAX_REFINE_ITERATIONS}"),
+            "40",
+            "Nelder-Mead iterations per refinement",
+        ),
+    ]
 }
 
 /// A validated parameter.
@@ -229,7 +331,7 @@ pub struct Space {
     /// The source text.
     pub text: String,
     /// The mechanism.
-    pub mechanism: MechanismSpec,
+    pub mechanism: &'static dyn Mechanism,
     /// The base design: the paper's with the file's overrides.
     pub base: Value,
     /// The parameters.
@@ -244,17 +346,21 @@ pub struct Space {
 
 impl Space {
     /// Parses and validates a space file against the registered mechanisms.
-    pub fn parse(file: &DesignFile, mechanisms: &[MechanismSpec]) -> Result<Self, ExploreError> {
+    pub fn parse(file: &DesignFile, mechanisms: &[&'static dyn Mechanism]) -> Result<Self, ExploreError> {
         let spec: SpaceFile = file.parse().map_err(|e| ExploreError::SpaceFile { message: e.to_string() })?;
         Self::new(spec, file.text.clone(), mechanisms)
     }
 
     /// Validates a parsed space file.
-    pub fn new(file: SpaceFile, text: String, mechanisms: &[MechanismSpec]) -> Result<Self, ExploreError> {
-        let mechanism = mechanisms.iter().find(|m| m.name == file.mechanism).cloned().ok_or_else(|| {
+    pub fn new(
+        file: SpaceFile,
+        text: String,
+        mechanisms: &[&'static dyn Mechanism],
+    ) -> Result<Self, ExploreError> {
+        let mechanism = *mechanisms.iter().find(|m| m.names().matches(&file.mechanism)).ok_or_else(|| {
             ExploreError::UnknownMechanism {
                 name: file.mechanism.chars().take(60).collect(),
-                known: mechanisms.iter().map(|m| m.name).collect::<Vec<_>>().join(", "),
+                known: mechanisms.iter().map(|m| m.names().listed()).collect::<Vec<_>>().join(", "),
             }
         })?;
         count("designs", file.designs, 1, MAX_DESIGNS)?;
@@ -264,12 +370,12 @@ impl Space {
         count("report", file.report.len(), 0, MAX_CONSTRAINTS)?;
         count("refine.designs", file.refine.designs, 0, MAX_REFINE_DESIGNS)?;
         count("refine.iterations", file.refine.iterations, 0, MAX_REFINE_ITERATIONS)?;
-        let mut base = (mechanism.paper_design)();
+        let mut base = mechanism.paper_design();
         if let Some(o) = &file.design {
             merge_overrides(&mut base, o, "")?;
         }
-        (mechanism.check)(&base).map_err(|e| ExploreError::InvalidBase { message: e.to_string() })?;
-        let parameters = parameters(&file.parameters, &base, &mechanism)?;
+        mechanism.check(&base).map_err(|e| ExploreError::InvalidBase { message: e.to_string() })?;
+        let parameters = parameters(&file.parameters, &base, mechanism)?;
         let mut space = Self {
             file,
             text,
@@ -288,12 +394,15 @@ impl Space {
         if let Some(c) = self.metrics.iter().position(|m| m.name == name) {
             return Ok(c);
         }
-        let (group, index) = self.mechanism.find(name).ok_or_else(|| ExploreError::UnknownMetric {
-            name: name.chars().take(60).collect(),
-            mechanism: self.mechanism.name,
-            known: self.mechanism.metrics().map(|(_, _, m)| m.name).collect::<Vec<_>>().join(", "),
-        })?;
-        let m = &self.mechanism.groups[group].metrics[index];
+        let metrics = self.mechanism.metrics();
+        let (group, index, m) =
+            metrics.iter().find(|(_, _, m)| m.name == name).copied().ok_or_else(|| {
+                ExploreError::UnknownMetric {
+                    name: name.chars().take(60).collect(),
+                    mechanism: self.mechanism.names().canonical,
+                    known: metrics.iter().map(|(_, _, m)| m.name).collect::<Vec<_>>().join(", "),
+                }
+            })?;
         self.metrics.push(MetricColumn { name: m.name, unit: m.unit, group, index });
         Ok(self.metrics.len() - 1)
     }
@@ -366,7 +475,7 @@ fn count(name: &'static str, value: usize, min: usize, max: usize) -> Result<(),
 fn parameters(
     specs: &[ParameterSpec],
     base: &Value,
-    mech: &MechanismSpec,
+    mech: &dyn Mechanism,
 ) -> Result<Vec<Parameter>, ExploreError> {
     let mut out: Vec<Parameter> = Vec::with_capacity(specs.len());
     for s in specs {
@@ -377,9 +486,16 @@ fn parameters(
         let number_field = |f: &str| -> Result<FieldPath, ExploreError> {
             let p = FieldPath::parse(f)?;
             if !p.get(base).is_some_and(Value::is_number) {
+                let known: Vec<String> =
+                    super::field::numeric_fields(base).into_iter().map(|(path, _)| path).collect();
                 return Err(ExploreError::FieldPath {
-                    path: f.to_string(),
-                    reason: format!("is not a number field of {}", mech.design_type),
+                    path: f.chars().take(60).collect(),
+                    reason: format!(
+                        "is not a number field of {}; nearest: {} (cargo xtask explore --fields {} lists them all)",
+                        mech.design_type(),
+                        super::field::nearest(f, &known).join(", "),
+                        mech.names().canonical
+                    ),
                 });
             }
             Ok(p)
@@ -411,7 +527,7 @@ fn parameters(
         for end in [s.min, s.max] {
             let mut v = base.clone();
             param.apply(&mut v, end)?;
-            (mech.check)(&v).map_err(|e| ExploreError::Range {
+            mech.check(&v).map_err(|e| ExploreError::Range {
                 field: s.field.clone(),
                 min: s.min,
                 max: s.max,

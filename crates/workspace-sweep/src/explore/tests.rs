@@ -1,13 +1,12 @@
 //! End-to-end tests of the machinery on a toy mechanism with known fronts.
 
 use super::evaluate::{evaluate_paper, evaluate_samples};
-use super::metric::{
-    DesignError, MechanismSpec, MetricGroup, MetricResolution, MetricSpec, design_from_value,
-};
+use super::metric::{Better, DesignError, MetricGroup, MetricResolution, MetricSpec};
 use super::report::{designs_csv, finish, pareto_csv, summary};
 use super::shard::{Journal, JournalHeader, Shard, merge};
 use super::*;
 use crate::figure::DesignFile;
+use crate::mechanism::{Mechanism, Names, Registered, Registration};
 
 #[derive(serde::Serialize, serde::Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -23,16 +22,14 @@ struct Inner {
     w: [f64; 2],
 }
 
-fn toy(v: &serde_json::Value) -> Result<Toy, DesignError> {
-    let t: Toy = design_from_value(v)?;
+fn toy(t: &Toy) -> Result<(), DesignError> {
     if t.x.is_nan() || t.x.abs() > 10.0 {
         return Err(format!("x = {} is outside [-10, 10]", t.x).into());
     }
-    Ok(t)
+    Ok(())
 }
 
-fn eval(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<f64>, DesignError> {
-    let t = toy(v)?;
+fn eval(t: &Toy, res: MetricResolution) -> Result<Vec<f64>, DesignError> {
     if t.y > 2.5 {
         return Err("y above 2.5 cannot be computed".into());
     }
@@ -43,20 +40,36 @@ fn eval(v: &serde_json::Value, res: MetricResolution) -> Result<Vec<f64>, Design
     Ok(vec![t.x * t.x + t.y * t.y, (t.x - 2.0).powi(2) + t.y * t.y, t.x + t.y, s.max])
 }
 
-fn mechanism() -> MechanismSpec {
-    let m = |name| MetricSpec { name, unit: "1", description: "toy" };
-    MechanismSpec {
+struct ToyMechanism;
+
+const fn m(name: &'static str) -> MetricSpec {
+    MetricSpec::new(name, "1", Better::Lower, "toy")
+}
+
+impl Registration for ToyMechanism {
+    type Design = Toy;
+    type Built = Toy;
+    const NAMES: Names = Names { canonical: "toy", aliases: &["plaything"] };
+    const DESIGN_TYPE: &'static str = "Toy";
+    const GROUPS: &'static [MetricGroup<Toy>] = &[MetricGroup {
         name: "toy",
-        design_type: "Toy",
-        paper_design: || serde_json::json!({"x": 1.0, "y": 1.0, "inner": {"w": [1.0, 2.0]}}),
-        check: |v| toy(v).map(|_| ()),
-        groups: vec![MetricGroup {
-            name: "toy",
-            resolution: "n = 10, 100, 1000",
-            metrics: vec![m("f1"), m("f2"), m("sum"), m("w_max")],
-            eval,
-        }],
+        resolution: "n = 10, 100, 1000",
+        metrics: &[m("f1"), m("f2"), m("sum"), m("w_max")],
+        eval,
+    }];
+    fn paper_design() -> Toy {
+        Toy { x: 1.0, y: 1.0, inner: Inner { w: [1.0, 2.0] } }
     }
+    fn build(d: &Toy) -> Result<Toy, DesignError> {
+        toy(d)?;
+        Ok(Toy { x: d.x, y: d.y, inner: Inner { w: d.inner.w } })
+    }
+}
+
+static TOY: Registered<ToyMechanism> = Registered::new();
+
+fn mechanism() -> &'static dyn Mechanism {
+    &TOY
 }
 
 const SPACE: &str = r#"

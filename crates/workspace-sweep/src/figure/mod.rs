@@ -1,6 +1,6 @@
 //! The figure data model: what a mechanism crate computes for one of the papers' figures.
 //!
-//! A mechanism crate registers [`FigureSpec`]s; each `run` computes a [`Figure`] (a [`Table`],
+//! A mechanism crate registers [`FigureSpec`]s (in its [`crate::mechanism::Registration`]); each `run` computes a [`Figure`] (a [`Table`],
 //! an optional [`Plot`] drawn from the table's columns and any extra geometry it carries, and [`Headline`] numbers beside the
 //! paper's stated values). Library crates only compute: the xtask writes `ID.csv`, `ID.svg` and
 //! `summary.json`, and snapshot tests compare [`Table::to_csv`] at [`Resolution::Snapshot`].
@@ -306,70 +306,11 @@ impl Figure {
     }
 }
 
-/// The mechanism a figure belongs to: the crate whose design a `--design` file describes.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum Mechanism {
-    /// The pipeline's own checks (kin-core's samplers); takes no design file.
-    KinCore,
-    /// Lenarčič et al.'s parallel shoulder (`parallel-shoulder`).
-    ParallelShoulder,
-    /// Korayem's serial arm (`serial-arm-dh`).
-    SerialArmDh,
-    /// Suh et al.'s actuated arm (`actuated-arm`).
-    ActuatedArm,
-}
-
-impl Mechanism {
-    /// Every mechanism, in registry order.
-    pub const ALL: [Mechanism; 4] =
-        [Mechanism::KinCore, Mechanism::ParallelShoulder, Mechanism::SerialArmDh, Mechanism::ActuatedArm];
-
-    /// The crate's name, as `--mechanism` takes it and `summary.json` writes it.
-    ///
-    /// ```
-    /// use workspace_sweep::figure::Mechanism;
-    /// assert_eq!(Mechanism::SerialArmDh.name(), "serial-arm-dh");
-    /// assert_eq!("actuated-arm".parse::<Mechanism>(), Ok(Mechanism::ActuatedArm));
-    /// assert!("puma".parse::<Mechanism>().is_err());
-    /// ```
-    pub fn name(self) -> &'static str {
-        match self {
-            Mechanism::KinCore => "kin-core",
-            Mechanism::ParallelShoulder => "parallel-shoulder",
-            Mechanism::SerialArmDh => "serial-arm-dh",
-            Mechanism::ActuatedArm => "actuated-arm",
-        }
-    }
-}
-
-impl core::fmt::Display for Mechanism {
-    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-        f.write_str(self.name())
-    }
-}
-
-/// A `--mechanism` name that is not one of [`Mechanism::ALL`].
-#[derive(Debug, Clone, PartialEq, Eq, Error)]
-#[error(
-    "unknown mechanism `{0}`; the mechanisms are kin-core, parallel-shoulder, serial-arm-dh, actuated-arm"
-)]
-pub struct UnknownMechanism(pub String);
-
-impl core::str::FromStr for Mechanism {
-    type Err = UnknownMechanism;
-    fn from_str(s: &str) -> Result<Self, Self::Err> {
-        Mechanism::ALL.into_iter().find(|m| m.name() == s).ok_or_else(|| UnknownMechanism(s.to_string()))
-    }
-}
-
 /// A registered figure.
 #[derive(Debug, Clone, Copy)]
 pub struct FigureSpec {
     /// Unique id, also the output file stem, e.g. `lenarcic_fig6`.
     pub id: &'static str,
-    /// The mechanism whose design `--design` files describe.
-    pub mechanism: Mechanism,
     /// Paper and figure, e.g. `Lenarčič et al., Fig. 6`.
     pub paper: &'static str,
     /// One line on what it shows.

@@ -24,28 +24,24 @@ pub fn figures() -> Vec<FigureSpec> {
     vec![
         FigureSpec {
             id: "korayem_fig3_plan",
-            mechanism: workspace_sweep::figure::Mechanism::SerialArmDh,
             paper: "Korayem, Fig. 3",
             description: "plan-view section (z = 0) of the wrist's reachable workspace, without and with the torso",
             run: workspace::run_plan,
         },
         FigureSpec {
             id: "korayem_fig4_volume",
-            mechanism: workspace_sweep::figure::Mechanism::SerialArmDh,
             paper: "Korayem, Figs. 3-4",
             description: "reachable-workspace volume of the wrist against joint samples and voxel size",
             run: workspace::run_volume,
         },
         FigureSpec {
             id: "korayem_fig4_membership",
-            mechanism: workspace_sweep::figure::Mechanism::SerialArmDh,
             paper: "Korayem, Figs. 3-4",
             description: "Monte-Carlo volume of the wrist workspace against the IK starts per point (miss rate)",
             run: membership::run_membership,
         },
         FigureSpec {
             id: "korayem_fig5_joints",
-            mechanism: workspace_sweep::figure::Mechanism::SerialArmDh,
             paper: "Korayem, Fig. 5",
             description: "joint displacements at the 14 points of the wheelchair-propulsion arc",
             run: joints::run_joints,

@@ -85,7 +85,6 @@ fn compute(ctx: &FigureContext) -> Result<Figure, FigureError> {
 pub fn time_law_figure_spec() -> FigureSpec {
     FigureSpec {
         id: "korayem_time_law",
-        mechanism: workspace_sweep::figure::Mechanism::SerialArmDh,
         paper: "Korayem, Fig. 7's experiment (the time law is assumed: the paper gives none)",
         description: "peak joint torques along the propulsion path against the push duration, on both IK branches",
         run: compute,

@@ -185,7 +185,6 @@ fn compute(ctx: &FigureContext) -> Result<Figure, FigureError> {
 pub fn torque_figure_spec() -> FigureSpec {
     FigureSpec {
         id: "korayem_fig7_torques",
-        mechanism: workspace_sweep::figure::Mechanism::SerialArmDh,
         paper: "Korayem, Fig. 7 (the experiment; the force data are assumed)",
         description: "joint torques along the wheelchair-propulsion path, without and with an assumed hand-rim force",
         run: compute,
