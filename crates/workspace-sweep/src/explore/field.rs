@@ -289,8 +289,9 @@ pub fn field_infos(base: &Value, accepts: &dyn Fn(&Value) -> bool) -> Vec<FieldI
         .collect()
 }
 
-/// Up to three of `candidates` nearest to `path` (by edit distance, ties in the candidates'
-/// order), for a "did you mean" in an unknown-field error.
+/// Up to three of `candidates` nearest to `path`, for a "did you mean" in an unknown-field
+/// error: first those that contain `path` (a path given in part), then by edit distance, ties in
+/// the candidates' order.
 ///
 /// ```
 /// use workspace_sweep::explore::field::nearest;
@@ -298,10 +299,13 @@ pub fn field_infos(base: &Value, accepts: &dyn Fn(&Value) -> bool) -> Vec<FieldI
 /// assert_eq!(nearest("r_b", &c)[0], "r_b_over_h");
 /// ```
 pub fn nearest<'a>(path: &str, candidates: &'a [String]) -> Vec<&'a str> {
-    let mut scored: Vec<(usize, usize, &str)> =
-        candidates.iter().enumerate().map(|(i, c)| (edit_distance(path, c), i, c.as_str())).collect();
+    let mut scored: Vec<(bool, usize, usize, &str)> = candidates
+        .iter()
+        .enumerate()
+        .map(|(i, c)| (!c.contains(path), edit_distance(path, c), i, c.as_str()))
+        .collect();
     scored.sort_unstable();
-    scored.into_iter().take(3).map(|(_, _, c)| c).collect()
+    scored.into_iter().take(3).map(|(_, _, _, c)| c).collect()
 }
 
 /// Levenshtein distance over characters (paths are at most [`MAX_PATH_LEN`] long).
