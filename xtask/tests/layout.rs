@@ -94,7 +94,7 @@ fn every_exploration_plot_lays_out_cleanly() {
                 points.extend(point(r).map(|(x, y)| (x, y, "paper")));
             }
             let (spec, table, p) = xtask::explore::output::pareto_figure(&space, a, b, &points).unwrap();
-            let (_, layout) = plot::render(&spec, &table, &p, None).unwrap();
+            let (_, layout) = plot::render(spec, &table, &p, None).unwrap();
             found.extend(problems(&format!("{name}/{file}"), &layout));
             drawn += 1;
         }

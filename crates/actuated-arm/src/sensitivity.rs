@@ -90,7 +90,7 @@ pub(crate) fn figure(ctx: &FigureContext, design: &Design) -> core::result::Resu
         (12, ScanResolution { tilt_steps: 60, twist_steps: 8 }),
         (48, ScanResolution { tilt_steps: 180, twist_steps: 36 }),
     );
-    let rows = cone_sensitivity(design, azimuths, res).map_err(|e| FigureError::Compute(e.to_string()))?;
+    let rows = cone_sensitivity(design, azimuths, res).map_err(FigureError::compute)?;
     let mut table = Table::new(vec![
         Column::new("size", "", 0),
         Column::new("default", "mm", 1),

@@ -129,8 +129,8 @@ fn sweep(ctx: &FigureContext) -> Result<Arc<PhiR0Sweep>, FigureError> {
     }
     let grid = ctx.resolution.pick(snapshot_grid(), full_grid());
     let n = ctx.resolution.pick(10, FULL_PHI_R0_VALUES);
-    let rows = phi_r0_sweep(&design, &grid, n).map_err(|e| FigureError::Compute(e.to_string()))?;
-    let margin = |form| m.singularity_margin(&grid, form).map_err(|e| FigureError::Compute(e.to_string()));
+    let rows = phi_r0_sweep(&design, &grid, n).map_err(FigureError::compute)?;
+    let margin = |form| m.singularity_margin(&grid, form).map_err(FigureError::compute);
     let margins = [margin(CentralLeg::Fixed)?, margin(CentralLeg::ControlLaw)?];
     let naive = m.naive_clamp_survey(&grid);
     let sw = Arc::new(PhiR0Sweep { rows, at_design: m.survey(&grid), margins, naive, design });
@@ -366,8 +366,7 @@ fn dk_counts(ctx: &FigureContext) -> Result<Figure, FigureError> {
     let design: Design = ctx.design_or(Design::default)?;
     let m = mechanism(ctx, &design)?;
     let n = ctx.resolution.pick(200, 20_000);
-    let tally =
-        crate::direct::tally_workspace(&m, n, 2026).map_err(|e| FigureError::Compute(e.to_string()))?;
+    let tally = crate::direct::tally_workspace(&m, n, 2026).map_err(FigureError::compute)?;
     let mut table = Table::new(vec![
         Column::new("real_assemblies", "1", 0),
         Column::new("poses", "1", 0),

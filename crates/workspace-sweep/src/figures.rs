@@ -46,7 +46,7 @@ impl Sampler {
 
 /// Coverage within each α of [`ALPHAS_DEG`] by about `n` samples of `sampler`.
 fn coverage(n: usize, sampler: Sampler) -> Result<(usize, [f64; 5]), FigureError> {
-    let grid = So3Grid::with_about(n).map_err(|e| FigureError::Compute(e.to_string()))?;
+    let grid = So3Grid::with_about(n).map_err(FigureError::compute)?;
     let len = match sampler {
         Sampler::Grid => grid.len(),
         _ => n,
@@ -54,7 +54,7 @@ fn coverage(n: usize, sampler: Sampler) -> Result<(usize, [f64; 5]), FigureError
     let alphas = ALPHAS_DEG.map(f64::to_radians);
     let sin_cos_alphas = alphas.map(f64::sin_cos);
     // The grid's elementary rotations, once (a few hundred matrices; unused by the streams).
-    let table = grid.table().map_err(|e| FigureError::Compute(e.to_string()))?;
+    let table = grid.table().map_err(FigureError::compute)?;
     let cov: [Coverage; 5] = reduce(
         len,
         || [Coverage::default(); 5],

@@ -6,9 +6,9 @@ use workspace_sweep::explore::report::{Outcome, design_files, designs_csv, paret
 use workspace_sweep::explore::shard::{header_line, record_line};
 use workspace_sweep::explore::space::Direction;
 use workspace_sweep::explore::{Record, Shard, Space};
-use workspace_sweep::figure::{
-    Column, Figure, FigureContext, FigureError, FigureSpec, Marker, Plot, Series, SeriesStyle, Table,
-};
+use workspace_sweep::figure::{Column, Marker, Plot, Series, SeriesStyle, Table};
+
+use crate::plot::Caption;
 
 use super::RECORDS;
 
@@ -76,10 +76,6 @@ pub fn write_all(stage: &Path, space: &Space, name: &str, o: &Outcome) -> Result
     plots(stage, space, o)
 }
 
-fn no_run(_: &FigureContext) -> Result<Figure, FigureError> {
-    Err(FigureError::Compute("the exploration plot is drawn by the xtask, not run".into()))
-}
-
 /// The plots of an exploration: `pareto.svg` (objectives 1 and 2; against the first parameter
 /// for a single objective) and `pareto_A_B.svg` for the further pairs, as (file name, x
 /// objective or `None` for the first parameter, y objective).
@@ -122,7 +118,7 @@ fn plots(stage: &Path, space: &Space, o: &Outcome) -> Result<(), String> {
         o.refinements.iter().for_each(|r| push(&r.record, "refined"));
         push(&o.paper, "paper");
         let (spec, table, plot) = pareto_figure(space, a, b, &points)?;
-        crate::plot::render_svg(&stage.join(file), &spec, &table, &plot).map_err(|e| e.to_string())?;
+        crate::plot::render_svg(&stage.join(file), spec, &table, &plot).map_err(|e| e.to_string())?;
     }
     Ok(())
 }
@@ -134,7 +130,7 @@ pub fn pareto_figure(
     a: Option<usize>,
     b: usize,
     points: &[(f64, f64, &str)],
-) -> Result<(FigureSpec, Table, Plot), String> {
+) -> Result<(Caption, Table, Plot), String> {
     let metric = |k: usize| &space.metrics[space.objectives[k].0];
     let (x_name, x_unit) = match a {
         Some(a) => (metric(a).name.to_string(), metric(a).unit.to_string()),
@@ -182,9 +178,7 @@ pub fn pareto_figure(
         &with_unit(metric(b).name, metric(b).unit),
         series,
     );
-    let spec =
-        FigureSpec { id: "pareto", paper: "design exploration", description: "Pareto front", run: no_run };
-    Ok((spec, table, plot))
+    Ok((Caption { id: "pareto", paper: "design exploration" }, table, plot))
 }
 
 /// Puts the complete staging folder in place ([`crate::output::swap_dir_into`]: the old set

@@ -153,7 +153,7 @@ impl Prepared {
 
 /// Refuses a plotted column holding a non-finite number (named by figure and column), and a
 /// series or panel index that does not exist.
-fn check_plotted(spec: &FigureSpec, table: &Table, plot: &Plot) -> Result<()> {
+fn check_plotted(spec: Caption, table: &Table, plot: &Plot) -> Result<()> {
     let panels = plot.panels.len().max(1);
     let bad_panel =
         plot.series.iter().map(|s| s.panel).chain(plot.shapes.iter().map(|s| s.panel)).find(|&p| p >= panels);
@@ -188,14 +188,31 @@ fn check_plotted(spec: &FigureSpec, table: &Table, plot: &Plot) -> Result<()> {
     Ok(())
 }
 
+/// What a plot is of: the id its errors name and the source its header credits (a figure's
+/// paper, or the exploration).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Caption {
+    /// The figure's id (`lenarcic_fig6`, `pareto`).
+    pub id: &'static str,
+    /// Where it comes from (`Lenarčič et al., Fig. 6`).
+    pub paper: &'static str,
+}
+
+impl From<&FigureSpec> for Caption {
+    fn from(spec: &FigureSpec) -> Self {
+        Caption { id: spec.id, paper: spec.paper }
+    }
+}
+
 /// Draws `plot` of `table` as SVG text with its layout; `design` is the path of a user's design
 /// file, named in the title by its file name.
 pub fn render(
-    spec: &FigureSpec,
+    spec: impl Into<Caption>,
     table: &Table,
     plot: &Plot,
     design: Option<&str>,
 ) -> Result<(String, Layout)> {
+    let spec = spec.into();
     check_plotted(spec, table, plot)?;
     let prep = Prepared::new(table, plot);
     let name = design.map(|d| {
@@ -207,17 +224,17 @@ pub fn render(
 }
 
 /// Draws `plot` of `table` as SVG text, naming `design` when it is not the paper's.
-pub fn svg_for(spec: &FigureSpec, table: &Table, plot: &Plot, design: Option<&str>) -> Result<String> {
+pub fn svg_for(spec: impl Into<Caption>, table: &Table, plot: &Plot, design: Option<&str>) -> Result<String> {
     render(spec, table, plot, design).map(|(svg, _)| svg)
 }
 
 /// Draws `plot` of `table` (the paper's design) as SVG text.
-pub fn svg_string(spec: &FigureSpec, table: &Table, plot: &Plot) -> Result<String> {
+pub fn svg_string(spec: impl Into<Caption>, table: &Table, plot: &Plot) -> Result<String> {
     svg_for(spec, table, plot, None)
 }
 
 /// Draws `plot` of `table` into an SVG file (written whole, through a temporary name).
-pub fn render_svg(path: &Path, spec: &FigureSpec, table: &Table, plot: &Plot) -> Result<()> {
+pub fn render_svg(path: &Path, spec: impl Into<Caption>, table: &Table, plot: &Plot) -> Result<()> {
     let text = svg_string(spec, table, plot)?;
     crate::output::write_file_atomic(path, text.as_bytes())
 }

@@ -59,7 +59,7 @@ impl FigureContext {
 }
 
 /// Why a figure could not be computed.
-#[derive(Debug, Clone, PartialEq, Eq, Error)]
+#[derive(Debug, Clone, Error)]
 #[non_exhaustive]
 pub enum FigureError {
     /// The design file does not parse or is inconsistent.
@@ -70,13 +70,34 @@ pub enum FigureError {
         /// The parser's or validator's message (naming the line and field where it can).
         message: String,
     },
-    /// The computation failed (an error of the mechanism crate, as text).
+    /// The computation failed: the mechanism crate's own error, kept as the source.
     #[error("{0}")]
-    Compute(String),
+    Compute(#[source] std::sync::Arc<dyn std::error::Error + Send + Sync>),
+    /// A table row without one value per column (a figure's own bug, named).
+    #[error("table row has {values} values for {columns} columns")]
+    RowLength {
+        /// Values in the row.
+        values: usize,
+        /// Columns of the table.
+        columns: usize,
+    },
     /// The figure does not apply to this (valid) design, for the reason given: the run skips
     /// it and says why, in its output and in `summary.json`, instead of failing.
     #[error("does not apply to this design: {0}")]
     NotApplicable(String),
+}
+
+impl FigureError {
+    /// A failed computation, keeping the mechanism crate's error (or a message) as the source.
+    ///
+    /// ```
+    /// use workspace_sweep::figure::FigureError;
+    /// let e = FigureError::compute(kin_core::input::count("samples", 0, 1, 10).unwrap_err());
+    /// assert!(std::error::Error::source(&e).is_some() && e.to_string().contains("samples"));
+    /// ```
+    pub fn compute(source: impl Into<Box<dyn std::error::Error + Send + Sync>>) -> Self {
+        FigureError::Compute(std::sync::Arc::from(source.into()))
+    }
 }
 
 /// One table column: a name and its unit (shown in the CSV header as `name (unit)`), and how
@@ -159,11 +180,7 @@ impl Table {
     /// Appends a row; it must have one value per column.
     pub fn push(&mut self, row: Vec<Value>) -> Result<(), FigureError> {
         if row.len() != self.columns.len() {
-            return Err(FigureError::Compute(format!(
-                "table row has {} values for {} columns",
-                row.len(),
-                self.columns.len()
-            )));
+            return Err(FigureError::RowLength { values: row.len(), columns: self.columns.len() });
         }
         self.rows.push(row);
         Ok(())

@@ -52,7 +52,7 @@ pub fn figures() -> Vec<FigureSpec> {
 }
 
 pub(crate) fn compute_err(e: ArmError) -> FigureError {
-    FigureError::Compute(e.to_string())
+    FigureError::compute(e)
 }
 
 /// Runs `$body` with `$chain: SerialChain<N>` built from the design for its joint count.

@@ -20,9 +20,9 @@ pub const DURATIONS_S: [f64; 4] = [0.25, 0.5, 1.0, 2.0];
 /// Peak over a push of the inertial torque `|τ_free − G|` (N m).
 fn inertial_peak(design: &Design, rows: &[PropulsionSample<6>]) -> Result<f64, FigureError> {
     let chain = crate::korayem::anthropometry::korayem_dynamic_chain_with(&design.geometry, &design.body)
-        .map_err(|e| FigureError::Compute(e.to_string()))?;
+        .map_err(FigureError::compute)?;
     rows.iter().try_fold(0.0f64, |m, r| {
-        let g = chain.gravity_torques(&r.state.joints.q).map_err(|e| FigureError::Compute(e.to_string()))?;
+        let g = chain.gravity_torques(&r.state.joints.q).map_err(FigureError::compute)?;
         Ok(m.max((r.tau_free - g).amax()))
     })
 }

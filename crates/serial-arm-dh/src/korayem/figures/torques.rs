@@ -24,11 +24,13 @@ fn samples(ctx: &FigureContext) -> usize {
 /// The joints at the digitised points on the two branches: `[smoothest, continuation from
 /// Table 2's base position]` ([`crate::korayem::branch`], [`JointTrajectory::new`]).
 pub(crate) fn branch_knots(design: &Design, resolution: Resolution) -> Result<[Vec<Joints>; 2], FigureError> {
-    let arm = model::arm_with(&design.geometry).map_err(|e| err(&e))?;
+    let arm = model::arm_with(&design.geometry).map_err(FigureError::compute)?;
     let base = model::base_position();
-    let smooth =
-        smoothest_knots(&arm, &design.path, &base, &search_params(resolution)).map_err(|e| err(&e))?.knots;
-    let continuation = JointTrajectory::new(&arm, &design.path, &base).map_err(|e| err(&e))?.digitised();
+    let smooth = smoothest_knots(&arm, &design.path, &base, &search_params(resolution))
+        .map_err(FigureError::compute)?
+        .knots;
+    let continuation =
+        JointTrajectory::new(&arm, &design.path, &base).map_err(FigureError::compute)?.digitised();
     Ok([smooth, continuation])
 }
 
@@ -39,15 +41,11 @@ pub(crate) fn push_torques(
     duration_s: f64,
     samples: usize,
 ) -> Result<Vec<PropulsionSample<6>>, FigureError> {
-    let chain = korayem_dynamic_chain_with(&design.geometry, &design.body).map_err(|e| err(&e))?;
+    let chain = korayem_dynamic_chain_with(&design.geometry, &design.body).map_err(FigureError::compute)?;
     // The paper's "time functions θ_i(t)" through the digitised points (Fig. 5), not the
     // resolved-rate states, whose accelerations jump at the joint limits (see spline_states).
-    let states = spline_states(knots, duration_s, samples).map_err(|e| err(&e))?;
-    propulsion_torques(&chain, &design.path, &states, &design.rim_force).map_err(|e| err(&e))
-}
-
-fn err(e: &dyn core::fmt::Display) -> FigureError {
-    FigureError::Compute(e.to_string())
+    let states = spline_states(knots, duration_s, samples).map_err(FigureError::compute)?;
+    propulsion_torques(&chain, &design.path, &states, &design.rim_force).map_err(FigureError::compute)
 }
 
 /// Peak |torque| over a push: `(without the rim force, with it)`.

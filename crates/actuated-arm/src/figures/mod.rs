@@ -88,7 +88,7 @@ fn design(ctx: &FigureContext) -> Result<Design, FigureError> {
 }
 
 fn compute(e: crate::ArmError) -> FigureError {
-    FigureError::Compute(e.to_string())
+    FigureError::compute(e)
 }
 
 fn line(label: &str, x: usize, y: usize, filter: Option<(usize, Value)>) -> Series {
@@ -246,7 +246,7 @@ fn fig3_clearance(ctx: &FigureContext) -> Result<Figure, FigureError> {
     );
     let best = rep
         .max_tilt_rotation
-        .ok_or_else(|| FigureError::Compute("no rotation inside the dexterity space".into()))?;
+        .ok_or_else(|| FigureError::compute("no rotation inside the dexterity space"))?;
     let refined = crate::max_tilt::refine(&shoulder, &best).map_err(compute)?;
     let at0 = rep.collision_free.first().copied();
     let headlines = vec![
