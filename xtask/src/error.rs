@@ -120,9 +120,62 @@ pub enum XtaskError {
     /// `cargo xtask urdf chain` without `--design`.
     #[error("model \"chain\" needs --design FILE (a chain file with [chain] and [[inertia]])")]
     ChainNeedsDesign,
-    /// `cargo xtask explore` failed (its message names the space file, design or shard).
+    /// The exploration machinery refused a space file, shard or merge.
     #[error("explore: {0}")]
-    Explore(String),
+    Explore(#[from] workspace_sweep::explore::ExploreError),
+    /// A space file that does not parse or does not fit its mechanism.
+    #[error("explore: {}: {source}", path.display())]
+    Space {
+        /// The file.
+        path: PathBuf,
+        /// Why.
+        source: workspace_sweep::explore::ExploreError,
+    },
+    /// A journal of an unfinished or shard run that cannot be used.
+    #[error("explore: journal {}: {source}\n{advice}", path.display())]
+    Journal {
+        /// The journal file.
+        path: PathBuf,
+        /// Why (the journal reader's or the record check's error).
+        source: Box<dyn std::error::Error + Send + Sync>,
+        /// What to do (`rerun with --restart ...`).
+        advice: String,
+    },
+    /// An output folder's staging folder (`DIR.partial`) that explore did not make.
+    #[error("explore: {}: {what}", path.display())]
+    Stage {
+        /// The staging folder.
+        path: PathBuf,
+        /// What is wrong and what to do.
+        what: String,
+    },
+    /// `explore --fields` or `--metrics` of a mechanism without metrics.
+    #[error("explore: mechanism `{name}` has no metrics to explore; the explorable mechanisms are: {known}")]
+    NoMetrics {
+        /// Its canonical name.
+        name: &'static str,
+        /// The mechanisms with metrics.
+        known: String,
+    },
+    /// A journal append failed; the designs journalled before are kept.
+    #[error(
+        "explore: journal: {0}; the designs journalled so far are kept: rerun the same command to resume"
+    )]
+    JournalAppend(Box<XtaskError>),
+    /// `explore` with nothing to do.
+    #[error("explore: a space file is needed (or --merge, --list, --fields, --metrics, --reference)")]
+    NoSpace,
+    /// `explore --merge` with no folder.
+    #[error("explore: --merge needs at least one folder")]
+    MergeNeedsFolder,
+    /// An output could not be serialised.
+    #[error("{what}: {source}")]
+    Json {
+        /// Which output.
+        what: &'static str,
+        /// The serialiser's error.
+        source: serde_json::Error,
+    },
     /// The MJCF exporter refused the model or design.
     #[error("mjcf: {0}")]
     Mjcf(String),

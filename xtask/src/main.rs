@@ -126,7 +126,7 @@ fn main() -> ExitCode {
         Command::CheckArchitecture => checks::architecture(&root),
         Command::CheckDeps => checks::dependencies(&root),
         Command::CheckSnapshots { references } => checks::snapshots(&root, &references),
-        Command::Explore(args) => xtask::explore::run(&args, &root).map_err(XtaskError::Explore),
+        Command::Explore(args) => xtask::explore::run(&args, &root),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -90,7 +90,7 @@ fn shards_merge_and_resume_into_the_bytes_of_a_single_run() {
         .collect();
     merge_dirs(&shards, &d.join("merged")).unwrap();
     same_files(&d.join("merged"), &d.join("single"));
-    assert!(merge_dirs(&shards[..2], &d.join("bad")).unwrap_err().contains("missing"));
+    assert!(merge_dirs(&shards[..2], &d.join("bad")).unwrap_err().to_string().contains("missing"));
 
     // An interrupted run: the staging journal holds the paper, five designs and a torn line.
     let resumed = d.join("resumed");

@@ -28,6 +28,8 @@ use workspace_sweep::explore::shard::{
 use workspace_sweep::explore::{Origin, Record, Shard, Space};
 use workspace_sweep::figure::DesignFile;
 
+use crate::error::{Result, XtaskError};
+
 /// The journal's file name inside an output folder.
 pub const RECORDS: &str = "records.jsonl";
 
@@ -65,18 +67,14 @@ pub struct ExploreArgs {
 }
 
 /// Runs `cargo xtask explore`.
-pub fn run(args: &ExploreArgs, root: &Path) -> Result<(), String> {
+pub fn run(args: &ExploreArgs, root: &Path) -> Result<()> {
     if let Some(text) = describe(args, root)? {
         return match &args.out {
-            Some(path) if args.reference => {
-                crate::output::write_file_atomic(path, text.as_bytes()).map_err(|e| e.to_string())
-            }
+            Some(path) if args.reference => crate::output::write_file_atomic(path, text.as_bytes()),
             _ => {
                 use std::io::Write as _;
                 let mut out = std::io::stdout().lock();
-                out.write_all(text.as_bytes())
-                    .and_then(|()| out.flush())
-                    .map_err(|e| format!("standard output: {e}"))
+                out.write_all(text.as_bytes()).and_then(|()| out.flush()).map_err(XtaskError::Stdout)
             }
         };
     }
@@ -84,9 +82,8 @@ pub fn run(args: &ExploreArgs, root: &Path) -> Result<(), String> {
         let out = args.out.clone().unwrap_or_else(|| root.join("target/explore/merged"));
         return merge_dirs(&args.merge, &out);
     }
-    let space_path = args.space.as_deref().ok_or("a space file or --merge is needed")?;
-    let shard =
-        args.shard.as_deref().map(Shard::parse).transpose().map_err(|e| e.to_string())?.unwrap_or(Shard::ALL);
+    let space_path = args.space.as_deref().ok_or(XtaskError::NoSpace)?;
+    let shard = args.shard.as_deref().map(Shard::parse).transpose()?.unwrap_or(Shard::ALL);
     let stem = space_path.file_stem().map_or_else(|| "space".into(), |s| s.to_string_lossy().into_owned());
     let default_name = if shard == Shard::ALL {
         stem
@@ -99,17 +96,13 @@ pub fn run(args: &ExploreArgs, root: &Path) -> Result<(), String> {
 }
 
 /// The text of `--list`, `--fields`, `--metrics` or `--reference`, if one was asked for.
-fn describe(args: &ExploreArgs, root: &Path) -> Result<Option<String>, String> {
+fn describe(args: &ExploreArgs, root: &Path) -> Result<Option<String>> {
     use crate::reference::{EXAMPLE, explorable, fields_table, metrics_table, space_reference};
-    let explorable_named = |name: &str| -> Result<_, String> {
-        let m = crate::registry::resolve(name).map_err(|e| e.to_string())?;
+    let explorable_named = |name: &str| -> Result<_> {
+        let m = crate::registry::resolve(name)?;
         if m.groups().is_empty() {
             let known: Vec<String> = explorable().map(|m| m.names().listed()).collect();
-            return Err(format!(
-                "mechanism `{}` has no metrics to explore; the explorable mechanisms are: {}",
-                m.names().canonical,
-                known.join(", ")
-            ));
+            return Err(XtaskError::NoMetrics { name: m.names().canonical, known: known.join(", ") });
         }
         Ok(m)
     };
@@ -121,21 +114,19 @@ fn describe(args: &ExploreArgs, root: &Path) -> Result<Option<String>, String> {
         Some(metrics_table(explorable_named(name)?))
     } else if args.reference {
         let path = root.join(EXAMPLE);
-        let example =
-            std::fs::read_to_string(&path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+        let example = std::fs::read_to_string(&path).map_err(XtaskError::io("cannot read", &path))?;
         Some(space_reference(&example))
     } else {
         None
     })
 }
 
-fn read_space(path: &Path) -> Result<(Space, String), String> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| format!("cannot read space file {}: {e}", path.display()))?;
+fn read_space(path: &Path) -> Result<(Space, String)> {
+    let text = std::fs::read_to_string(path).map_err(XtaskError::io("cannot read space file", path))?;
     let name = path.file_name().map_or_else(|| "space.toml".into(), |n| n.to_string_lossy().into_owned());
     let file = DesignFile { path: name.clone(), text };
-    let space =
-        Space::parse(&file, &crate::registry::MECHANISMS).map_err(|e| format!("{}: {e}", path.display()))?;
+    let space = Space::parse(&file, &crate::registry::MECHANISMS)
+        .map_err(|source| XtaskError::Space { path: path.to_path_buf(), source })?;
     Ok((space, name))
 }
 
@@ -158,12 +149,12 @@ pub struct Run {
 }
 
 /// Explores the space of `space_path` (shard `shard`), writing `out` atomically.
-pub fn explore(space_path: &Path, out: &Path, shard: Shard, progress: bool) -> Result<(), String> {
+pub fn explore(space_path: &Path, out: &Path, shard: Shard, progress: bool) -> Result<()> {
     explore_with(space_path, out, &Run { shard, progress, restart: false })
 }
 
 /// Explores the space of `space_path` as `how` says, writing `out` atomically.
-pub fn explore_with(space_path: &Path, out: &Path, how: &Run) -> Result<(), String> {
+pub fn explore_with(space_path: &Path, out: &Path, how: &Run) -> Result<()> {
     let shard = how.shard;
     let out = &output::target(out)?;
     let (space, name) = read_space(space_path)?;
@@ -173,17 +164,16 @@ pub fn explore_with(space_path: &Path, out: &Path, how: &Run) -> Result<(), Stri
     let mut done = resume(&stage, &space, &header, how.restart)?;
     if done.is_empty() {
         output::fresh_stage(&stage)?;
-        crate::output::write_staged(&journal_path, header.as_bytes()).map_err(|e| e.to_string())?;
+        crate::output::write_staged(&journal_path, header.as_bytes())?;
     }
     let mut journal = std::fs::OpenOptions::new()
         .append(true)
         .open(&journal_path)
-        .map_err(|e| format!("cannot open {}: {e}", journal_path.display()))?;
-    let mut append = |recs: Vec<Record>, done: &mut Vec<Record>| -> Result<(), String> {
+        .map_err(XtaskError::io("cannot open", &journal_path))?;
+    let mut append = |recs: Vec<Record>, done: &mut Vec<Record>| -> Result<()> {
         let text: String = recs.iter().map(record_line).collect();
-        crate::output::append_synced(&mut journal, &journal_path, text.as_bytes()).map_err(|e| {
-            format!("journal: {e}; the designs journalled so far are kept: rerun the same command to resume")
-        })?;
+        crate::output::append_synced(&mut journal, &journal_path, text.as_bytes())
+            .map_err(|e| XtaskError::JournalAppend(Box::new(e)))?;
         done.extend(recs);
         Ok(())
     };
@@ -245,9 +235,11 @@ fn unreachable_paper() -> Record {
 }
 
 /// Reads a journal file line by line ([`read_journal`]).
-fn read_journal_file(path: &Path) -> Result<(Journal, u64), String> {
-    let file = std::fs::File::open(path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
-    read_journal(&path.display().to_string(), std::io::BufReader::new(file)).map_err(|e| e.to_string())
+fn read_journal_file(path: &Path, advice: &str) -> Result<(Journal, u64)> {
+    let file = std::fs::File::open(path).map_err(XtaskError::io("cannot read", path))?;
+    read_journal(&path.display().to_string(), std::io::BufReader::new(file)).map_err(|source| {
+        XtaskError::Journal { path: path.to_path_buf(), source: source.into(), advice: advice.to_string() }
+    })
 }
 
 /// The records already journalled in the staging folder `stage` for the same space and shard:
@@ -255,13 +247,14 @@ fn read_journal_file(path: &Path) -> Result<(Journal, u64), String> {
 /// shard (which is discarded, with a note), or `restart` is set. A staging folder that is not
 /// one (no journal, not a directory) or whose journal is damaged is an error naming the file
 /// and the way out.
-fn resume(stage: &Path, space: &Space, header: &str, restart: bool) -> Result<Vec<Record>, String> {
+fn resume(stage: &Path, space: &Space, header: &str, restart: bool) -> Result<Vec<Record>> {
     let Ok(meta) = std::fs::symlink_metadata(stage) else { return Ok(Vec::new()) };
     if !meta.is_dir() {
-        return Err(format!(
-            "{} exists and is not a folder: explore keeps its unfinished runs there; remove it or choose another --out",
-            stage.display()
-        ));
+        return Err(XtaskError::Stage {
+            path: stage.to_path_buf(),
+            what: "exists and is not a folder: explore keeps its unfinished runs there; remove it or choose another --out"
+                .into(),
+        });
     }
     if restart {
         crate::diag!("explore: --restart: discarding the unfinished run in {}", stage.display());
@@ -275,14 +268,16 @@ fn resume(stage: &Path, space: &Space, header: &str, restart: bool) -> Result<Ve
         return Ok(Vec::new());
     }
     if std::fs::symlink_metadata(&journal_path).is_err() {
-        return Err(format!(
-            "{} holds no journal ({RECORDS}): it is not an unfinished exploration; {recovery}",
-            stage.display()
-        ));
+        return Err(XtaskError::Stage {
+            path: stage.to_path_buf(),
+            what: format!("holds no journal ({RECORDS}): it is not an unfinished exploration; {recovery}"),
+        });
     }
-    let (j, complete) = read_journal_file(&journal_path)
-        .map_err(|e| format!("{e}\nthe journal of an interrupted run is damaged; {recovery}"))?;
-    let expected = parse_journal("header", header).map_err(|e| e.to_string())?.header;
+    let (j, complete) = read_journal_file(
+        &journal_path,
+        &format!("the journal of an interrupted run is damaged; {recovery}"),
+    )?;
+    let expected = parse_journal("header", header)?.header;
     if j.header != expected {
         crate::diag!(
             "explore: {} holds an unfinished run of another space file or shard; starting over",
@@ -291,8 +286,10 @@ fn resume(stage: &Path, space: &Space, header: &str, restart: bool) -> Result<Ve
         return Ok(Vec::new());
     }
     for r in &j.records {
-        check_record(space, r).map_err(|m| {
-            format!("journal {}: {m}\nthe journal is not this space's; {recovery}", journal_path.display())
+        check_record(space, r).map_err(|source| XtaskError::Journal {
+            path: journal_path.clone(),
+            source: source.into(),
+            advice: format!("the journal is not this space's; {recovery}"),
         })?;
     }
     // Cut a torn last line, so appends start on a fresh line.
@@ -302,7 +299,7 @@ fn resume(stage: &Path, space: &Space, header: &str, restart: bool) -> Result<Ve
             .write(true)
             .open(&journal_path)
             .and_then(|f| f.set_len(complete).map(|()| f))
-            .map_err(|e| format!("cannot repair {}: {e}", journal_path.display()))?;
+            .map_err(XtaskError::io("cannot repair", &journal_path))?;
         drop(f);
     }
     if !j.records.is_empty() {
@@ -342,36 +339,36 @@ fn is_explore_stage(stage: &Path) -> bool {
         && serde_json::from_str::<workspace_sweep::explore::shard::JournalHeader>(&first).is_ok()
 }
 
-fn write_result(
-    space: &Space,
-    name: &str,
-    paper: Record,
-    records: Vec<Record>,
-    stage: &Path,
-) -> Result<(), String> {
+fn write_result(space: &Space, name: &str, paper: Record, records: Vec<Record>, stage: &Path) -> Result<()> {
     let outcome = finish(space, paper, records);
     output::write_all(stage, space, name, &outcome)
 }
 
 /// Merges shard folders into `out`.
-pub fn merge_dirs(dirs: &[PathBuf], out: &Path) -> Result<(), String> {
+pub fn merge_dirs(dirs: &[PathBuf], out: &Path) -> Result<()> {
     let out = &output::target(out)?;
     let journals = dirs
         .iter()
-        .map(|d| read_journal_file(&d.join(RECORDS)).map(|(j, _)| j))
+        .map(|d| {
+            read_journal_file(&d.join(RECORDS), "a shard's journal is damaged: rerun that shard")
+                .map(|(j, _)| j)
+        })
         .collect::<Result<Vec<_>, _>>()?;
-    let first = journals.first().ok_or("--merge needs at least one folder")?;
+    let first = journals.first().ok_or(XtaskError::MergeNeedsFolder)?;
     let name = first.header.space_file.clone();
     let file = DesignFile { path: name.clone(), text: first.header.space.clone() };
-    let space = Space::parse(&file, &crate::registry::MECHANISMS).map_err(|e| e.to_string())?;
+    let space = Space::parse(&file, &crate::registry::MECHANISMS)
+        .map_err(|source| XtaskError::Space { path: PathBuf::from(&name), source })?;
     let count = journals.len();
-    let (paper, records) = merge(journals, &space).map_err(|e| e.to_string())?;
+    let (paper, records) = merge(journals, &space)?;
     let stage = staging(out);
     if std::fs::symlink_metadata(&stage).is_ok() && !is_explore_stage(&stage) {
-        return Err(format!(
-            "{} exists and is not an unfinished exploration's folder: remove it, or merge into another --out",
-            stage.display()
-        ));
+        return Err(XtaskError::Stage {
+            path: stage.clone(),
+            what:
+                "exists and is not an unfinished exploration's folder: remove it, or merge into another --out"
+                    .into(),
+        });
     }
     output::fresh_stage(&stage)?;
     write_result(&space, &name, paper, records, &stage)?;

@@ -8,26 +8,27 @@ use workspace_sweep::explore::space::Direction;
 use workspace_sweep::explore::{Record, Shard, Space};
 use workspace_sweep::figure::{Column, Marker, Plot, Series, SeriesStyle, Table};
 
+use crate::error::{Result, XtaskError};
 use crate::plot::Caption;
 
 use super::RECORDS;
 
-fn write(path: &Path, text: &str) -> Result<(), String> {
-    crate::output::write_staged(path, text.as_bytes()).map_err(|e| e.to_string())
+fn write(path: &Path, text: &str) -> Result<()> {
+    crate::output::write_staged(path, text.as_bytes())
 }
 
 /// The output folder `out` stands for, checked before any work ([`crate::output::out_dir`]).
-pub fn target(out: &Path) -> Result<std::path::PathBuf, String> {
-    crate::output::out_dir(out).map_err(|e| e.to_string())
+pub fn target(out: &Path) -> Result<std::path::PathBuf> {
+    crate::output::out_dir(out)
 }
 
 /// An empty staging folder `stage` (an unfinished run's is deleted first: the caller has
 /// checked it is a folder of explore's).
-pub fn fresh_stage(stage: &Path) -> Result<(), String> {
+pub fn fresh_stage(stage: &Path) -> Result<()> {
     if std::fs::symlink_metadata(stage).is_ok() {
-        crate::output::discard_dir(stage).map_err(|e| e.to_string())?;
+        crate::output::discard_dir(stage)?;
     }
-    std::fs::create_dir_all(stage).map_err(|e| format!("cannot create {}: {e}", stage.display()))
+    std::fs::create_dir_all(stage).map_err(XtaskError::io("cannot create", stage))
 }
 
 /// A progress bar on standard error: designs evaluated of those to do.
@@ -53,7 +54,7 @@ pub fn write_journal(
     shard: Shard,
     paper: &Record,
     records: &[Record],
-) -> Result<(), String> {
+) -> Result<()> {
     let mut s = header_line(name, text, shard);
     s.push_str(&record_line(paper));
     records.iter().for_each(|r| s.push_str(&record_line(r)));
@@ -61,15 +62,16 @@ pub fn write_journal(
 }
 
 /// Every output of a whole run.
-pub fn write_all(stage: &Path, space: &Space, name: &str, o: &Outcome) -> Result<(), String> {
+pub fn write_all(stage: &Path, space: &Space, name: &str, o: &Outcome) -> Result<()> {
     write_journal(stage, name, &space.text, Shard::ALL, &o.paper, &o.records)?;
     write(&stage.join(name), &space.text)?;
     write(&stage.join("designs.csv"), &designs_csv(space, o))?;
     write(&stage.join("pareto.csv"), &pareto_csv(space, o))?;
-    let json = serde_json::to_string_pretty(&summary(space, o)).map_err(|e| format!("summary.json: {e}"))?;
+    let json = serde_json::to_string_pretty(&summary(space, o))
+        .map_err(|source| XtaskError::Json { what: "summary.json", source })?;
     write(&stage.join("summary.json"), &(json + "\n"))?;
     let designs = stage.join("designs");
-    std::fs::create_dir_all(&designs).map_err(|e| format!("cannot create {}: {e}", designs.display()))?;
+    std::fs::create_dir_all(&designs).map_err(XtaskError::io("cannot create", &designs))?;
     for (file, text) in design_files(space, o) {
         write(&designs.join(file), &text)?;
     }
@@ -100,7 +102,7 @@ pub fn plot_pairs(space: &Space) -> Vec<(String, Option<usize>, usize)> {
         .collect()
 }
 
-fn plots(stage: &Path, space: &Space, o: &Outcome) -> Result<(), String> {
+fn plots(stage: &Path, space: &Space, o: &Outcome) -> Result<()> {
     for (file, a, b) in plot_pairs(space) {
         let x_of = |r: &Record| match a {
             Some(a) => r.metrics[space.objectives[a].0],
@@ -118,7 +120,7 @@ fn plots(stage: &Path, space: &Space, o: &Outcome) -> Result<(), String> {
         o.refinements.iter().for_each(|r| push(&r.record, "refined"));
         push(&o.paper, "paper");
         let (spec, table, plot) = pareto_figure(space, a, b, &points)?;
-        crate::plot::render_svg(&stage.join(file), spec, &table, &plot).map_err(|e| e.to_string())?;
+        crate::plot::render_svg(&stage.join(file), spec, &table, &plot)?;
     }
     Ok(())
 }
@@ -130,7 +132,7 @@ pub fn pareto_figure(
     a: Option<usize>,
     b: usize,
     points: &[(f64, f64, &str)],
-) -> Result<(Caption, Table, Plot), String> {
+) -> Result<(Caption, Table, Plot)> {
     let metric = |k: usize| &space.metrics[space.objectives[k].0];
     let (x_name, x_unit) = match a {
         Some(a) => (metric(a).name.to_string(), metric(a).unit.to_string()),
@@ -142,7 +144,9 @@ pub fn pareto_figure(
         Column::new("set", "", 0),
     ]);
     for &(x, y, set) in points {
-        table.push(vec![x.into(), y.into(), set.into()]).map_err(|e| e.to_string())?;
+        table
+            .push(vec![x.into(), y.into(), set.into()])
+            .map_err(|source| XtaskError::Figure { id: "pareto", source })?;
     }
     // Roles by marker as well as colour: the sample grey dots, the front a staircase through
     // its designs (vertical first when x is maximised), refined designs diamonds, the paper's
@@ -183,6 +187,6 @@ pub fn pareto_figure(
 
 /// Puts the complete staging folder in place ([`crate::output::swap_dir_into`]: the old set
 /// or the new one at every moment, nothing of the user's moved or deleted).
-pub fn commit(stage: &Path, out: &Path) -> Result<(), String> {
-    crate::output::swap_dir_into(stage, out).map_err(|e| e.to_string())
+pub fn commit(stage: &Path, out: &Path) -> Result<()> {
+    crate::output::swap_dir_into(stage, out)
 }

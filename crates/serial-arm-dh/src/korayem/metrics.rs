@@ -49,6 +49,16 @@ pub const VOXEL_M: f64 = 0.08;
 pub const DEFAULT_WORKSPACE_SAMPLES: usize = 5_000;
 /// Starts per candidate voxel of the default volume's closure.
 pub const DEFAULT_CLOSURE_STARTS: usize = 16;
+/// Most voxels of [`VOXEL_M`] in the ball the arm reaches (the sum of its link lengths) that the
+/// workspace group takes: 2^17, about 70 times Korayem's arm (0.61 m), an arm of up to
+/// [`max_reach_m`] reach.
+pub const MAX_REACH_VOXELS: usize = 1 << 17;
+
+/// The largest reach (m) the workspace group takes: the ball of [`MAX_REACH_VOXELS`] voxels.
+pub fn max_reach_m() -> f64 {
+    (MAX_REACH_VOXELS as f64 * VOXEL_M.powi(3) * 3.0 / (4.0 * core::f64::consts::PI)).cbrt()
+}
+
 /// Time samples of the default torques.
 pub const DEFAULT_TIME_SAMPLES: usize = 101;
 
@@ -65,6 +75,21 @@ use Better::{Higher, Lower};
 
 /// The `workspace` group.
 pub fn workspace(d: &Design, res: MetricResolution) -> Result<Vec<f64>, DesignError> {
+    // The closure's work grows with the voxels in reach: bound it by the arm's size before any
+    // sweep, so that an outsized arm is a clear error, not a minutes-long metric.
+    let g = &d.geometry;
+    let reach = g.shoulder_m.abs() + g.shoulder_offset_m.abs() + g.upper_arm_m.abs() + g.forearm_m.abs();
+    let voxels = 4.0 / 3.0 * core::f64::consts::PI * reach.powi(3) / VOXEL_M.powi(3);
+    if !(voxels <= MAX_REACH_VOXELS as f64) {
+        return Err(format!(
+            "the arm's reach of {} m holds about {} voxels of {VOXEL_M} m, above the {MAX_REACH_VOXELS} \
+             the workspace metric takes (an arm of at most {:.2} m reach)",
+            kin_core::input::Sci(reach),
+            kin_core::input::Sci(voxels.round()),
+            max_reach_m()
+        )
+        .into());
+    }
     let arm = arm_with(&d.geometry)?;
     let spec = WorkspaceSpec {
         samples: res.pick(2_000, DEFAULT_WORKSPACE_SAMPLES, 1_000_000),
@@ -157,6 +182,16 @@ mod tests {
     fn all(res: MetricResolution) -> Vec<(&'static str, f64)> {
         let m = super::super::registration::MECHANISM;
         m.evaluate_all(&m.paper_design(), res).unwrap()
+    }
+
+    #[test]
+    fn an_outsized_arm_is_refused_before_any_sweep() {
+        let mut d = Design::default();
+        d.geometry.forearm_m = 3.0;
+        let e = workspace(&d, MetricResolution::Test).unwrap_err().to_string();
+        assert!(e.contains("voxels") && e.contains("2.52"), "{e}");
+        // Korayem's own arm is far inside the bound.
+        assert!(0.61 < max_reach_m() / 4.0);
     }
 
     #[test]

@@ -311,7 +311,10 @@ mod tests {
             let x = arm.end_pose(q).unwrap().translation;
             assert!((x - path.point(path.point_parameter(k)).0).norm() < tol::ROUND_TRIP);
         }
-        // Continuation sub-steps of 0.29° of arc never move a joint by more than 3°.
+        // Continuation sub-steps of 75° / (13 x 16) = 0.36° of arc (docs/errata.md, "The
+        // propulsion path") never move a joint by more than 3°.
+        let sub_step_deg = (path.end_deg - path.start_deg) / ((qs.len() - 1) * SUBSTEPS) as f64;
+        assert!((sub_step_deg - 0.36).abs() < 0.005, "{sub_step_deg}");
         let worst = tr.fine().windows(2).map(|w| (w[1] - w[0]).amax()).fold(0.0, f64::max);
         assert!(worst < 3f64.to_radians(), "{}", worst.to_degrees());
     }
