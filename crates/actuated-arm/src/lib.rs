@@ -17,6 +17,7 @@
 //! | Sec. IV-B table, `g_{i+1}^i` | equivalent serial chain (modified DH, on serial-arm-dh's chain) | [`chain::EquivalentChain`] |
 //! | Sec. IV-C, `g_T^s(d_S1, ..., d_L3)` | whole-arm forward kinematics | [`arm::Arm::forward_all`], [`arm::Arm::forward_near`] |
 //! | Sec. VI | inverse kinematics to actuator lengths | [`arm::Arm::inverse`] (closed form [`chain::EquivalentChain::inverse`]) |
+//! | Sec. III, Algorithm 1 | parts, dexterity rotations and elbow cloud for the 3D view | [`scene::scene`] |
 //! | Figs. 3, 5, 7, 10, 12 | figures | [`figures`] |
 //!
 //! Units: millimetres and radians inside; degrees only in design files and tables (`_deg`).
@@ -64,6 +65,7 @@ pub mod forward;
 pub mod max_tilt;
 pub mod metrics;
 pub mod revolute;
+pub mod scene;
 pub mod sensitivity;
 pub mod shoulder;
 pub mod wrist;

@@ -35,6 +35,7 @@
 //! | Sec. 5 (direct kinematics) | every assembly, the one in the workspace, a tracker, the tally | [`direct`] |
 //! | Sec. 4-5 ("the workspace") | our reading, configurable | [`workspace`] |
 //! | Sec. 2, Tbs. 1-3, Eqs. (1)-(3), Fig. 1 | the human shoulder (serial model), human-to-platform map | [`human_shoulder`] |
+//! | Figs. 4-5, Sec. 4-5 | parts, survey poses and workspace cloud for the 3D view | [`scene::scene`] |
 //! | Figs. 6-8 | registered figures | [`figures`] |
 //!
 //! Lengths are in units of h (the default `Design::h = 1`) or metres ([`design::Design::physical_model`],
@@ -55,6 +56,7 @@ pub mod interference;
 pub mod inverse;
 pub mod jacobian;
 pub mod metrics;
+pub mod scene;
 pub mod sensitivity;
 pub mod survey;
 pub mod workspace;

@@ -27,5 +27,6 @@
 pub mod explore;
 pub mod figure;
 pub mod figures;
+pub mod scene;
 pub mod sweep;
 pub mod voxel;

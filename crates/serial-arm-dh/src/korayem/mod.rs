@@ -10,6 +10,7 @@
 //! | [`branch`] | Sec. "Simulation", Fig. 5 | the joints at the 14 points on the smoothest IK branch |
 //! | [`anthropometry`] | Sec. "Dynamics" | de Leva's segment parameters as link inertias |
 //! | [`torques`] | Eq. (5-1), Fig. 7 | torques along the propulsion path |
+//! | [`scene`] | — | the arm, the push and the workspace as scene data for the 3D view |
 //! | [`urdf`] | — | Korayem's arm as URDF (with a z-up world link) |
 //! | [`figures`] | Figs. 3, 4, 5, 7 | the figures for `cargo xtask figures` |
 
@@ -21,6 +22,7 @@ pub mod figures;
 pub mod metrics;
 pub mod model;
 pub mod path;
+pub mod scene;
 pub mod torques;
 pub mod urdf;
 

@@ -1,0 +1,741 @@
+//! Scene data: a mechanism's parts, a set of its poses with each pose's numbers, and its
+//! workspace as a point cloud coloured by named metrics, ready to serialise for a 3D view
+//! (`cargo xtask view`). General: no paper's model is in it; each mechanism crate builds its
+//! scene from its own kinematics.
+//!
+//! A [`Scene`] is built through [`Scene::new`], [`Scene::add_part`], [`Scene::push_pose`] and
+//! [`Scene::push_cloud`], each of which validates what it is given: every coordinate, size and
+//! value finite, every count below its cap, every pose giving one shape per part. Fields are
+//! private, so a scene that exists is valid.
+//!
+//! ```
+//! use workspace_sweep::scene::{Cloud, Number, PartKind, Pose, Scene, Shape};
+//! let mut s = Scene::new("a pendulum", "m", [0.0, 0.0, 1.0])?;
+//! let rod = s.add_part("rod", PartKind::Link)?;
+//! let bob = s.add_part("bob", PartKind::Joint)?;
+//! assert_eq!((rod, bob), (0, 1));
+//! for k in 0..3 {
+//!     let a = 0.3 * k as f64;
+//!     let tip = [a.sin(), 0.0, -a.cos()];
+//!     let shapes = vec![
+//!         Shape::cylinder([0.0; 3], tip, 0.02)?,
+//!         Shape::sphere(tip, 0.05)?,
+//!     ];
+//!     let numbers = vec![Number::new("angle", a, "rad")?];
+//!     s.push_pose(Pose::new(&format!("pose {k}"), shapes, numbers)?)?;
+//! }
+//! s.push_cloud(Cloud::new("tip", vec![[0.0, 0.0, -1.0]], vec![("height", "m", vec![-1.0])])?)?;
+//! assert_eq!(s.poses().len(), 3);
+//! assert!(Shape::sphere([f64::NAN, 0.0, 0.0], 1.0).is_err());
+//! # Ok::<(), workspace_sweep::scene::SceneError>(())
+//! ```
+
+use serde::Serialize;
+use thiserror::Error;
+
+/// The most parts one scene holds.
+pub const MAX_PARTS: usize = 1_000;
+/// The most poses one scene holds.
+pub const MAX_POSES: usize = 2_000;
+/// The most numbers one pose shows.
+pub const MAX_NUMBERS: usize = 64;
+/// The most points of one polyline.
+pub const MAX_POLYLINE_POINTS: usize = 10_000;
+/// The most points of all clouds of a scene together.
+pub const MAX_CLOUD_POINTS: usize = 200_000;
+/// The most clouds of a scene.
+pub const MAX_CLOUDS: usize = 8;
+/// The most metrics one cloud is coloured by.
+pub const MAX_METRICS: usize = 16;
+/// The longest name, title or unit (bytes).
+pub const MAX_NAME_BYTES: usize = 200;
+/// The largest magnitude of a coordinate, size or value: far beyond any mechanism, small enough
+/// that a browser's single-precision arithmetic never overflows on it.
+pub const MAX_MAGNITUDE: f64 = 1e12;
+
+/// Why a scene could not be built.
+#[derive(Debug, Clone, PartialEq, Error)]
+#[non_exhaustive]
+pub enum SceneError {
+    /// A coordinate, size or value is NaN, infinite or beyond ±[`MAX_MAGNITUDE`].
+    #[error("{what} is {value}; it must be finite and within ±{MAX_MAGNITUDE:e}")]
+    NotFinite {
+        /// What the number is.
+        what: String,
+        /// The number.
+        value: f64,
+    },
+    /// A size (radius, thickness, semi-axis) that is not positive.
+    #[error("{what} is {value}; it must be positive")]
+    NotPositive {
+        /// What the number is.
+        what: &'static str,
+        /// The number.
+        value: f64,
+    },
+    /// A direction that is zero, or two directions that must be perpendicular and are not.
+    #[error("{0}")]
+    Direction(&'static str),
+    /// A count above its cap (or below its least).
+    #[error("{what}: {count} is outside [{min}, {max}]")]
+    Count {
+        /// What is counted.
+        what: &'static str,
+        /// The count.
+        count: usize,
+        /// The least allowed.
+        min: usize,
+        /// The cap.
+        max: usize,
+    },
+    /// A name, title or unit that is empty (names only) or longer than [`MAX_NAME_BYTES`].
+    #[error("{what} {name:?} must be 1 to {MAX_NAME_BYTES} bytes")]
+    Name {
+        /// What is named.
+        what: &'static str,
+        /// The name (cut to [`MAX_NAME_BYTES`]).
+        name: String,
+    },
+    /// A pose whose shapes do not match the scene's parts.
+    #[error("pose {pose:?} has {shapes} shapes for {parts} parts")]
+    ShapeCount {
+        /// The pose's name.
+        pose: String,
+        /// Its shapes.
+        shapes: usize,
+        /// The scene's parts.
+        parts: usize,
+    },
+    /// A collision flag naming a part the scene does not have.
+    #[error("pose {pose:?} flags part {index}, but the scene has {parts} parts")]
+    NoSuchPart {
+        /// The pose's name.
+        pose: String,
+        /// The index flagged.
+        index: usize,
+        /// The scene's parts.
+        parts: usize,
+    },
+    /// The mechanism's own model refused or failed (its message).
+    #[error("the mechanism's model: {0}")]
+    Model(String),
+    /// A cloud metric whose value count differs from the cloud's point count.
+    #[error("cloud {cloud:?}: metric {metric:?} has {values} values for {points} points")]
+    MetricLength {
+        /// The cloud.
+        cloud: String,
+        /// The metric.
+        metric: String,
+        /// Its values.
+        values: usize,
+        /// The cloud's points.
+        points: usize,
+    },
+}
+
+impl SceneError {
+    /// A mechanism crate's error, as [`SceneError::Model`].
+    pub fn model(e: impl core::fmt::Display) -> Self {
+        SceneError::Model(e.to_string())
+    }
+}
+
+/// Result alias of this module.
+pub type Result<T, E = SceneError> = core::result::Result<T, E>;
+
+fn finite(what: impl FnOnce() -> String, value: f64) -> Result<f64> {
+    if value.is_finite() && value.abs() <= MAX_MAGNITUDE {
+        Ok(value)
+    } else {
+        Err(SceneError::NotFinite { what: what(), value })
+    }
+}
+
+fn point(what: &'static str, p: [f64; 3]) -> Result<[f64; 3]> {
+    for (k, v) in p.iter().enumerate() {
+        finite(|| format!("{what} coordinate {k}"), *v)?;
+    }
+    Ok(p)
+}
+
+fn positive(what: &'static str, value: f64) -> Result<f64> {
+    finite(|| what.to_string(), value)?;
+    if value > 0.0 { Ok(value) } else { Err(SceneError::NotPositive { what, value }) }
+}
+
+fn count(what: &'static str, n: usize, min: usize, max: usize) -> Result<usize> {
+    if (min..=max).contains(&n) { Ok(n) } else { Err(SceneError::Count { what, count: n, min, max }) }
+}
+
+fn name(what: &'static str, s: &str, may_be_empty: bool) -> Result<String> {
+    if s.len() > MAX_NAME_BYTES || (s.is_empty() && !may_be_empty) {
+        let mut cut = MAX_NAME_BYTES.min(s.len());
+        while !s.is_char_boundary(cut) {
+            cut -= 1;
+        }
+        return Err(SceneError::Name { what, name: s[..cut].to_string() });
+    }
+    Ok(s.to_string())
+}
+
+fn unit_vector(what: &'static str, v: [f64; 3]) -> Result<[f64; 3]> {
+    point(what, v)?;
+    let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+    if !(n > 1e-9) || !n.is_finite() {
+        return Err(SceneError::Direction("a direction (axis, normal, up) must be non-zero"));
+    }
+    Ok(v.map(|c| c / n))
+}
+
+fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+/// What a part is: its colour and its legend entry in the view.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PartKind {
+    /// A leg as a whole (a strut of fixed length or the line of a telescopic leg).
+    Leg,
+    /// The housing (cylinder) of a linear actuator.
+    ActuatorHousing,
+    /// The rod (piston) of a linear actuator.
+    ActuatorRod,
+    /// A base or platform plate.
+    Plate,
+    /// A joint (spherical, revolute).
+    Joint,
+    /// A rigid link of a serial chain.
+    Link,
+    /// The body the arm must stay out of.
+    Torso,
+    /// The human model the mechanism imitates, for comparison.
+    HumanReference,
+    /// A path the mechanism follows (a hand-rim arc).
+    Path,
+    /// The tool or hand.
+    Tool,
+}
+
+/// The geometry of one part in one pose, in the scene's length unit and frame.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(tag = "type", rename_all = "snake_case")]
+pub enum Shape {
+    /// A solid cylinder between two points.
+    Cylinder {
+        /// One end's centre.
+        a: [f64; 3],
+        /// The other end's centre.
+        b: [f64; 3],
+        /// Radius.
+        radius: f64,
+    },
+    /// A cylinder of elliptical cross-section between two points: semi-axis `semi_x` along
+    /// `x_axis` (a unit vector perpendicular to b − a) and `semi_y` along (b − a) × x_axis.
+    EllipticCylinder {
+        /// One end's centre.
+        a: [f64; 3],
+        /// The other end's centre.
+        b: [f64; 3],
+        /// Semi-axis along `x_axis`.
+        semi_x: f64,
+        /// The other semi-axis.
+        semi_y: f64,
+        /// The direction of `semi_x` (unit, perpendicular to the axis).
+        x_axis: [f64; 3],
+    },
+    /// A sphere.
+    Sphere {
+        /// Centre.
+        centre: [f64; 3],
+        /// Radius.
+        radius: f64,
+    },
+    /// A disc (a flat cylinder) of `thickness` centred at `centre` with axis `normal` (unit).
+    Disc {
+        /// Centre.
+        centre: [f64; 3],
+        /// Unit normal.
+        normal: [f64; 3],
+        /// Radius.
+        radius: f64,
+        /// Thickness along the normal.
+        thickness: f64,
+    },
+    /// A tube through points (at least two).
+    Polyline {
+        /// The points in order.
+        points: Vec<[f64; 3]>,
+        /// The tube's radius.
+        radius: f64,
+    },
+}
+
+impl Shape {
+    /// A cylinder from `a` to `b` (distinct points) of `radius > 0`.
+    pub fn cylinder(a: [f64; 3], b: [f64; 3], radius: f64) -> Result<Self> {
+        let (a, b) = (point("cylinder end a", a)?, point("cylinder end b", b)?);
+        unit_vector("cylinder axis", [b[0] - a[0], b[1] - a[1], b[2] - a[2]])?;
+        Ok(Shape::Cylinder { a, b, radius: positive("cylinder radius", radius)? })
+    }
+
+    /// An elliptic cylinder (see [`Shape::EllipticCylinder`]); `x_axis` is normalised and must
+    /// be perpendicular to b − a (to 1e-9).
+    pub fn elliptic_cylinder(
+        a: [f64; 3],
+        b: [f64; 3],
+        semi_x: f64,
+        semi_y: f64,
+        x_axis: [f64; 3],
+    ) -> Result<Self> {
+        let (a, b) = (point("cylinder end a", a)?, point("cylinder end b", b)?);
+        let axis = unit_vector("cylinder axis", [b[0] - a[0], b[1] - a[1], b[2] - a[2]])?;
+        let x_axis = unit_vector("cylinder x axis", x_axis)?;
+        if dot(axis, x_axis).abs() > 1e-9 {
+            return Err(SceneError::Direction(
+                "an elliptic cylinder's x axis must be perpendicular to its axis",
+            ));
+        }
+        Ok(Shape::EllipticCylinder {
+            a,
+            b,
+            semi_x: positive("semi-axis x", semi_x)?,
+            semi_y: positive("semi-axis y", semi_y)?,
+            x_axis,
+        })
+    }
+
+    /// A sphere of `radius > 0`.
+    pub fn sphere(centre: [f64; 3], radius: f64) -> Result<Self> {
+        Ok(Shape::Sphere {
+            centre: point("sphere centre", centre)?,
+            radius: positive("sphere radius", radius)?,
+        })
+    }
+
+    /// A disc; `normal` is normalised.
+    pub fn disc(centre: [f64; 3], normal: [f64; 3], radius: f64, thickness: f64) -> Result<Self> {
+        Ok(Shape::Disc {
+            centre: point("disc centre", centre)?,
+            normal: unit_vector("disc normal", normal)?,
+            radius: positive("disc radius", radius)?,
+            thickness: positive("disc thickness", thickness)?,
+        })
+    }
+
+    /// A link from `a` to `b`: a cylinder, or a sphere of `radius` at `a` where the two points
+    /// are closer than 1e-9 of the link's radius (a link of zero length in some design).
+    pub fn link(a: [f64; 3], b: [f64; 3], radius: f64) -> Result<Self> {
+        let d = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
+        if dot(d, d).sqrt() <= 1e-9 * radius.abs() {
+            Shape::sphere(a, radius)
+        } else {
+            Shape::cylinder(a, b, radius)
+        }
+    }
+
+    /// A telescopic actuator from `from` to `to`: the housing, a cylinder of `radius` from
+    /// `from` towards `to`, and the rod, a cylinder of `rod_radius` back from `to`; each `part`
+    /// long, or the actuator's length where that is shorter (they overlap when `part` exceeds
+    /// half the length, and a gap shows where it does not).
+    pub fn telescope(
+        from: [f64; 3],
+        to: [f64; 3],
+        part: f64,
+        radius: f64,
+        rod_radius: f64,
+    ) -> Result<[Self; 2]> {
+        let (from, to) = (point("actuator end", from)?, point("actuator end", to)?);
+        let u = unit_vector("actuator axis", [to[0] - from[0], to[1] - from[1], to[2] - from[2]])?;
+        let len = dot(u, [to[0] - from[0], to[1] - from[1], to[2] - from[2]]);
+        let p = positive("actuator part length", part)?.min(len);
+        let along = |o: [f64; 3], t: f64| [o[0] + u[0] * t, o[1] + u[1] * t, o[2] + u[2] * t];
+        Ok([Shape::cylinder(from, along(from, p), radius)?, Shape::cylinder(along(to, -p), to, rod_radius)?])
+    }
+
+    /// A tube through 2 to [`MAX_POLYLINE_POINTS`] points.
+    pub fn polyline(points: Vec<[f64; 3]>, radius: f64) -> Result<Self> {
+        count("polyline points", points.len(), 2, MAX_POLYLINE_POINTS)?;
+        for p in &points {
+            point("polyline point", *p)?;
+        }
+        Ok(Shape::Polyline { points, radius: positive("polyline radius", radius)? })
+    }
+}
+
+/// One labelled number of a pose (a length, an angle, a torque).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Number {
+    name: String,
+    value: f64,
+    unit: String,
+}
+
+impl Number {
+    /// A number: a non-empty name, a finite value, a unit (may be empty for a pure number).
+    pub fn new(name_: &str, value: f64, unit: &str) -> Result<Self> {
+        let name_ = name("number name", name_, false)?;
+        let value = finite(|| format!("number {name_:?}"), value)?;
+        Ok(Self { name: name_, value, unit: name("unit", unit, true)? })
+    }
+
+    /// The name.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// The value.
+    pub fn value(&self) -> f64 {
+        self.value
+    }
+
+    /// The unit.
+    pub fn unit(&self) -> &str {
+        &self.unit
+    }
+}
+
+/// One pose: a shape per part (the scene's part order), its numbers, and the parts in collision.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Pose {
+    name: String,
+    shapes: Vec<Shape>,
+    numbers: Vec<Number>,
+    colliding: Vec<usize>,
+}
+
+impl Pose {
+    /// A pose with no part in collision. Errors: an empty or long name, more than
+    /// [`MAX_PARTS`] shapes or [`MAX_NUMBERS`] numbers.
+    pub fn new(name_: &str, shapes: Vec<Shape>, numbers: Vec<Number>) -> Result<Self> {
+        count("pose shapes", shapes.len(), 1, MAX_PARTS)?;
+        count("pose numbers", numbers.len(), 0, MAX_NUMBERS)?;
+        Ok(Self { name: name("pose name", name_, false)?, shapes, numbers, colliding: Vec::new() })
+    }
+
+    /// The same pose with these parts (indices into the scene's parts) flagged as colliding;
+    /// checked against the scene's parts by [`Scene::push_pose`].
+    pub fn with_colliding(mut self, mut parts: Vec<usize>) -> Result<Self> {
+        count("colliding parts", parts.len(), 0, MAX_PARTS)?;
+        parts.sort_unstable();
+        parts.dedup();
+        self.colliding = parts;
+        Ok(self)
+    }
+
+    /// The name.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// The shapes, one per part.
+    pub fn shapes(&self) -> &[Shape] {
+        &self.shapes
+    }
+
+    /// The numbers.
+    pub fn numbers(&self) -> &[Number] {
+        &self.numbers
+    }
+
+    /// The colliding parts (sorted indices).
+    pub fn colliding(&self) -> &[usize] {
+        &self.colliding
+    }
+}
+
+/// One metric of a cloud: a value per point.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Metric {
+    name: String,
+    unit: String,
+    values: Vec<f64>,
+    min: f64,
+    max: f64,
+}
+
+impl Metric {
+    /// The name.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+    /// The unit.
+    pub fn unit(&self) -> &str {
+        &self.unit
+    }
+    /// A value per point of the cloud.
+    pub fn values(&self) -> &[f64] {
+        &self.values
+    }
+    /// The smallest and largest value.
+    pub fn range(&self) -> (f64, f64) {
+        (self.min, self.max)
+    }
+}
+
+/// A workspace as points, each with the values of one or more metrics.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Cloud {
+    name: String,
+    points: Vec<[f64; 3]>,
+    metrics: Vec<Metric>,
+}
+
+impl Cloud {
+    /// A cloud of 1 to [`MAX_CLOUD_POINTS`] points with 1 to [`MAX_METRICS`] metrics `(name, unit,
+    /// values)`, each with one finite value per point.
+    pub fn new(name_: &str, points: Vec<[f64; 3]>, metrics: Vec<(&str, &str, Vec<f64>)>) -> Result<Self> {
+        let name_ = name("cloud name", name_, false)?;
+        count("cloud points", points.len(), 1, MAX_CLOUD_POINTS)?;
+        count("cloud metrics", metrics.len(), 1, MAX_METRICS)?;
+        for p in &points {
+            point("cloud point", *p)?;
+        }
+        let metrics = metrics
+            .into_iter()
+            .map(|(m, unit, values)| {
+                let m = name("metric name", m, false)?;
+                if values.len() != points.len() {
+                    return Err(SceneError::MetricLength {
+                        cloud: name_.clone(),
+                        metric: m,
+                        values: values.len(),
+                        points: points.len(),
+                    });
+                }
+                let (mut min, mut max) = (f64::INFINITY, f64::NEG_INFINITY);
+                for v in &values {
+                    finite(|| format!("cloud {name_:?} metric {m:?} value"), *v)?;
+                    (min, max) = (min.min(*v), max.max(*v));
+                }
+                Ok(Metric { name: m, unit: name("unit", unit, true)?, values, min, max })
+            })
+            .collect::<Result<Vec<_>>>()?;
+        Ok(Self { name: name_, points, metrics })
+    }
+
+    /// The name.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+    /// The points.
+    pub fn points(&self) -> &[[f64; 3]] {
+        &self.points
+    }
+    /// The metrics.
+    pub fn metrics(&self) -> &[Metric] {
+        &self.metrics
+    }
+
+    /// Every `stride`-th point (`stride >= 1`): a lighter cloud of the same metrics.
+    pub fn decimated(&self, stride: usize) -> Result<Self> {
+        count("decimation stride", stride, 1, usize::MAX)?;
+        let keep = |v: &[f64]| v.iter().step_by(stride).copied().collect::<Vec<_>>();
+        let points = self.points.iter().step_by(stride).copied().collect();
+        let metrics =
+            self.metrics.iter().map(|m| (m.name.as_str(), m.unit.as_str(), keep(&m.values))).collect();
+        Cloud::new(&self.name, points, metrics)
+    }
+}
+
+/// One part's name and kind.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize)]
+pub struct Part {
+    name: String,
+    kind: PartKind,
+}
+
+impl Part {
+    /// The name.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+    /// The kind.
+    pub fn kind(&self) -> PartKind {
+        self.kind
+    }
+}
+
+/// A mechanism's scene (see the module doc).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Scene {
+    title: String,
+    length_unit: String,
+    up: [f64; 3],
+    animated: bool,
+    parts: Vec<Part>,
+    poses: Vec<Pose>,
+    clouds: Vec<Cloud>,
+}
+
+impl Scene {
+    /// An empty scene: its title, the unit of every length in it, and the direction (in its
+    /// frame) that the view draws upwards (normalised; the papers' vertical).
+    pub fn new(title: &str, length_unit: &str, up: [f64; 3]) -> Result<Self> {
+        Ok(Self {
+            title: name("title", title, false)?,
+            length_unit: name("unit", length_unit, false)?,
+            up: unit_vector("up direction", up)?,
+            animated: false,
+            parts: Vec::new(),
+            poses: Vec::new(),
+            clouds: Vec::new(),
+        })
+    }
+
+    /// The same scene, its poses a time sequence (the view offers play and pause).
+    pub fn animated(mut self) -> Self {
+        self.animated = true;
+        self
+    }
+
+    /// Adds a part and returns its index; at most [`MAX_PARTS`], and only before the first pose.
+    pub fn add_part(&mut self, name_: &str, kind: PartKind) -> Result<usize> {
+        count("parts", self.parts.len() + 1, 1, MAX_PARTS)?;
+        if !self.poses.is_empty() {
+            return Err(SceneError::Direction("parts are added before the first pose"));
+        }
+        self.parts.push(Part { name: name("part name", name_, false)?, kind });
+        Ok(self.parts.len() - 1)
+    }
+
+    /// Adds a pose: one shape per part, collision flags naming parts of the scene.
+    pub fn push_pose(&mut self, pose: Pose) -> Result<()> {
+        count("poses", self.poses.len() + 1, 1, MAX_POSES)?;
+        if pose.shapes.len() != self.parts.len() {
+            return Err(SceneError::ShapeCount {
+                pose: pose.name,
+                shapes: pose.shapes.len(),
+                parts: self.parts.len(),
+            });
+        }
+        if let Some(&index) = pose.colliding.iter().find(|&&i| i >= self.parts.len()) {
+            return Err(SceneError::NoSuchPart { pose: pose.name, index, parts: self.parts.len() });
+        }
+        self.poses.push(pose);
+        Ok(())
+    }
+
+    /// Adds a cloud; at most [`MAX_CLOUDS`] and [`MAX_CLOUD_POINTS`] points in all.
+    pub fn push_cloud(&mut self, cloud: Cloud) -> Result<()> {
+        count("clouds", self.clouds.len() + 1, 1, MAX_CLOUDS)?;
+        let total = self.clouds.iter().map(|c| c.points.len()).sum::<usize>() + cloud.points.len();
+        count("cloud points of the scene", total, 1, MAX_CLOUD_POINTS)?;
+        self.clouds.push(cloud);
+        Ok(())
+    }
+
+    /// The title.
+    pub fn title(&self) -> &str {
+        &self.title
+    }
+    /// The length unit.
+    pub fn length_unit(&self) -> &str {
+        &self.length_unit
+    }
+    /// The up direction (unit).
+    pub fn up(&self) -> [f64; 3] {
+        self.up
+    }
+    /// Whether the poses are a time sequence.
+    pub fn is_animated(&self) -> bool {
+        self.animated
+    }
+    /// The parts.
+    pub fn parts(&self) -> &[Part] {
+        &self.parts
+    }
+    /// The poses.
+    pub fn poses(&self) -> &[Pose] {
+        &self.poses
+    }
+    /// The clouds.
+    pub fn clouds(&self) -> &[Cloud] {
+        &self.clouds
+    }
+
+    /// The scene as JSON (every number finite, so the text is valid JSON).
+    pub fn to_json(&self) -> String {
+        serde_json::to_string(self).unwrap_or_else(|_| String::from("null"))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn scene_with_one_part() -> Scene {
+        let mut s = Scene::new("t", "m", [0.0, 0.0, 2.0]).unwrap();
+        s.add_part("p", PartKind::Joint).unwrap();
+        s
+    }
+
+    #[test]
+    fn bad_shapes_are_refused() {
+        assert!(matches!(Shape::sphere([0.0; 3], 0.0), Err(SceneError::NotPositive { .. })));
+        assert!(matches!(Shape::sphere([0.0, f64::INFINITY, 0.0], 1.0), Err(SceneError::NotFinite { .. })));
+        assert!(matches!(Shape::cylinder([1.0; 3], [1.0; 3], 1.0), Err(SceneError::Direction(_))));
+        assert!(matches!(Shape::disc([0.0; 3], [0.0; 3], 1.0, 1.0), Err(SceneError::Direction(_))));
+        assert!(Shape::polyline(vec![[0.0; 3]], 1.0).is_err());
+        assert!(Shape::polyline(vec![[0.0; 3]; MAX_POLYLINE_POINTS + 1], 1.0).is_err());
+        let e = Shape::elliptic_cylinder([0.0; 3], [0.0, 0.0, 1.0], 1.0, 2.0, [0.0, 1.0, 1.0]);
+        assert!(matches!(e, Err(SceneError::Direction(_))));
+        assert!(Shape::elliptic_cylinder([0.0; 3], [0.0, 0.0, 1.0], 1.0, 2.0, [0.0, 3.0, 0.0]).is_ok());
+        assert!(Shape::sphere([MAX_MAGNITUDE * 2.0, 0.0, 0.0], 1.0).is_err());
+        assert!(matches!(Shape::link([1.0; 3], [1.0; 3], 0.1), Ok(Shape::Sphere { .. })));
+        assert!(matches!(Shape::link([1.0; 3], [2.0; 3], 0.1), Ok(Shape::Cylinder { .. })));
+        let [h, r] = Shape::telescope([0.0; 3], [0.0, 0.0, 3.0], 2.0, 0.1, 0.06).unwrap();
+        assert_eq!(h, Shape::Cylinder { a: [0.0; 3], b: [0.0, 0.0, 2.0], radius: 0.1 });
+        assert_eq!(r, Shape::Cylinder { a: [0.0, 0.0, 1.0], b: [0.0, 0.0, 3.0], radius: 0.06 });
+        let [h, _] = Shape::telescope([0.0; 3], [0.0, 0.0, 1.0], 2.0, 0.1, 0.06).unwrap();
+        assert_eq!(h, Shape::Cylinder { a: [0.0; 3], b: [0.0, 0.0, 1.0], radius: 0.1 });
+        assert!(Shape::telescope([0.0; 3], [0.0; 3], 2.0, 0.1, 0.06).is_err());
+    }
+
+    #[test]
+    fn a_pose_must_match_the_parts() {
+        let mut s = scene_with_one_part();
+        let sphere = Shape::sphere([0.0; 3], 1.0).unwrap();
+        let two = Pose::new("two", vec![sphere.clone(), sphere.clone()], vec![]).unwrap();
+        assert!(matches!(s.push_pose(two), Err(SceneError::ShapeCount { shapes: 2, parts: 1, .. })));
+        let flagged = Pose::new("f", vec![sphere.clone()], vec![]).unwrap().with_colliding(vec![1]).unwrap();
+        assert!(matches!(s.push_pose(flagged), Err(SceneError::NoSuchPart { index: 1, .. })));
+        s.push_pose(Pose::new("ok", vec![sphere], vec![]).unwrap()).unwrap();
+        assert!(s.add_part("late", PartKind::Link).is_err());
+        assert_eq!(s.up(), [0.0, 0.0, 1.0]);
+    }
+
+    #[test]
+    fn clouds_are_checked_and_decimate() {
+        let pts = vec![[0.0; 3], [1.0; 3], [2.0; 3]];
+        assert!(matches!(
+            Cloud::new("c", pts.clone(), vec![("m", "u", vec![1.0])]),
+            Err(SceneError::MetricLength { values: 1, points: 3, .. })
+        ));
+        assert!(Cloud::new("c", pts.clone(), vec![("m", "u", vec![1.0, f64::NAN, 2.0])]).is_err());
+        assert!(Cloud::new("c", pts.clone(), vec![]).is_err());
+        let c = Cloud::new("c", pts, vec![("m", "u", vec![3.0, 1.0, 2.0])]).unwrap();
+        assert_eq!(c.metrics()[0].range(), (1.0, 3.0));
+        let d = c.decimated(2).unwrap();
+        assert_eq!(d.points(), &[[0.0; 3], [2.0; 3]]);
+        assert_eq!(d.metrics()[0].values(), &[3.0, 2.0]);
+        assert!(c.decimated(0).is_err());
+        let mut s = scene_with_one_part();
+        for _ in 0..MAX_CLOUDS {
+            s.push_cloud(c.clone()).unwrap();
+        }
+        assert!(matches!(s.push_cloud(c), Err(SceneError::Count { what: "clouds", .. })));
+    }
+
+    #[test]
+    fn names_and_numbers_are_checked() {
+        assert!(Number::new("", 1.0, "m").is_err());
+        assert!(Number::new("x", f64::NAN, "m").is_err());
+        assert!(Number::new(&"é".repeat(150), 1.0, "m").is_err());
+        assert!(Scene::new("t", "m", [0.0; 3]).is_err());
+        let n = Number::new("x", 2.0, "").unwrap();
+        assert_eq!((n.name(), n.value(), n.unit()), ("x", 2.0, ""));
+        let json = scene_with_one_part().to_json();
+        assert!(json.contains("\"kind\":\"joint\""), "{json}");
+    }
+}
