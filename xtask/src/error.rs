@@ -126,6 +126,9 @@ pub enum XtaskError {
     /// The MJCF exporter refused the model or design.
     #[error("mjcf: {0}")]
     Mjcf(String),
+    /// `cargo xtask view` refused the mechanism or design, or its scene could not be built.
+    #[error("view: {0}")]
+    View(String),
     /// The URDF writer refused the model.
     #[error("urdf: {0}")]
     Urdf(String),

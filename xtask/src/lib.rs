@@ -35,6 +35,7 @@ pub mod progress;
 pub mod registry;
 pub mod spans;
 pub mod urdf;
+pub mod view;
 
 pub use error::{Result, XtaskError};
 

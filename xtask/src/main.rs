@@ -12,6 +12,8 @@
 //!   serial chain (`korayem`, or `chain` with a design).
 //! * `cargo xtask mjcf MODEL [--design FILE] [--out FILE] [--poses N --reference FILE]` writes the
 //!   MuJoCo model of `lenarcic`, `suh` or `korayem` (and the reference data of `sim/`).
+//! * `cargo xtask view --mechanism NAME [--design FILE] [--out FILE.html] [--snapshot]` writes
+//!   the mechanism's 3D view, one self-contained HTML file (default `target/view/<name>.html`).
 //! * `cargo xtask check-architecture`, `check-deps`, `check-snapshots FILE`: repository checks.
 
 use std::io::Write;
@@ -94,6 +96,22 @@ enum Command {
         #[arg(long)]
         reference: Option<PathBuf>,
     },
+    /// Write a mechanism's 3D view: one self-contained HTML file (three.js inlined).
+    View {
+        /// The mechanism: `parallel-shoulder`, `actuated-arm`, `serial-arm-dh`, or their aliases
+        /// `lenarcic`, `suh`, `korayem`.
+        #[arg(long)]
+        mechanism: String,
+        /// A user's design (TOML or JSON) of that mechanism instead of the paper's.
+        #[arg(long)]
+        design: Option<PathBuf>,
+        /// Output file (default: target/view/<mechanism>.html).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Fewer poses and cloud points (the snapshot tests' resolution): faster.
+        #[arg(long)]
+        snapshot: bool,
+    },
     /// Check that docs/ARCHITECTURE.md lists exactly the crate edges of cargo metadata.
     CheckArchitecture,
     /// Check that every declared dependency is used.
@@ -122,6 +140,9 @@ fn main() -> ExitCode {
         Command::Urdf { model, design, out } => urdf::urdf(&model, design.as_deref(), out.as_deref()),
         Command::Mjcf { model, design, out, poses, reference } => {
             mjcf(&root, &model, design.as_deref(), out, poses, reference)
+        }
+        Command::View { mechanism, design, out, snapshot } => {
+            xtask::view::run(&root, &mechanism, design.as_deref(), out, snapshot)
         }
         Command::CheckArchitecture => checks::architecture(&root),
         Command::CheckDeps => checks::dependencies(&root),

@@ -255,7 +255,7 @@ fn pose(arm: &Arm, bodies: &ShoulderBodies, name: &str, c: &Config) -> Result<Po
         Number::new(&format!("clearance ({})", clearance.pair.label()), clearance.clearance_mm, "mm")?,
     ]);
     let hit = if clearance.clearance_mm < 0.0 { colliding(clearance.pair) } else { Vec::new() };
-    Ok(Pose::new(name, shapes, numbers)?.with_colliding(hit)?)
+    Pose::new(name, shapes, numbers)?.with_colliding(hit)
 }
 
 /// The parts of a pair of bodies (indices into the parts).

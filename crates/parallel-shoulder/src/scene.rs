@@ -79,7 +79,10 @@ pub fn scene(design: &Design, res: Resolution) -> Result<Scene, SceneError> {
     let m = design.build().map_err(err)?;
     let g = grid(res)?;
     let part_length = shortest_legs(&m, &g)?;
-    let mut s = Scene::new("Lenarčič et al.: parallel humanoid shoulder", "h", [1.0, 0.0, 0.0])?;
+    // Seen from the side (−y) and a little from above and from the platform's side: Fig. 4's
+    // side view of the legs between the plates.
+    let mut s = Scene::new("Lenarčič et al.: parallel humanoid shoulder", "h", [1.0, 0.0, 0.0])?
+        .with_view_from([0.45, -1.0, 0.3])?;
     let kinds = [
         ("base plate", PartKind::Plate),
         ("platform plate", PartKind::Plate),
@@ -196,7 +199,7 @@ fn pose(
         Number::new("σ_min(J)", pm.sigma_min / h, "h/rad")?,
         Number::new("smallest leg distance", clearance, "h")?,
     ]);
-    Ok(Pose::new(name, shapes, numbers)?.with_colliding(colliding(&d))?)
+    Pose::new(name, shapes, numbers)?.with_colliding(colliding(&d))
 }
 
 /// The parts (housing and rod) of two legs closer than a leg's diameter: the outer pairs of

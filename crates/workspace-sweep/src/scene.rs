@@ -181,7 +181,7 @@ fn name(what: &'static str, s: &str, may_be_empty: bool) -> Result<String> {
 fn unit_vector(what: &'static str, v: [f64; 3]) -> Result<[f64; 3]> {
     point(what, v)?;
     let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
-    if !(n > 1e-9) || !n.is_finite() {
+    if !n.is_finite() || n <= 1e-9 {
         return Err(SceneError::Direction("a direction (axis, normal, up) must be non-zero"));
     }
     Ok(v.map(|c| c / n))
@@ -562,6 +562,8 @@ pub struct Scene {
     title: String,
     length_unit: String,
     up: [f64; 3],
+    #[serde(skip_serializing_if = "Option::is_none")]
+    view_from: Option<[f64; 3]>,
     animated: bool,
     parts: Vec<Part>,
     poses: Vec<Pose>,
@@ -576,6 +578,7 @@ impl Scene {
             title: name("title", title, false)?,
             length_unit: name("unit", length_unit, false)?,
             up: unit_vector("up direction", up)?,
+            view_from: None,
             animated: false,
             parts: Vec::new(),
             poses: Vec::new(),
@@ -587,6 +590,13 @@ impl Scene {
     pub fn animated(mut self) -> Self {
         self.animated = true;
         self
+    }
+
+    /// The same scene, first seen from direction `from` (normalised; from the scene's centre
+    /// towards the camera), as the paper draws the mechanism.
+    pub fn with_view_from(mut self, from: [f64; 3]) -> Result<Self> {
+        self.view_from = Some(unit_vector("view direction", from)?);
+        Ok(self)
     }
 
     /// Adds a part and returns its index; at most [`MAX_PARTS`], and only before the first pose.
@@ -637,6 +647,10 @@ impl Scene {
     pub fn up(&self) -> [f64; 3] {
         self.up
     }
+    /// The direction the view first looks from, if the mechanism chose one.
+    pub fn view_from(&self) -> Option<[f64; 3]> {
+        self.view_from
+    }
     /// Whether the poses are a time sequence.
     pub fn is_animated(&self) -> bool {
         self.animated
@@ -652,6 +666,19 @@ impl Scene {
     /// The clouds.
     pub fn clouds(&self) -> &[Cloud] {
         &self.clouds
+    }
+
+    /// The same scene with every cloud thinned to every k-th point, k the smallest stride that
+    /// leaves at most `max_points` points in all (`max_points >= 1`; a scene within it is
+    /// returned as it is).
+    pub fn with_clouds_within(mut self, max_points: usize) -> Result<Self> {
+        count("cloud point budget", max_points, 1, MAX_CLOUD_POINTS)?;
+        let total: usize = self.clouds.iter().map(|c| c.points.len()).sum();
+        if total > max_points {
+            let stride = total.div_ceil(max_points);
+            self.clouds = self.clouds.iter().map(|c| c.decimated(stride)).collect::<Result<_>>()?;
+        }
+        Ok(self)
     }
 
     /// The scene as JSON (every number finite, so the text is valid JSON).
@@ -703,6 +730,9 @@ mod tests {
         s.push_pose(Pose::new("ok", vec![sphere], vec![]).unwrap()).unwrap();
         assert!(s.add_part("late", PartKind::Link).is_err());
         assert_eq!(s.up(), [0.0, 0.0, 1.0]);
+        let s = s.with_view_from([0.0, 2.0, 0.0]).unwrap();
+        assert_eq!(s.view_from(), Some([0.0, 1.0, 0.0]));
+        assert!(s.with_view_from([0.0; 3]).is_err());
     }
 
     #[test]
@@ -721,7 +751,12 @@ mod tests {
         assert_eq!(d.metrics()[0].values(), &[3.0, 2.0]);
         assert!(c.decimated(0).is_err());
         let mut s = scene_with_one_part();
-        for _ in 0..MAX_CLOUDS {
+        s.push_cloud(c.clone()).unwrap();
+        let thin = s.clone().with_clouds_within(2).unwrap();
+        assert_eq!(thin.clouds()[0].points().len(), 2);
+        assert_eq!(s.clone().with_clouds_within(3).unwrap(), s);
+        assert!(s.clone().with_clouds_within(0).is_err());
+        for _ in 1..MAX_CLOUDS {
             s.push_cloud(c.clone()).unwrap();
         }
         assert!(matches!(s.push_cloud(c), Err(SceneError::Count { what: "clouds", .. })));

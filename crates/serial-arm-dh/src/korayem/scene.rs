@@ -155,7 +155,7 @@ fn pose(
     }
     numbers.push(Number::new("rim force |F|", row.rim_force.norm(), "N")?);
     let name = format!("t = {:.3} s", row.state.t);
-    Ok(Pose::new(&name, shapes, numbers)?.with_colliding(hit)?)
+    Pose::new(&name, shapes, numbers)?.with_colliding(hit)
 }
 
 fn cloud(design: &Design, arm: &KorayemArm, n: usize) -> Result<Cloud, SceneError> {
@@ -170,7 +170,7 @@ fn cloud(design: &Design, arm: &KorayemArm, n: usize) -> Result<Cloud, SceneErro
     Cloud::new(
         "wrist over the joint box",
         points,
-        vec![("manipulability sqrt(det(J_p J_pᵀ))", "m^3", w), ("clears the torso", "1 = yes", clear)],
+        vec![("manipulability w", "m³", w), ("clears the torso", "1 = yes", clear)],
     )
 }
 
