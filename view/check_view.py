@@ -90,7 +90,9 @@ def check_page(page, parts, screens, results):
             elapsed = time.monotonic() - t0
             check("first frame drawn", ready, f"open and render {elapsed:.2f} s, {size / 1e6:.2f} MB")
             in_page = driver.execute_script("return window.viewState && window.viewState.readyMs;") or 0
-            print(f"  measure {name}: bytes={size} open_render_s={elapsed:.3f} in_page_ready_ms={in_page:.0f}")
+            t = driver.execute_script("return window.viewState && window.viewState.timings;") or {}
+            steps = " ".join(f"{k}={v:.0f}" for k, v in t.items())
+            print(f"  measure {name}: bytes={size} open_render_s={elapsed:.3f} in_page_ready_ms={in_page:.0f} ({steps} ms)")
             if not ready:
                 for entry in driver.get_log("browser"):
                     print("    console:", entry.get("level"), entry.get("message"))
