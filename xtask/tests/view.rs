@@ -130,3 +130,13 @@ fn the_command_writes_one_page_and_replaces_only_a_file() {
     assert_eq!(leftovers.len(), 2, "{leftovers:?}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// Issue 26's budget: each paper design's page at full resolution is under 5 MB (the clouds
+/// thinned to `MAX_VIEW_POINTS`).
+#[test]
+fn paper_pages_are_under_five_megabytes() {
+    for name in ["lenarcic", "suh", "korayem"] {
+        let page = xtask::view::html_of(name, None, Resolution::Full).unwrap();
+        assert!(page.len() < 5_000_000, "{name}: {} bytes", page.len());
+    }
+}

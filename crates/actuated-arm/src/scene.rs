@@ -1,5 +1,5 @@
 //! The arm as scene data for the 3D view (`cargo xtask view --mechanism suh`), from this
-//! crate's kinematics only: the equivalent chain's frames ([`EquivalentChain::frames`],
+//! crate's kinematics only: the equivalent chain's frames ([`crate::chain::EquivalentChain::frames`],
 //! Sec. IV-B), the shoulder's inverse kinematics (Sec. III-B, `S_i = R r_i^e - r_i^s`) and the
 //! drives' planes (Sec. III-C, III-D).
 //!

@@ -773,4 +773,53 @@ mod tests {
         let json = scene_with_one_part().to_json();
         assert!(json.contains("\"kind\":\"joint\""), "{json}");
     }
+
+    mod hostile {
+        use super::super::*;
+        use proptest::prelude::*;
+        use test_support::{Outcome, check, hostile_f64};
+
+        fn outcome(s: Result<Shape>) -> Outcome {
+            match s {
+                Ok(shape) => {
+                    let json = serde_json::to_string(&shape).unwrap();
+                    let v: serde_json::Value = serde_json::from_str(&json).unwrap();
+                    let mut out = Vec::new();
+                    walk(&v, &mut out);
+                    Outcome::Ok(out)
+                }
+                Err(_) => Outcome::Err,
+            }
+        }
+
+        fn walk(v: &serde_json::Value, out: &mut Vec<f64>) {
+            match v {
+                serde_json::Value::Null => out.push(f64::NAN),
+                serde_json::Value::Number(n) => out.push(n.as_f64().unwrap_or(f64::NAN)),
+                serde_json::Value::Array(a) => a.iter().for_each(|x| walk(x, out)),
+                serde_json::Value::Object(o) => o.values().for_each(|x| walk(x, out)),
+                _ => {}
+            }
+        }
+
+        fn p3() -> impl Strategy<Value = [f64; 3]> + Clone {
+            (hostile_f64(), hostile_f64(), hostile_f64()).prop_map(|(a, b, c)| [a, b, c])
+        }
+
+        /// Every shape constructor refuses or gives finite numbers, whatever the floats.
+        #[test]
+        fn hostile_shapes() {
+            let s = (p3(), p3(), hostile_f64(), hostile_f64(), 0usize..6);
+            check("scene::Shape constructors", s, |(a, b, r, t, which)| {
+                outcome(match which {
+                    0 => Shape::cylinder(a, b, r),
+                    1 => Shape::sphere(a, r),
+                    2 => Shape::disc(a, b, r, t),
+                    3 => Shape::elliptic_cylinder(a, b, r, t, [1.0, 0.0, 0.0]),
+                    4 => Shape::link(a, b, r),
+                    _ => Shape::telescope(a, b, r, t, t).map(|[h, _]| h),
+                })
+            });
+        }
+    }
 }
