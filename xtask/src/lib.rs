@@ -36,6 +36,7 @@ pub mod reference;
 pub mod registry;
 pub mod spans;
 pub mod urdf;
+pub mod view;
 
 pub use error::{Result, XtaskError};
 

@@ -4,7 +4,7 @@
 
 use workspace_sweep::explore::metric::{DesignError, MetricGroup};
 use workspace_sweep::figure::FigureSpec;
-use workspace_sweep::mechanism::{Mechanism, Names, Registered, Registration};
+use workspace_sweep::mechanism::{Mechanism, Names, Registered, Registration, SceneFn};
 
 use crate::design::Design;
 
@@ -23,6 +23,7 @@ impl Registration for ActuatedArm {
     const NAMES: Names = Names { canonical: "actuated-arm", aliases: &["suh"] };
     const DESIGN_TYPE: &'static str = "actuated_arm::design::Design";
     const GROUPS: &'static [MetricGroup<Design>] = crate::metrics::GROUPS;
+    const SCENE: Option<SceneFn<Design>> = Some(crate::scene::scene);
 
     fn paper_design() -> Design {
         Design::default()

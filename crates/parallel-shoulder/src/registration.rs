@@ -4,7 +4,7 @@
 
 use workspace_sweep::explore::metric::{DesignError, MetricGroup};
 use workspace_sweep::figure::FigureSpec;
-use workspace_sweep::mechanism::{Mechanism as Registry, Names, Registered, Registration};
+use workspace_sweep::mechanism::{Mechanism as Registry, Names, Registered, Registration, SceneFn};
 
 use crate::design::{Design, Mechanism};
 
@@ -24,6 +24,7 @@ impl Registration for ParallelShoulder {
     const NAMES: Names = Names { canonical: "parallel-shoulder", aliases: &["lenarcic"] };
     const DESIGN_TYPE: &'static str = "parallel_shoulder::design::Design";
     const GROUPS: &'static [MetricGroup<Mechanism>] = crate::metrics::GROUPS;
+    const SCENE: Option<SceneFn<Design>> = Some(crate::scene::scene);
 
     fn paper_design() -> Design {
         Design::default()

@@ -8,7 +8,7 @@
 //! * [`figure`]: tables with units, plots and headline numbers that mechanism crates compute and
 //!   the xtask writes out.
 //! * [`mechanism`]: the one registration a mechanism crate implements ([`mechanism::Registration`]:
-//!   names, design, figures, metric groups), and the `dyn` [`mechanism::Mechanism`] every command
+//!   names, design, figures, metric groups, 3D scene), and the `dyn` [`mechanism::Mechanism`] every command
 //!   uses.
 //! * [`explore`]: design-space exploration over any registered mechanism's metrics.
 //!
@@ -32,5 +32,6 @@ pub mod explore;
 pub mod figure;
 pub mod figures;
 pub mod mechanism;
+pub mod scene;
 pub mod sweep;
 pub mod voxel;

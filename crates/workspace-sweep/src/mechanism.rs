@@ -3,7 +3,7 @@
 //!
 //! A mechanism crate implements [`Registration`] for a unit type of its own (its names, its one
 //! design type, the paper's design, how a design is validated and prepared, its figures and its
-//! metric groups). The xtask and the Python package hold the one list of registrations, as
+//! metric groups, its 3D scene). The xtask and the Python package hold the one list of registrations, as
 //! `&'static dyn` [`Mechanism`]s made by [`Registered`]; every command (`figures`, `explore`,
 //! `urdf`, `mjcf`) finds a mechanism in it by [`Names::matches`], so each accepts the canonical
 //! names and the aliases. This crate knows no mechanism: it defines the seam.
@@ -50,7 +50,8 @@ use serde_json::Value;
 use thiserror::Error;
 
 use crate::explore::metric::{DesignError, MetricGroup, MetricResolution, MetricSpec};
-use crate::figure::FigureSpec;
+use crate::figure::{DesignFile, FigureError, FigureSpec, Resolution};
+use crate::scene::{Scene, SceneError};
 
 /// A mechanism's names: the canonical one (its crate's, or `chain`) and the aliases every
 /// command takes as well (the paper's first author).
@@ -93,6 +94,9 @@ pub trait Registration: Send + Sync + 'static {
     const DESIGN_TYPE: &'static str;
     /// Its metric groups for `cargo xtask explore` (none by default).
     const GROUPS: &'static [MetricGroup<Self::Built>] = &[];
+    /// Its 3D scene of a design at a resolution (parts, poses, clouds: what `cargo xtask view`
+    /// draws); `None` (the default): no view.
+    const SCENE: Option<SceneFn<Self::Design>> = None;
     /// The paper's design.
     fn paper_design() -> Self::Design;
     /// Validates a design and prepares it; the error names the value and its valid range.
@@ -101,6 +105,29 @@ pub trait Registration: Send + Sync + 'static {
     fn figures() -> Vec<FigureSpec> {
         Vec::new()
     }
+}
+
+/// A mechanism's scene function ([`Registration::SCENE`]).
+pub type SceneFn<D> = fn(&D, Resolution) -> Result<Scene, SceneError>;
+
+/// Why a mechanism's 3D scene could not be made.
+#[derive(Debug, Error)]
+#[non_exhaustive]
+pub enum ViewError {
+    /// The design file does not parse into the mechanism's design.
+    #[error(transparent)]
+    Design(#[from] FigureError),
+    /// The mechanism registers no scene.
+    #[error("mechanism `{0}` has no 3D view")]
+    NoView(&'static str),
+    /// The scene refused the design or its geometry.
+    #[error("{mechanism}: {source}")]
+    Scene {
+        /// The mechanism's canonical name.
+        mechanism: &'static str,
+        /// The scene's error.
+        source: SceneError,
+    },
 }
 
 /// Why a design's metrics could not be evaluated.
@@ -164,6 +191,10 @@ pub trait Mechanism: Send + Sync {
     ) -> Result<Vec<Vec<f64>>, EvaluationError>;
     /// The figures.
     fn figures(&self) -> Vec<FigureSpec>;
+    /// Whether it has a 3D view ([`Mechanism::scene`]).
+    fn has_scene(&self) -> bool;
+    /// The 3D scene of a design file's design (the paper's without one) at `res`.
+    fn scene(&self, design: Option<&DesignFile>, res: Resolution) -> Result<Scene, ViewError>;
 }
 
 impl core::fmt::Debug for dyn Mechanism {
@@ -279,5 +310,18 @@ impl<R: Registration> Mechanism for Registered<R> {
 
     fn figures(&self) -> Vec<FigureSpec> {
         R::figures()
+    }
+
+    fn has_scene(&self) -> bool {
+        R::SCENE.is_some()
+    }
+
+    fn scene(&self, design: Option<&DesignFile>, res: Resolution) -> Result<Scene, ViewError> {
+        let scene = R::SCENE.ok_or(ViewError::NoView(R::NAMES.canonical))?;
+        let d: R::Design = match design {
+            Some(f) => f.parse()?,
+            None => R::paper_design(),
+        };
+        scene(&d, res).map_err(|source| ViewError::Scene { mechanism: R::NAMES.canonical, source })
     }
 }

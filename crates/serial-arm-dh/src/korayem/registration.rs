@@ -5,7 +5,7 @@
 
 use workspace_sweep::explore::metric::{DesignError, MetricGroup};
 use workspace_sweep::figure::FigureSpec;
-use workspace_sweep::mechanism::{Mechanism, Names, Registered, Registration};
+use workspace_sweep::mechanism::{Mechanism, Names, Registered, Registration, SceneFn};
 
 use super::design::{Design, NEEDS_KORAYEM_ARM};
 use crate::urdf::ChainDesign;
@@ -29,6 +29,7 @@ impl Registration for Korayem {
     const NAMES: Names = Names { canonical: "serial-arm-dh", aliases: &["korayem"] };
     const DESIGN_TYPE: &'static str = "serial_arm_dh::korayem::Design";
     const GROUPS: &'static [MetricGroup<Design>] = super::metrics::GROUPS;
+    const SCENE: Option<SceneFn<Design>> = Some(super::scene::scene);
 
     fn paper_design() -> Design {
         Design::default()
