@@ -4,6 +4,12 @@
 //! in README.md or a file of `docs/`. `cargo xtask figures --out docs/figures` rewrites every
 //! VALUE from the new summary (in the same atomic manner as the figures); `cargo xtask figures
 //! --check` and [`check`] fail when a VALUE differs from the committed summary.
+//!
+//! An exploration's numbers are spans of the same kind over its committed `summary.json`:
+//! `<!-- explore DIR POINTER DECIMALS [percent|count] -->VALUE<!-- /explore -->`, DIR a folder
+//! of `docs/explore/`, POINTER a JSON pointer into its `summary.json` (`/objectives/0/paper`);
+//! `percent` writes the value times 100, `count` the length of the list there. `cargo xtask explore --spans` rewrites them, and
+//! [`check_explore`] (a test) fails when one differs.
 
 use std::path::{Path, PathBuf};
 
@@ -94,6 +100,92 @@ pub fn update(root: &Path, summary: &serde_json::Value) -> Result<usize> {
     Ok(changed)
 }
 
+const EXPLORE_OPEN: &str = "<!-- explore ";
+const EXPLORE_CLOSE: &str = "<!-- /explore -->";
+
+/// `text` with every explore span's value read from `docs/explore/DIR/summary.json` under `root`.
+pub fn rewrite_explore(text: &str, root: &Path, file: &Path) -> Result<String> {
+    let mut out = String::with_capacity(text.len());
+    let mut rest = text;
+    let mut summaries: std::collections::BTreeMap<String, serde_json::Value> = Default::default();
+    while let Some(start) = rest.find(EXPLORE_OPEN) {
+        let bad = |why: &str| XtaskError::Check {
+            check: "explore spans",
+            details: format!("  {}: {why}", file.display()),
+        };
+        let head_end = rest[start..].find("-->").ok_or_else(|| bad("unclosed span header"))? + start;
+        let header = &rest[start + EXPLORE_OPEN.len()..head_end];
+        let close =
+            rest[head_end..].find(EXPLORE_CLOSE).ok_or_else(|| bad("span without <!-- /explore -->"))?
+                + head_end;
+        let words: Vec<&str> = header.split_whitespace().collect();
+        let (dir, pointer, decimals, how) = match words.as_slice() {
+            [d, p, n] => (*d, *p, *n, ""),
+            [d, p, n, how @ ("percent" | "count")] => (*d, *p, *n, *how),
+            _ => return Err(bad("span header needs DIR POINTER DECIMALS [percent|count]")),
+        };
+        let decimals: usize = decimals.parse().map_err(|_| bad("decimals must be a count"))?;
+        if !dir.chars().all(|c| c.is_ascii_alphanumeric() || c == '-' || c == '_') {
+            return Err(bad("DIR must be a folder name of docs/explore/"));
+        }
+        if !summaries.contains_key(dir) {
+            let path = root.join("docs/explore").join(dir).join("summary.json");
+            let text = std::fs::read_to_string(&path).map_err(XtaskError::io("cannot read", &path))?;
+            let v = serde_json::from_str(&text).map_err(|e| bad(&format!("{}: {e}", path.display())))?;
+            summaries.insert(dir.to_string(), v);
+        }
+        let at = summaries[dir].pointer(pointer);
+        let x = match how {
+            "count" => at.and_then(serde_json::Value::as_array).map(|a| a.len() as f64),
+            _ => at.and_then(serde_json::Value::as_f64),
+        }
+        .ok_or_else(|| {
+            bad(&format!(
+                "docs/explore/{dir}/summary.json has no {} at {pointer}",
+                if how == "count" { "list" } else { "number" }
+            ))
+        })?;
+        let x = if how == "percent" { 100.0 * x } else { x };
+        out.push_str(&rest[..head_end + 3]);
+        out.push_str(&workspace_sweep::figure::format_fixed(x, decimals));
+        out.push_str(EXPLORE_CLOSE);
+        rest = &rest[close + EXPLORE_CLOSE.len()..];
+    }
+    out.push_str(rest);
+    Ok(out)
+}
+
+/// Fails when an explore span of the docs differs from its committed `summary.json`.
+pub fn check_explore(root: &Path) -> Result<()> {
+    let mut details = Vec::new();
+    for f in files(root) {
+        let Ok(text) = std::fs::read_to_string(&f) else { continue };
+        if rewrite_explore(&text, root, &f)? != text {
+            details.push(format!("  {}: an exploration number differs from its summary.json", f.display()));
+        }
+    }
+    if details.is_empty() {
+        Ok(())
+    } else {
+        details.push("  run `cargo xtask explore --spans` to rewrite them".into());
+        Err(XtaskError::Check { check: "explore spans", details: details.join("\n") })
+    }
+}
+
+/// Rewrites the explore spans of the docs, each file atomically; the count of files changed.
+pub fn update_explore(root: &Path) -> Result<usize> {
+    let mut changed = 0;
+    for f in files(root) {
+        let Ok(text) = std::fs::read_to_string(&f) else { continue };
+        let new = rewrite_explore(&text, root, &f)?;
+        if new != text {
+            crate::output::write_file_atomic(&f, new.as_bytes())?;
+            changed += 1;
+        }
+    }
+    Ok(changed)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -107,5 +199,25 @@ mod tests {
         assert_eq!(r, "Peak <!-- summary f \"peak torque\" 1 -->149.7<!-- /summary --> N m.");
         assert_eq!(rewrite(&r, &s, Path::new("x.md")).unwrap(), r);
         assert!(rewrite("<!-- summary g \"x\" 1 -->0<!-- /summary -->", &s, Path::new("x.md")).is_err());
+    }
+
+    #[test]
+    fn the_docs_exploration_numbers_are_the_committed_summaries() {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+        check_explore(&root).unwrap();
+        let t = "<!-- explore lenarcic /objectives/0/improvement_percent 0 -->1<!-- /explore -->";
+        assert_ne!(rewrite_explore(t, &root, Path::new("x.md")).unwrap(), t);
+        assert!(
+            rewrite_explore("<!-- explore ../x /a 1 -->0<!-- /explore -->", &root, Path::new("x.md"))
+                .is_err()
+        );
+        assert!(
+            rewrite_explore(
+                "<!-- explore lenarcic /nothing 1 -->0<!-- /explore -->",
+                &root,
+                Path::new("x.md")
+            )
+            .is_err()
+        );
     }
 }

@@ -37,7 +37,7 @@ pub const RECORDS: &str = "records.jsonl";
 #[derive(Debug, Clone, clap::Args)]
 pub struct ExploreArgs {
     /// The design-space file (TOML or JSON).
-    #[arg(required_unless_present_any = ["merge", "fields", "metrics", "reference", "list"])]
+    #[arg(required_unless_present_any = ["merge", "fields", "metrics", "reference", "list", "spans"])]
     pub space: Option<PathBuf>,
     /// List the mechanisms a space file can name, with their aliases.
     #[arg(long, conflicts_with_all = ["space", "merge", "fields", "metrics", "reference"])]
@@ -52,6 +52,10 @@ pub struct ExploreArgs {
     /// Print the space-file reference (docs/explore/space-file.md), or write it to --out.
     #[arg(long, conflicts_with_all = ["space", "merge"])]
     pub reference: bool,
+    /// Rewrite the exploration numbers of README.md and docs/*.md (`<!-- explore ... -->`
+    /// spans) from the committed docs/explore/*/summary.json.
+    #[arg(long, conflicts_with_all = ["space", "merge", "fields", "metrics", "reference", "list"])]
+    pub spans: bool,
     /// Output folder (default: `target/explore/<space stem>`, with -shard-I-of-N for a shard).
     #[arg(long)]
     pub out: Option<PathBuf>,
@@ -68,6 +72,11 @@ pub struct ExploreArgs {
 
 /// Runs `cargo xtask explore`.
 pub fn run(args: &ExploreArgs, root: &Path) -> Result<()> {
+    if args.spans {
+        let n = crate::spans::update_explore(root)?;
+        crate::diag!("explore: rewrote the exploration numbers of {n} file(s)");
+        return Ok(());
+    }
     if let Some(text) = describe(args, root)? {
         return match &args.out {
             Some(path) if args.reference => crate::output::write_file_atomic(path, text.as_bytes()),
