@@ -167,7 +167,7 @@ impl ActuatedArm {
 
     /// The MuJoCo MJCF model of this design (as `cargo xtask mjcf suh --design`).
     fn to_mjcf(&self) -> PyResult<String> {
-        mjcf("suh", self.arm.design())
+        mjcf(actuated_arm::mjcf::export(self.arm.design(), 0))
     }
 
     fn __repr__(&self) -> String {

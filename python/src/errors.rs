@@ -181,6 +181,16 @@ impl Classify for workspace_sweep::explore::ExploreError {
     }
 }
 
+impl Classify for workspace_sweep::export::ExportError {
+    fn kind(&self) -> Kind {
+        match self {
+            // Valid input whose output overflowed.
+            workspace_sweep::export::ExportError::NonFinite { .. } => Kind::Computation,
+            _ => Kind::Input,
+        }
+    }
+}
+
 impl Classify for workspace_sweep::figure::FigureError {
     fn kind(&self) -> Kind {
         match self {

@@ -34,7 +34,7 @@ fn korayem_urdf(body: Option<&str>) -> PyResult<String> {
 /// Korayem's arm as MJCF (`cargo xtask mjcf korayem`).
 #[pyfunction]
 fn korayem_mjcf() -> PyResult<String> {
-    xtask::mjcf::export("korayem", None, 0).map(|e| e.mjcf).map_err(errors::input)
+    design::mjcf(serial_arm_dh::korayem::mjcf::export(&serial_arm_dh::korayem::Design::default(), 0))
 }
 
 /// A test hook: panics inside the library boundary (detached, on a rayon worker when

@@ -248,7 +248,7 @@ impl ParallelShoulder {
 
     /// The MuJoCo MJCF model of this design (as `cargo xtask mjcf lenarcic --design`).
     fn to_mjcf(&self) -> PyResult<String> {
-        mjcf("lenarcic", self.m.design())
+        mjcf(parallel_shoulder::mjcf::export(self.m.design(), 0))
     }
 
     fn __repr__(&self) -> String {

@@ -4,6 +4,7 @@
 use std::path::PathBuf;
 
 use thiserror::Error;
+use workspace_sweep::export::ExportError;
 use workspace_sweep::figure::FigureError;
 
 /// Why a command failed (printed as `error: ...`, exit code 1).
@@ -123,12 +124,15 @@ pub enum XtaskError {
     /// `cargo xtask explore` failed (its message names the space file, design or shard).
     #[error("explore: {0}")]
     Explore(String),
+    /// `cargo xtask mjcf` was given a mechanism it has no MJCF model for.
+    #[error("mechanism `{0}` has no MJCF model; the models are: {models}", models = crate::mjcf::MODELS)]
+    NoMjcfModel(String),
     /// The MJCF exporter refused the model or design.
     #[error("mjcf: {0}")]
-    Mjcf(String),
-    /// The URDF writer refused the model.
+    Mjcf(#[source] ExportError),
+    /// The URDF writer refused the model or design.
     #[error("urdf: {0}")]
-    Urdf(String),
+    Urdf(#[source] ExportError),
     /// `figures --check`: the recomputed figures differ from the committed ones.
     #[error(
         "{count} committed figure file(s) differ from a fresh computation (run `cargo xtask figures --out docs/figures`):\n{details}"

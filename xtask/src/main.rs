@@ -160,14 +160,12 @@ fn mjcf(
     reference: Option<PathBuf>,
 ) -> Result<()> {
     let design = design.map(xtask::design::read_design).transpose()?;
-    let export = xtask::mjcf::export(model, design.as_ref(), poses).map_err(XtaskError::Mjcf)?;
+    let export = xtask::mjcf::export(model, design.as_ref(), poses)?;
     let out = out.unwrap_or_else(|| root.join("target/mjcf").join(format!("{model}.xml")));
     xtask::output::write_file_atomic(&out, export.mjcf.as_bytes())?;
     xtask::diag!("{model}: {}", out.display());
-    if let Some(data) = export.reference {
+    if let Some(text) = export.reference_json().map_err(XtaskError::Mjcf)? {
         let path = reference.unwrap_or_else(|| out.with_extension("json"));
-        let text =
-            serde_json::to_string(&data).map_err(|e| XtaskError::Mjcf(format!("reference data: {e}")))?;
         xtask::output::write_file_atomic(&path, (text + "\n").as_bytes())?;
         xtask::diag!("{model}: reference data -> {}", path.display());
     }

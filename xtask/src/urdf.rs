@@ -1,48 +1,42 @@
 //! `cargo xtask urdf MODEL [--design FILE] [--out FILE]`: the URDF of a serial chain (`korayem`,
 //! `chain`) or of a closed-loop mechanism's spanning tree with its cut joints (`lenarcic`,
-//! `suh`: [`crate::mjcf::to_urdf`]), on standard output (with write errors handled) or written
-//! atomically to `--out`.
+//! `suh`: `parallel_shoulder::mjcf::urdf`, `actuated_arm::mjcf::urdf`), on standard output (with
+//! write errors handled) or written atomically to `--out`.
 
 use std::io::Write;
 use std::path::Path;
 
+use workspace_sweep::export::ExportError;
+
 use crate::error::{Result, XtaskError};
+use crate::mjcf::design_or_default;
 
 /// The URDF text of `model`: `serial-arm-dh` (or `korayem`), optionally with a design; `chain`,
 /// with one; the spanning trees of the closed loops `parallel-shoulder` (or `lenarcic`) and
 /// `actuated-arm` (or `suh`), optionally with a design.
 pub fn urdf_text(model: &str, design: Option<&Path>) -> Result<String> {
-    let model = match crate::registry::resolve(model)?.names().canonical {
-        "serial-arm-dh" => "korayem",
-        "parallel-shoulder" => "lenarcic",
-        "actuated-arm" => "suh",
-        "chain" => "chain",
-        other => return Err(XtaskError::UnknownModel(other.to_string())),
-    };
-    if model == "chain" && design.is_none() {
+    let canonical = crate::registry::resolve(model)?.names().canonical;
+    if !matches!(canonical, "serial-arm-dh" | "parallel-shoulder" | "actuated-arm" | "chain") {
+        return Err(XtaskError::UnknownModel(canonical.to_string()));
+    }
+    if canonical == "chain" && design.is_none() {
         return Err(XtaskError::ChainNeedsDesign);
     }
     let design = design.map(crate::design::read_design).transpose()?;
-    let parse_err = |e: workspace_sweep::figure::FigureError| XtaskError::Urdf(e.to_string());
-    if model == "lenarcic" || model == "suh" {
-        let built = match model {
-            "lenarcic" => crate::mjcf::lenarcic::export_model(design.as_ref()),
-            _ => crate::mjcf::suh::export_model(design.as_ref()),
-        };
-        return built.and_then(|m| crate::mjcf::to_urdf::urdf_of(&m)).map_err(XtaskError::Urdf);
-    }
-    let text = match (model, design) {
-        ("korayem", design) => {
-            let d: serial_arm_dh::korayem::Design = match design {
-                Some(f) => f.parse().map_err(parse_err)?,
-                None => Default::default(),
-            };
-            serial_arm_dh::korayem::urdf::korayem_urdf(&d)
+    let design = design.as_ref();
+    let text = match canonical {
+        "parallel-shoulder" => design_or_default(design).and_then(|d| parallel_shoulder::mjcf::urdf(&d)),
+        "actuated-arm" => design_or_default(design).and_then(|d| actuated_arm::mjcf::urdf(&d)),
+        "serial-arm-dh" => design_or_default(design)
+            .and_then(|d| serial_arm_dh::korayem::urdf::korayem_urdf(&d).map_err(ExportError::design)),
+        _ => {
+            let file = design.ok_or(XtaskError::ChainNeedsDesign)?;
+            file.parse::<serial_arm_dh::urdf::ChainDesign>()
+                .map_err(ExportError::design)
+                .and_then(|d| serial_arm_dh::urdf::chain_design_urdf(&d).map_err(ExportError::design))
         }
-        (_, Some(f)) => serial_arm_dh::urdf::chain_design_urdf(&f.parse().map_err(parse_err)?),
-        (_, None) => return Err(XtaskError::ChainNeedsDesign),
     };
-    text.map_err(|e| XtaskError::Urdf(e.to_string()))
+    text.map_err(XtaskError::Urdf)
 }
 
 /// `cargo xtask urdf`: prints the text, or writes it to `out` through a temporary name.

@@ -335,7 +335,7 @@ fn suh_reference_poses_reproduce_our_kinematics() {
 fn korayem_sites_are_our_forward_kinematics() {
     let (root, _) = export("korayem", 0);
     let arm = serial_arm_dh::korayem::arm();
-    let world = xtask::mjcf::korayem::world_t_base();
+    let world = serial_arm_dh::korayem::mjcf::world_t_base();
     for k in 0..20 {
         let q = SVector::<f64, 6>::from_fn(|i, _| {
             let l = arm.limits()[i];
@@ -447,18 +447,18 @@ fn models_start_inside_their_ranges_with_keyframes() {
 #[test]
 fn bad_input_is_a_clear_error() {
     let nan = workspace_sweep::figure::DesignFile { path: "d.toml".into(), text: "h = nan".into() };
-    assert!(xtask::mjcf::export("lenarcic", Some(&nan), 10).unwrap_err().contains("h"));
+    assert!(xtask::mjcf::export("lenarcic", Some(&nan), 10).unwrap_err().to_string().contains("h"));
     let bad = workspace_sweep::figure::DesignFile { path: "d.toml".into(), text: "nonsense = 1".into() };
     assert!(xtask::mjcf::export("suh", Some(&bad), 0).is_err());
     assert!(xtask::mjcf::export("korayem", Some(&bad), 0).is_err());
-    let unknown = xtask::mjcf::export("<x>", None, 0).unwrap_err();
+    let unknown = xtask::mjcf::export("<x>", None, 0).unwrap_err().to_string();
     assert!(unknown.contains("`<x>`") && unknown.contains("parallel-shoulder (or lenarcic)"), "{unknown}");
     // The canonical names and the aliases name the same model.
     assert_eq!(
         xtask::mjcf::export("actuated-arm", None, 0).unwrap().mjcf,
         xtask::mjcf::export("suh", None, 0).unwrap().mjcf
     );
-    assert!(xtask::mjcf::export("chain", None, 0).unwrap_err().contains("no MJCF model"));
+    assert!(xtask::mjcf::export("chain", None, 0).unwrap_err().to_string().contains("no MJCF model"));
 }
 
 /// The closed loops' URDF (issue 28): the MJCF's tree, link for body, a ball as three

@@ -18,6 +18,7 @@
 //! | Sec. IV-C, `g_T^s(d_S1, ..., d_L3)` | whole-arm forward kinematics | [`arm::Arm::forward_all`], [`arm::Arm::forward_near`] |
 //! | Sec. VI | inverse kinematics to actuator lengths | [`arm::Arm::inverse`] (closed form [`chain::EquivalentChain::inverse`]) |
 //! | Figs. 3, 5, 7, 10, 12 | figures | [`figures`] |
+//! | (simulators) | MuJoCo MJCF with reference poses, the spanning tree as URDF | [`mjcf::export`], [`mjcf::urdf`] |
 //!
 //! Units: millimetres and radians inside; degrees only in design files and tables (`_deg`).
 //! Interpretation decisions are in `docs/errata.md`.
@@ -63,6 +64,7 @@ pub mod figures;
 pub mod forward;
 pub mod max_tilt;
 pub mod metrics;
+pub mod mjcf;
 pub mod registration;
 pub mod revolute;
 pub mod sensitivity;

@@ -37,6 +37,7 @@
 //! | Sec. 2, Tbs. 1-3, Eqs. (1)-(3), Fig. 1 | the human shoulder (serial model), human-to-platform map | [`human_shoulder`] |
 //! | Figs. 6-8 | registered figures | [`figures`] |
 //! | | exploration metrics, and the one registration every command uses | [`metrics`], [`registration::ParallelShoulder`] |
+//! | (simulators) | MuJoCo MJCF with reference poses, the spanning tree as URDF | [`mjcf::export`], [`mjcf::urdf`] |
 //!
 //! Lengths are in units of h (the default `Design::h = 1`) or metres ([`design::Design::physical_model`],
 //! h = 0.17 m); angles in radians. Interpretation decisions are in docs/errata.md.
@@ -56,6 +57,7 @@ pub mod interference;
 pub mod inverse;
 pub mod jacobian;
 pub mod metrics;
+pub mod mjcf;
 pub mod registration;
 pub mod sensitivity;
 pub mod survey;

@@ -11,6 +11,9 @@
 //!   names, design, figures, metric groups), and the `dyn` [`mechanism::Mechanism`] every command
 //!   uses.
 //! * [`explore`]: design-space exploration over any registered mechanism's metrics.
+//! * [`export`]: the simulator exports' general machinery (the XML element builder, MJCF
+//!   pieces and keyframes, the telescopic leg of a closed loop, the MJCF tree as URDF, and
+//!   [`export::ExportError`]); each mechanism's builder lives in its own crate.
 //!
 //! **Invariant:** every result is bit-identical whatever the thread count: chunks are fixed
 //! ([`sweep::CHUNK`]) and merged in index order; voxel sets are emitted sorted.
@@ -29,6 +32,7 @@
 //! ```
 
 pub mod explore;
+pub mod export;
 pub mod figure;
 pub mod figures;
 pub mod mechanism;

@@ -11,6 +11,7 @@
 //! | [`anthropometry`] | Sec. "Dynamics" | de Leva's segment parameters as link inertias |
 //! | [`torques`] | Eq. (5-1), Fig. 7 | torques along the propulsion path |
 //! | [`urdf`] | — | Korayem's arm as URDF (with a z-up world link) |
+//! | [`mjcf`] | — | Korayem's arm as MuJoCo MJCF, with reference states (our RNEA torques and CRBA mass matrix) |
 //! | [`figures`] | Figs. 3, 4, 5, 7 | the figures for `cargo xtask figures` |
 
 pub mod anthropometry;
@@ -19,6 +20,7 @@ pub mod closed_form;
 pub mod design;
 pub mod figures;
 pub mod metrics;
+pub mod mjcf;
 pub mod model;
 pub mod path;
 pub mod registration;

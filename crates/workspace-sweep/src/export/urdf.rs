@@ -23,28 +23,47 @@
 use nalgebra::{Isometry3, Rotation3, Translation3, UnitQuaternion, Vector3};
 use std::fmt::Write as _;
 
-use super::xml::{Element, escape, num};
+use super::ExportError;
+use super::xml::{Element, escape, holds_non_finite, num};
 
 /// The `effort` and `velocity` URDF requires in every `<limit>` (not part of the papers' models).
 pub const LIMIT_EFFORT_VELOCITY: (f64, f64) = (1000.0, 10.0);
 
-fn nums_of(e: &Element, key: &str, n: usize) -> Result<Option<Vec<f64>>, String> {
+type Result<T> = core::result::Result<T, ExportError>;
+
+fn nums_of(e: &Element, key: &str, n: usize) -> Result<Option<Vec<f64>>> {
     let Some(text) = e.get(key) else { return Ok(None) };
     let v: Vec<f64> = text
         .split_whitespace()
-        .map(|x| x.parse::<f64>().map_err(|err| format!("{}: {key} = {text:?}: {err}", e.name())))
-        .collect::<Result<_, _>>()?;
+        .map(|x| {
+            x.parse::<f64>().map_err(|source| ExportError::AttributeNumber {
+                element: e.name().into(),
+                key: key.into(),
+                value: text.into(),
+                source,
+            })
+        })
+        .collect::<Result<_>>()?;
     if v.len() != n {
-        return Err(format!("{} {key}: {} numbers, not {n}", e.name(), v.len()));
+        return Err(ExportError::AttributeCount {
+            element: e.name().into(),
+            key: key.into(),
+            count: v.len(),
+            expected: n,
+        });
     }
     Ok(Some(v))
 }
 
-fn vec3(e: &Element, key: &str) -> Result<Vector3<f64>, String> {
+fn missing(element: &str, missing: &'static str) -> ExportError {
+    ExportError::Missing { element: element.into(), missing }
+}
+
+fn vec3(e: &Element, key: &str) -> Result<Vector3<f64>> {
     Ok(nums_of(e, key, 3)?.map_or_else(Vector3::zeros, |v| Vector3::new(v[0], v[1], v[2])))
 }
 
-fn placement(e: &Element) -> Result<Isometry3<f64>, String> {
+fn placement(e: &Element) -> Result<Isometry3<f64>> {
     let q = nums_of(e, "quat", 4)?.map_or_else(UnitQuaternion::identity, |q| {
         UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(q[0], q[1], q[2], q[3]))
     });
@@ -72,12 +91,12 @@ fn z_onto(d: &Vector3<f64>) -> UnitQuaternion<f64> {
     UnitQuaternion::from_rotation_matrix(&r)
 }
 
-fn inertial(e: &Element) -> Result<String, String> {
-    let mass = nums_of(e, "mass", 1)?.ok_or("an inertial without mass")?[0];
+fn inertial(e: &Element) -> Result<String> {
+    let mass = nums_of(e, "mass", 1)?.ok_or_else(|| missing("an inertial", "mass"))?[0];
     let (i, rot) = if let Some(d) = nums_of(e, "diaginertia", 3)? {
         ([d[0], d[1], d[2], 0.0, 0.0, 0.0], placement(e)?.rotation)
     } else {
-        let f = nums_of(e, "fullinertia", 6)?.ok_or("an inertial without inertia")?;
+        let f = nums_of(e, "fullinertia", 6)?.ok_or_else(|| missing("an inertial", "inertia"))?;
         ([f[0], f[1], f[2], f[3], f[4], f[5]], UnitQuaternion::identity())
     };
     let at = Isometry3::from_parts(Translation3::from(vec3(e, "pos")?), rot);
@@ -95,12 +114,12 @@ fn inertial(e: &Element) -> Result<String, String> {
 }
 
 /// A geom's shapes: (placement, URDF geometry), capsules as a cylinder and two spheres.
-fn shapes(g: &Element) -> Result<Vec<(Isometry3<f64>, String)>, String> {
+fn shapes(g: &Element) -> Result<Vec<(Isometry3<f64>, String)>> {
     let size = |n| nums_of(g, "size", n);
     Ok(match g.get("type").unwrap_or("sphere") {
         "capsule" => {
-            let r = size(1)?.ok_or("a capsule without size")?[0];
-            let f = nums_of(g, "fromto", 6)?.ok_or("a capsule without fromto")?;
+            let r = size(1)?.ok_or_else(|| missing("a capsule", "size"))?[0];
+            let f = nums_of(g, "fromto", 6)?.ok_or_else(|| missing("a capsule", "fromto"))?;
             let (a, b) = (Vector3::new(f[0], f[1], f[2]), Vector3::new(f[3], f[4], f[5]));
             let ball = format!("<sphere radius=\"{}\"/>", num(r));
             let mut out = vec![
@@ -115,14 +134,14 @@ fn shapes(g: &Element) -> Result<Vec<(Isometry3<f64>, String)>, String> {
             out
         }
         "cylinder" => {
-            let s = size(2)?.ok_or("a cylinder without size")?;
+            let s = size(2)?.ok_or_else(|| missing("a cylinder", "size"))?;
             vec![(
                 placement(g)?,
                 format!("<cylinder radius=\"{}\" length=\"{}\"/>", num(s[0]), num(2.0 * s[1])),
             )]
         }
         "sphere" => {
-            let s = size(1)?.ok_or("a sphere without size")?;
+            let s = size(1)?.ok_or_else(|| missing("a sphere", "size"))?;
             vec![(placement(g)?, format!("<sphere radius=\"{}\"/>", num(s[0])))]
         }
         // Planes and meshes are scenery or need files: left out.
@@ -148,7 +167,7 @@ impl Writer {
         format!("colour_{i}")
     }
 
-    fn link(&mut self, name: &str, body: Option<&Element>) -> Result<(), String> {
+    fn link(&mut self, name: &str, body: Option<&Element>) -> Result<()> {
         let _ = writeln!(self.out, "  <link name=\"{}\">", escape(name));
         if let Some(b) = body {
             for c in b.child_elements() {
@@ -213,14 +232,14 @@ impl Writer {
     }
 
     /// Body `b` under link `parent`: its joint (or joints), its link, its sites, its children.
-    fn body(&mut self, b: &Element, parent: &str) -> Result<(), String> {
-        let name = b.get("name").ok_or("a body without a name")?;
+    fn body(&mut self, b: &Element, parent: &str) -> Result<()> {
+        let name = b.get("name").ok_or_else(|| missing("a body", "a name"))?;
         let at = placement(b)?;
         let joints: Vec<&Element> = b.child_elements().iter().filter(|c| c.name() == "joint").collect();
         match joints.as_slice() {
             [] => self.joint(&format!("{name}_fixed"), "fixed", parent, name, &at, &Vector3::z(), None),
             [j] => {
-                let jn = j.get("name").ok_or("a joint without a name")?;
+                let jn = j.get("name").ok_or_else(|| missing("a joint", "a name"))?;
                 let axis = vec3(j, "axis").map(|a| if a == Vector3::zeros() { Vector3::z() } else { a })?;
                 let reference = nums_of(j, "ref", 1)?.map_or(0.0, |r| r[0]);
                 let range = nums_of(j, "range", 2)?;
@@ -232,7 +251,7 @@ impl Writer {
                     }
                     "slide" => {
                         let zero = at * Translation3::from(axis.normalize() * -reference);
-                        let range = range.ok_or_else(|| format!("slide {jn} without a range"))?;
+                        let range = range.ok_or_else(|| missing(&format!("slide {jn}"), "a range"))?;
                         self.joint(jn, "prismatic", parent, name, &zero, &axis, Some(range));
                     }
                     "ball" => {
@@ -244,16 +263,26 @@ impl Writer {
                         self.link(&ly, None)?;
                         self.joint(&format!("{jn}_z"), "continuous", &ly, name, &id, &Vector3::z(), None);
                     }
-                    other => return Err(format!("joint {jn}: type {other} has no URDF form here")),
+                    other => {
+                        return Err(ExportError::NoUrdfForm {
+                            element: format!("joint {jn}"),
+                            what: format!("type {other}"),
+                        });
+                    }
                 }
             }
-            _ => return Err(format!("body {name}: more than one joint")),
+            _ => {
+                return Err(ExportError::NoUrdfForm {
+                    element: format!("body {name}"),
+                    what: "more than one joint".into(),
+                });
+            }
         }
         self.link(name, Some(b))?;
         for c in b.child_elements() {
             match c.name() {
                 "site" => {
-                    let s = c.get("name").ok_or("a site without a name")?;
+                    let s = c.get("name").ok_or_else(|| missing("a site", "a name"))?;
                     self.joint(&format!("{s}_fixed"), "fixed", name, s, &placement(c)?, &Vector3::z(), None);
                     self.link(s, None)?;
                 }
@@ -265,21 +294,25 @@ impl Writer {
     }
 }
 
-/// The URDF text of an MJCF model (as [`super::lenarcic::model`] and [`super::suh::model`] build
-/// it): see the module doc. Errors on what has no URDF form here (a body with two joints, a
-/// free joint, a slide without a range).
-pub fn urdf_of(model: &Element) -> Result<String, String> {
+/// The URDF text of an MJCF model (as the closed loops' builders, `parallel_shoulder::mjcf` and
+/// `actuated_arm::mjcf`, build it): see the module doc. Errors on what has no URDF form here (a
+/// body with two joints, a free joint, a slide without a range) and on a non-finite number.
+pub fn urdf_of(model: &Element) -> Result<String> {
     let name = model.get("model").unwrap_or("model");
     let mut w = Writer { out: String::new(), materials: Vec::new() };
     w.link("world", None)?;
-    let world = model.child_elements().iter().find(|e| e.name() == "worldbody").ok_or("no worldbody")?;
+    let world = model
+        .child_elements()
+        .iter()
+        .find(|e| e.name() == "worldbody")
+        .ok_or_else(|| missing("a model", "a worldbody"))?;
     for b in world.child_elements().iter().filter(|e| e.name() == "body") {
         w.body(b, "world")?;
     }
     let mut closures = String::new();
     for eq in model.child_elements().iter().filter(|e| e.name() == "equality") {
         for c in eq.child_elements().iter().filter(|e| e.name() == "connect") {
-            let field = |k: &str| c.get(k).map(escape).ok_or_else(|| format!("a connect without {k}"));
+            let field = |k: &'static str| c.get(k).map(escape).ok_or_else(|| missing("a connect", k));
             let _ = writeln!(
                 closures,
                 "  <loop_closure name=\"{}\" frame1=\"{}\" frame2=\"{}\" type=\"point\"/>",
@@ -303,8 +336,8 @@ pub fn urdf_of(model: &Element) -> Result<String, String> {
     out.push_str(&w.out);
     out.push_str(&closures);
     out.push_str("</robot>\n");
-    if out.split(|c: char| c == '"' || c.is_whitespace()).any(|t| t == super::xml::NON_FINITE) {
-        return Err(format!("the {name} URDF would hold a non-finite number; check the design's magnitudes"));
+    if holds_non_finite(&out) {
+        return Err(ExportError::NonFinite { what: format!("the {name} URDF") });
     }
     Ok(out)
 }

@@ -1,9 +1,10 @@
 //! A small XML element builder for MJCF: attributes in insertion order, text escaped, numbers in
-//! their shortest round-trip form (so a model reproduces our kinematics to the last bit).
+//! their shortest round-trip form (so a model reproduces the kinematics to the last bit).
 
 use std::fmt::Write as _;
 
-/// What [`num`] writes for a non-finite number (MuJoCo rejects it; `export` refuses it first).
+/// What [`num`] writes for a non-finite number (MuJoCo rejects it; [`super::Export::checked`]
+/// refuses it first).
 pub const NON_FINITE: &str = "nan";
 
 /// A number as MJCF reads it: the shorter of Rust's shortest round-trip decimal and its
@@ -13,7 +14,7 @@ pub const NON_FINITE: &str = "nan";
 /// number is written as `nan`, which MuJoCo rejects at load time rather than silently.
 ///
 /// ```
-/// use xtask::mjcf::xml::num;
+/// use workspace_sweep::export::xml::num;
 /// assert_eq!(num(0.25), "0.25");
 /// assert_eq!(num(-0.0), "0");
 /// assert_eq!(num(1e-20), "1e-20");
@@ -32,6 +33,11 @@ pub fn num(x: f64) -> String {
     if sci.len() < plain.len() { sci } else { plain }
 }
 
+/// Whether an XML text holds a [`NON_FINITE`] token (an attribute value or a word of one).
+pub fn holds_non_finite(text: &str) -> bool {
+    text.split(|c: char| c == '"' || c.is_whitespace()).any(|t| t == NON_FINITE)
+}
+
 /// Several numbers separated by spaces.
 pub fn nums(xs: &[f64]) -> String {
     xs.iter().map(|&x| num(x)).collect::<Vec<_>>().join(" ")
@@ -40,7 +46,7 @@ pub fn nums(xs: &[f64]) -> String {
 /// `text` escaped for an attribute value or element text.
 ///
 /// ```
-/// assert_eq!(xtask::mjcf::xml::escape("a<b & \"c\" 'd'>"), "a&lt;b &amp; &quot;c&quot; &apos;d&apos;&gt;");
+/// assert_eq!(workspace_sweep::export::xml::escape("a<b & \"c\" 'd'>"), "a&lt;b &amp; &quot;c&quot; &apos;d&apos;&gt;");
 /// ```
 pub fn escape(text: &str) -> String {
     let mut out = String::with_capacity(text.len());

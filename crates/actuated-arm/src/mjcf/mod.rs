@@ -1,10 +1,12 @@
-//! Suh, Deacon and Keller's closed-loop arm as MJCF, in metres (the paper's millimetres / 1000).
+//! Suh, Deacon and Keller's closed-loop arm as MuJoCo MJCF ([`export`], [`model`]), in metres
+//! (the paper's millimetres / 1000), and its spanning tree as URDF ([`urdf`]), from the general
+//! pieces of `workspace_sweep::export`.
 //!
 //! **Structure** (names are the contract, README.md "Simulators"):
 //! * `base` (fixed): the shoulder frame s, the base plate, sites `base_r1..base_r3` at r_i^s;
 //! * `upper_arm` (frame e) on the ball joint `upper_arm_ball` at the spherical joint, sites
 //!   `upper_arm_r1..r3` at r_i^e (Sec. III-B), tied to the shoulder legs `shoulder_1..shoulder_3`
-//!   ([`super::leg::Leg`], from r_i^s);
+//!   ([`Leg`], from r_i^s);
 //! * `forearm` (DH frame 1) on the hinge `elbow` (value DH θ_1 = θ_elbow + 180°), driven by the
 //!   legs `elbow_l1`, `elbow_l2` from the upper arm (r_1^e, r_2^e) to the forearm sites
 //!   `forearm_l1`, `forearm_l2` (r_1^f, r_2^f; Sec. III-C);
@@ -16,7 +18,7 @@
 //!   on the legs' slides (control = length in m) and `wrist_servo` on its hinge (rad).
 //!
 //! **The drives' planes.** A drive's points are 2-D, in the plane normal to its joint axis
-//! ([`actuated_arm::revolute`]): the elbow's in the pre-joint frame of DH link 1 (y up the upper
+//! ([`crate::revolute`]): the elbow's in the pre-joint frame of DH link 1 (y up the upper
 //! arm: r_1^e = (31.75, 270) is 270 mm above the elbow), the wrist's in that of DH link 3 turned
 //! by π (y along the forearm towards the wrist: r_3^f = (31.75, −200) is 200 mm before it). The
 //! moving point turns with the joint's design angle, so every drive's length is the crate's
@@ -30,20 +32,25 @@
 //! design cannot reach in stroke is left out, named in a comment). Gravity along +z of s (the straight arm hangs
 //! along e's z); the base is turned by π about x under a z-up world, as for Korayem.
 //!
-//! Only this file calls `actuated_arm` (see [`SuhArm`]).
+//! The arm's geometry comes from the crate's public API only (`geometry::SuhArm`).
+//!
+//! ```
+//! let e = actuated_arm::mjcf::export(&actuated_arm::Design::default(), 5).unwrap();
+//! assert!(e.mjcf.contains("<joint name=\"upper_arm_ball\" type=\"ball\"/>"));
+//! assert_eq!(e.reference.unwrap()["dynamic"].as_array().unwrap().len(), 1);
+//! ```
 
-use actuated_arm::Design;
 use nalgebra::{Isometry3, Rotation3, Vector3};
 use serde_json::{Value, json};
-use workspace_sweep::figure::DesignFile;
-
-use super::leg::Leg;
-use super::scene::{self, Key};
-use super::xml::Element;
-use super::{
-    Export, GRAVITY, arr, body_at, capsule, closed_loop_option, cylinder_inertial, design_or, header, hinge,
+use workspace_sweep::export::leg::Leg;
+use workspace_sweep::export::mjcf::{
+    self as scene, Key, arr, body_at, capsule, closed_loop_option, cylinder_inertial, header, hinge,
     position, quat, site,
 };
+use workspace_sweep::export::xml::Element;
+use workspace_sweep::export::{Export, ExportError, GRAVITY, Source, check_poses, commanded};
+
+use crate::Design;
 
 /// Metres per millimetre: the model is in metres.
 pub const M_PER_MM: f64 = 1e-3;
@@ -76,10 +83,11 @@ pub const SERVO_KP: f64 = 1.0e3;
 pub const SERVO_KV: f64 = 20.0;
 /// The servo's armature (kg m²).
 pub const SERVO_ARMATURE: f64 = 0.1;
-/// `solref` and `solimp` of the loop closures (as Lenarčič's).
-pub const SOLREF: [f64; 2] = super::lenarcic::SOLREF;
-/// `solimp` of the loop closures.
-pub const SOLIMP: [f64; 5] = super::lenarcic::SOLIMP;
+/// `solref` of the loop closures (as Lenarčič's model, `parallel_shoulder::mjcf::SOLREF`): a
+/// 2 ms time constant, critically damped.
+pub const SOLREF: [f64; 2] = [0.002, 1.0];
+/// `solimp` of the loop closures (as Lenarčič's model): impedance 0.9999.
+pub const SOLIMP: [f64; 5] = [0.9999, 0.9999, 0.001, 0.5, 2.0];
 /// The slides' joint range: the stroke times these factors (a limit engaging in simulation
 /// would fight the actuator); the control range is the stroke.
 pub const STROKE_SLACK: (f64, f64) = (0.95, 1.05);
@@ -90,22 +98,20 @@ pub const DENSITY: f64 = 1000.0;
 pub const KEY_INSET: f64 = 0.02;
 
 mod geometry;
-use geometry::in_frame;
-pub use geometry::{Config, SuhArm};
+use geometry::{Config, SuhArm, in_frame};
 
 struct Built {
     root: Element,
     legs: Vec<(Leg, String)>,
 }
 
-fn legs_at(s: &SuhArm, n: &Config) -> Result<Vec<(Leg, String)>, String> {
+fn legs_at(s: &SuhArm, n: &Config) -> Result<Vec<(Leg, String)>, ExportError> {
     let d = s.design();
-    let (base, plat, drives) = s.points(n)?;
-    let p = s.placed(n)?;
+    let (base, plat, drives) = s.points(n).map_err(ExportError::at_pose("neutral"))?;
+    let p = s.placed(n).map_err(ExportError::at_pose("neutral"))?;
     let r = 0.5 * d.bodies.actuator_diameter_mm * M_PER_MM;
-    let stroke_range =
-        |st: actuated_arm::design::Stroke| (st.min_mm * M_PER_MM * 0.95, st.max_mm * M_PER_MM * 1.05);
-    let part = |st: actuated_arm::design::Stroke| 0.98 * st.min_mm * M_PER_MM;
+    let stroke_range = |st: crate::design::Stroke| (st.min_mm * M_PER_MM * 0.95, st.max_mm * M_PER_MM * 1.05);
+    let part = |st: crate::design::Stroke| 0.98 * st.min_mm * M_PER_MM;
     let mut out = Vec::new();
     for i in 0..3 {
         out.push((
@@ -158,7 +164,7 @@ fn local(frame: &Isometry3<f64>, p: &Vector3<f64>) -> [f64; 3] {
 fn link_inertial(a: [f64; 3], b: [f64; 3], radius: f64) -> Element {
     let (va, vb) = (Vector3::from(a), Vector3::from(b));
     let len = (vb - va).norm().max(radius);
-    let rot = super::z_to(&(vb - va)).unwrap_or_else(|_| Rotation3::identity());
+    let rot = scene::z_to(&(vb - va)).unwrap_or_else(|_| Rotation3::identity());
     let mid = (va + vb) * 0.5;
     let (inertial, _) = cylinder_inertial(DENSITY, radius, len, arr(&mid));
     inertial.nums("quat", &quat(&rot))
@@ -171,15 +177,17 @@ const WRIST_LINK_M: f64 = 0.05;
 const SKIN: &str = "0.85 0.7 0.6 1";
 
 /// The forearm with the servo's wrist link, the wrist drive and the hand (DH frames 1-3).
-fn forearm(s: &SuhArm, n: &Config, legs: &[(Leg, String)]) -> Result<Element, String> {
-    let (p, (_, _, drives)) = (s.placed(n)?, s.points(n)?);
+fn forearm(s: &SuhArm, n: &Config, legs: &[(Leg, String)]) -> Result<Element, ExportError> {
+    let at_neutral = ExportError::at_pose::<crate::ArmError>;
+    let (p, (_, _, drives)) =
+        (s.placed(n).map_err(at_neutral("neutral"))?, s.points(n).map_err(at_neutral("neutral"))?);
     let (one_to_2, hand_end) =
         ((p.f1.inverse() * p.f2).translation.vector, (p.f3.inverse() * p.tool).translation.vector);
     let b = BONE_RADIUS;
     let [w0, w1] = s.arm.wrist().range();
     let wrist_range = [
-        s.arm.theta3_of_wrist(w0).map_err(|e| e.to_string())?,
-        s.arm.theta3_of_wrist(w1).map_err(|e| e.to_string())?,
+        s.arm.theta3_of_wrist(w0).map_err(ExportError::design)?,
+        s.arm.theta3_of_wrist(w1).map_err(ExportError::design)?,
     ];
     let hand = body_at("hand", &p.f2, &p.f3)
         .child(link_inertial([0.0; 3], arr(&hand_end), 0.5 * b))
@@ -197,8 +205,8 @@ fn forearm(s: &SuhArm, n: &Config, legs: &[(Leg, String)]) -> Result<Element, St
     wrist_link.push(hand);
     let [e0, e1] = s.arm.elbow().range();
     let elbow_range = [
-        s.arm.theta1_of_elbow(e0).map_err(|e| e.to_string())?,
-        s.arm.theta1_of_elbow(e1).map_err(|e| e.to_string())?,
+        s.arm.theta1_of_elbow(e0).map_err(ExportError::design)?,
+        s.arm.theta1_of_elbow(e1).map_err(ExportError::design)?,
     ];
     Ok(body_at("forearm", &p.e, &p.f1)
         .child(link_inertial([0.0; 3], arr(&one_to_2), b))
@@ -210,8 +218,8 @@ fn forearm(s: &SuhArm, n: &Config, legs: &[(Leg, String)]) -> Result<Element, St
 }
 
 /// The upper arm on its ball, with the elbow drives and the forearm.
-fn upper_arm(s: &SuhArm, n: &Config, legs: &[(Leg, String)]) -> Result<Element, String> {
-    let p = s.placed(n)?;
+fn upper_arm(s: &SuhArm, n: &Config, legs: &[(Leg, String)]) -> Result<Element, ExportError> {
+    let p = s.placed(n).map_err(ExportError::at_pose("neutral"))?;
     let e_to_1 = (p.e.inverse() * p.f1).translation.vector;
     let mut upper = body_at("upper_arm", &Isometry3::identity(), &p.e)
         .child(link_inertial([0.0; 3], arr(&e_to_1), BONE_RADIUS))
@@ -233,9 +241,9 @@ fn world_t_s() -> Isometry3<f64> {
 }
 
 /// The fixed base: plate, ball, the sites r_i^s, the shoulder legs and the arm.
-fn base(s: &SuhArm, n: &Config, legs: &[(Leg, String)]) -> Result<Element, String> {
+fn base(s: &SuhArm, n: &Config, legs: &[(Leg, String)]) -> Result<Element, ExportError> {
     let d = s.design();
-    let (base_pts, _, _) = s.points(n)?;
+    let (base_pts, _, _) = s.points(n).map_err(ExportError::at_pose("neutral"))?;
     let (r_plate, t_plate) = (d.bodies.base_radius_mm * M_PER_MM, d.bodies.plate_thickness_mm * M_PER_MM);
     let (_, plate_mass) = cylinder_inertial(DENSITY, r_plate, t_plate, [0.0; 3]);
     let mut base = Element::new("body")
@@ -267,9 +275,9 @@ fn base(s: &SuhArm, n: &Config, legs: &[(Leg, String)]) -> Result<Element, Strin
     Ok(base)
 }
 
-fn build(s: &SuhArm) -> Result<Built, String> {
-    let n = s.neutral()?;
-    s.actuators(&n)?;
+fn build(s: &SuhArm) -> Result<Built, ExportError> {
+    let n = s.neutral().map_err(ExportError::at_pose("neutral"))?;
+    s.actuators(&n).map_err(ExportError::at_pose("neutral"))?;
     let legs = legs_at(s, &n)?;
     let g = world_t_s().rotation * Vector3::new(0.0, 0.0, GRAVITY);
     let mut root = header(
@@ -281,7 +289,7 @@ fn build(s: &SuhArm) -> Result<Built, String> {
     );
     // The arm hangs from the shoulder (the world origin): the floor lies 5 cm below its reach,
     // the sum of its links' lengths at the default configuration.
-    let p = s.placed(&n)?;
+    let p = s.placed(&n).map_err(ExportError::at_pose("neutral"))?;
     let reach = [(p.e, p.f1), (p.f1, p.f2), (p.f2, p.f3), (p.f3, p.tool)]
         .iter()
         .map(|(a, b)| (b.translation.vector - a.translation.vector).norm())
@@ -309,20 +317,21 @@ fn build(s: &SuhArm) -> Result<Built, String> {
     act.push(position("wrist_servo", "wrist_servo", SERVO_KP, SERVO_KV, s.arm.servo_range()));
     root.push(act);
     let (mut keys, mut skipped) = (Vec::new(), Vec::new());
-    for (name, c) in key_configs(s)? {
-        let key = s.actuators(&c).and_then(|(lengths, servo)| {
+    for (name, c) in key_configs(s).map_err(ExportError::at_pose("keyframes"))? {
+        let key = || -> Result<Key, Source> {
+            let (lengths, servo) = s.actuators(&c)?;
             let (qpos, _) = pose_values(s, &legs, &c)?;
             let mut ctrl = lengths.to_vec();
             ctrl.push(servo);
-            Key::from_json(&name, &qpos, ctrl)
-        });
-        match key {
+            Ok(Key::from_json(&name, &qpos, ctrl)?)
+        };
+        match key() {
             Ok(k) => keys.push(k),
             // A user's design may not reach one of the paper's poses in stroke: that keyframe
             // is left out and named in a comment (`home` is the default configuration, checked
             // in stroke above).
             Err(e) if name != "home" => skipped.push(format!("{name} ({e})")),
-            Err(e) => return Err(e),
+            Err(source) => return Err(ExportError::Pose { pose: "keyframe home".into(), source }),
         }
     }
     let mut keyframe = scene::keyframes(&root, &keys)?;
@@ -334,7 +343,7 @@ fn build(s: &SuhArm) -> Result<Built, String> {
 }
 
 /// The keyframes' configurations (see the module doc).
-fn key_configs(s: &SuhArm) -> Result<Vec<(String, Config)>, String> {
+fn key_configs(s: &SuhArm) -> crate::Result<Vec<(String, Config)>> {
     let n = s.neutral()?;
     let shoulder = n.joints.shoulder;
     let inset = |r: [f64; 2]| {
@@ -353,13 +362,19 @@ fn key_configs(s: &SuhArm) -> Result<Vec<(String, Config)>, String> {
     ])
 }
 
-/// The MJCF model of the arm.
-pub fn model(s: &SuhArm) -> Result<Element, String> {
-    Ok(build(s)?.root)
+/// The MJCF model alone, as an element tree.
+pub fn model(design: &Design) -> Result<Element, ExportError> {
+    Ok(build(&SuhArm::new(design)?)?.root)
+}
+
+/// The URDF of the model's spanning tree, the cut joints as `loop_closure` elements
+/// (`workspace_sweep::export::urdf::urdf_of` of [`model`]).
+pub fn urdf(design: &Design) -> Result<String, ExportError> {
+    workspace_sweep::export::urdf::urdf_of(&model(design)?)
 }
 
 /// Every joint value of a configuration, by name, and the bodies' orientations in s.
-fn pose_values(s: &SuhArm, legs: &[(Leg, String)], c: &Config) -> Result<(Value, Value), String> {
+fn pose_values(s: &SuhArm, legs: &[(Leg, String)], c: &Config) -> Result<(Value, Value), Source> {
     let p = s.placed(c)?;
     let n = s.placed(&s.neutral()?)?;
     let (base, plat, drives) = s.points(c)?;
@@ -399,33 +414,38 @@ fn ctrl(lengths: &[f64; 6], servo: f64) -> Value {
     Value::Object(m)
 }
 
-/// The model alone, for `cargo xtask urdf suh`.
-pub fn export_model(design: Option<&DesignFile>) -> Result<Element, String> {
-    model(&SuhArm::new(&design_or(design, Design::default())?)?)
-}
-
-/// `cargo xtask mjcf suh`: the model, `poses` static poses and `poses / 5` commanded ones.
-pub fn export(design: Option<&DesignFile>, poses: usize) -> Result<Export, String> {
-    let d: Design = design_or(design, Design::default())?;
-    let s = SuhArm::new(&d)?;
+/// The model, `poses` static poses and `poses / 5` commanded ones (at least one).
+///
+/// Errors: `poses` above [`workspace_sweep::export::MAX_POSES`], a design that does not
+/// build or whose default configuration is out of stroke, a pose the kinematics cannot solve,
+/// a non-finite number in the output.
+pub fn export(design: &Design, poses: usize) -> Result<Export, ExportError> {
+    check_poses(poses)?;
+    let s = SuhArm::new(design)?;
     let built = build(&s)?;
     let mjcf = built.root.to_document();
     if poses == 0 {
-        return Ok(Export { mjcf, reference: None });
+        return Export { mjcf, reference: None }.checked(NAME);
     }
+    let pose_err = |label: &str| {
+        let label = label.to_owned();
+        move |source| ExportError::Pose { pose: label, source }
+    };
     let mut statics = Vec::with_capacity(poses);
     for i in 0..poses as u64 {
-        let c = s.random(STATIC_SEED, i)?;
-        let (lengths, servo) = s.actuators(&c)?;
-        let (qpos, bodies) = pose_values(&s, &built.legs, &c)?;
+        let label = format!("static {i}");
+        let c = s.random(STATIC_SEED, i, &label)?;
+        let (lengths, servo) = s.actuators(&c).map_err(ExportError::at_pose(&label))?;
+        let (qpos, bodies) = pose_values(&s, &built.legs, &c).map_err(pose_err(&label))?;
         statics.push(json!({ "ctrl": ctrl(&lengths, servo), "bodies": bodies, "qpos": qpos }));
     }
     let mut dynamics = Vec::new();
-    for i in 0..super::commanded(poses) as u64 {
-        let c = s.random(DYNAMIC_SEED, i)?;
-        let (lengths, servo) = s.actuators(&c)?;
-        let tracked = s.forward(&lengths, servo)?;
-        let (_, bodies) = pose_values(&s, &built.legs, &tracked)?;
+    for i in 0..commanded(poses) as u64 {
+        let label = format!("commanded {i}");
+        let c = s.random(DYNAMIC_SEED, i, &label)?;
+        let (lengths, servo) = s.actuators(&c).map_err(ExportError::at_pose(&label))?;
+        let tracked = s.forward(&lengths, servo, &label)?;
+        let (_, bodies) = pose_values(&s, &built.legs, &tracked).map_err(pose_err(&label))?;
         dynamics.push(json!({ "ctrl": ctrl(&lengths, servo), "bodies": bodies }));
     }
     let closures: Vec<[String; 2]> = built.legs.iter().map(|(l, tip)| [l.tip(), tip.clone()]).collect();
@@ -436,5 +456,8 @@ pub fn export(design: Option<&DesignFile>, poses: usize) -> Result<Export, Strin
         "static": statics,
         "dynamic": dynamics,
     });
-    Ok(Export { mjcf, reference: Some(reference) })
+    Export { mjcf, reference: Some(reference) }.checked(NAME)
 }
+
+/// The model's name in errors.
+const NAME: &str = "actuated-arm";

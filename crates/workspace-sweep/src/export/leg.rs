@@ -3,21 +3,22 @@
 //! `equality connect` ties to the moving body.
 //!
 //! Frames: the housing body sits at the anchor with its local z along the leg's neutral
-//! direction (the shortest rotation from z, [`super::z_to`]); the rod body sits on that axis
+//! direction (the shortest rotation from z, [`super::mjcf::z_to`]); the rod body sits on that axis
 //! at the neutral length, and the slide joint's `ref` is the neutral length, so **the slide's
 //! joint value is the leg length** (anchor to tip) in the model's unit. A pose sets the ball
 //! joint to `z_to(neutral)ᵀ z_to(current)` ([`Leg::qpos`]) and the slide to the length.
 //!
 //! Inertias: housing and rod are uniform solid cylinders of the leg's density
-//! ([`super::cylinder_inertial`]), the housing from the anchor outwards, the rod from the tip
+//! ([`super::mjcf::cylinder_inertial`]), the housing from the anchor outwards, the rod from the tip
 //! inwards. A telescopic leg spins freely about its own axis (a ball at one end, a point
 //! contact at the other); the spin carries no load and the cylinders' axial inertia keeps it
 //! well-posed.
 
 use nalgebra::{Rotation3, Vector3};
 
+use super::ExportError;
+use super::mjcf::{arr, capsule, cylinder_inertial, quat, site, z_to};
 use super::xml::Element;
-use super::{arr, capsule, cylinder_inertial, quat, site, z_to};
 
 /// One telescopic leg.
 #[derive(Debug, Clone, PartialEq)]
@@ -66,12 +67,12 @@ impl Leg {
     }
 
     /// The housing's rotation at the default configuration (parent axes).
-    pub fn neutral_frame(&self) -> Result<Rotation3<f64>, String> {
+    pub fn neutral_frame(&self) -> Result<Rotation3<f64>, ExportError> {
         z_to(&self.neutral)
     }
 
     /// The housing body with its rod.
-    pub fn body(&self) -> Result<Element, String> {
+    pub fn body(&self) -> Result<Element, ExportError> {
         let frame = self.neutral_frame()?;
         let length = self.neutral.norm();
         let (r_h, r_r) = (self.radius, 0.6 * self.radius);
@@ -117,7 +118,7 @@ impl Leg {
 
     /// The joint values that put the tip at `anchor + vector` (parent coordinates): the ball
     /// joint's quaternion `[w, x, y, z]` and the slide's value (the length).
-    pub fn qpos(&self, vector: &Vector3<f64>) -> Result<([f64; 4], f64), String> {
+    pub fn qpos(&self, vector: &Vector3<f64>) -> Result<([f64; 4], f64), ExportError> {
         let turn = self.neutral_frame()?.inverse() * z_to(vector)?;
         Ok((quat(&turn), vector.norm()))
     }

@@ -1,8 +1,9 @@
-//! Korayem's arm as MJCF: the serial chain of the matrices (3-1) with de Leva's inertias
-//! (`serial_arm_dh::anthropometry`) and the ranges (4-1).
+//! Korayem's arm as MuJoCo MJCF ([`export`], [`model`]): the serial chain of the matrices (3-1)
+//! with de Leva's inertias ([`super::anthropometry`]) and the ranges (4-1), from the general
+//! pieces of `workspace_sweep::export`.
 //!
 //! **Frames.** As in the URDF export, body `link_k` carries the *joint frame* J_k of
-//! `serial_arm_dh::dynamics` (z = joint k's axis through its origin) and each DH frame
+//! [`crate::dynamics`] (z = joint k's axis through its origin) and each DH frame
 //! F_k = J_k · post_k is a site `dh_frame_k` (`dh_frame_6` is the wrist). The body placements are
 //! the relative joint frames at q = 0, `J_{k-1}(0)⁻¹ J_k(0)` with `J_k(0) = F_k(0) post_k⁻¹`, so the
 //! hinge `joint_k`'s value is θ_k itself. Korayem's base z points along the hanging arm (gravity
@@ -16,19 +17,22 @@
 //! on links 5 and 6): they get [`MUJOCO_MIN_LINK_MASS`] kg and kg m², which changes the mass matrix
 //! by at most ~1e-14 and the torques by ~1e-13 N m, far below the checks' tolerances.
 //!
-//! Only this file calls `serial_arm_dh` (see [`Arm`]).
+//! ```
+//! let e = serial_arm_dh::korayem::mjcf::export(&serial_arm_dh::korayem::Design::default(), 3).unwrap();
+//! assert_eq!(e.mjcf.matches("type=\"hinge\"").count(), 6);
+//! assert_eq!(e.reference.unwrap()["states"].as_array().unwrap().len(), 3);
+//! ```
 
 use nalgebra::{Isometry3, SMatrix, SVector, Vector3};
 use serde_json::{Value, json};
-use serial_arm_dh::dynamics::{DynamicChain, split_dh_link};
-use serial_arm_dh::korayem::Design as KorayemDesign;
-use serial_arm_dh::korayem::anthropometry::korayem_dynamic_chain_with;
-use serial_arm_dh::workspace::Torso;
-use workspace_sweep::figure::DesignFile;
+use workspace_sweep::export::mjcf::{self as scene, Key, arr, body_at, capsule, header, quat};
+use workspace_sweep::export::xml::Element;
+use workspace_sweep::export::{Export, ExportError, check_poses};
 
-use super::scene::{self, Key};
-use super::xml::Element;
-use super::{Export, arr, body_at, capsule, design_or, header, quat};
+use super::Design as KorayemDesign;
+use super::anthropometry::korayem_dynamic_chain_with;
+use crate::dynamics::{DynamicChain, split_dh_link};
+use crate::workspace::Torso;
 
 /// Mass (kg) and principal moments (kg m²) given to the links our model has massless: the least
 /// MuJoCo accepts is 1e-15 (`mjMINVAL`).
@@ -40,7 +44,7 @@ pub const HOME_INSET_DEG: f64 = 10.0;
 
 /// Table 2's base position (rad).
 pub fn table2_base() -> SVector<f64, 6> {
-    SVector::from_fn(|k, _| serial_arm_dh::korayem::BASE_POSITION_DEG[k].to_radians())
+    SVector::from_fn(|k, _| super::BASE_POSITION_DEG[k].to_radians())
 }
 
 /// Seed of the random states.
@@ -48,8 +52,8 @@ pub const SEED: u64 = 14;
 /// Joint rates and accelerations of the random states are uniform in ±this (rad/s, rad/s²).
 pub const RATE_MAX: f64 = 2.0;
 
-/// The arm with its inertias and limits: the only place this module meets `serial_arm_dh`.
-pub struct Arm {
+/// The arm with its inertias and limits.
+struct Arm {
     chain: DynamicChain<6>,
     limits: [(f64, f64); 6],
     torso: Torso,
@@ -58,12 +62,14 @@ pub struct Arm {
 impl Arm {
     /// Korayem's arm for a [`KorayemDesign`] (its lengths, subject and torso; a general
     /// `chain` is refused: the model hangs de Leva's segments on Korayem's links).
-    pub fn new(d: &KorayemDesign) -> Result<Self, String> {
+    fn new(d: &KorayemDesign) -> Result<Self, ExportError> {
         if !d.is_korayem_arm() {
-            return Err(format!("the Korayem MJCF {}", serial_arm_dh::korayem::design::NEEDS_KORAYEM_ARM));
+            return Err(ExportError::design(crate::error::ArmError::InvalidChain {
+                reason: format!("the Korayem MJCF {}", super::design::NEEDS_KORAYEM_ARM),
+            }));
         }
-        let chain = korayem_dynamic_chain_with(&d.geometry, &d.body).map_err(|e| e.to_string())?;
-        let limits = serial_arm_dh::korayem::limits().map(|l| (l.lower, l.upper));
+        let chain = korayem_dynamic_chain_with(&d.geometry, &d.body).map_err(ExportError::design)?;
+        let limits = super::limits().map(|l| (l.lower, l.upper));
         Ok(Self { chain, limits, torso: d.torso })
     }
 
@@ -92,9 +98,10 @@ impl Arm {
         q: &SVector<f64, 6>,
         qd: &SVector<f64, 6>,
         qdd: &SVector<f64, 6>,
-    ) -> Result<(SVector<f64, 6>, SMatrix<f64, 6, 6>), String> {
-        let tau = self.chain.inverse_dynamics(q, qd, qdd, None).map_err(|e| e.to_string())?;
-        let h = self.chain.mass_matrix(q).map_err(|e| e.to_string())?;
+        label: &str,
+    ) -> Result<(SVector<f64, 6>, SMatrix<f64, 6, 6>), ExportError> {
+        let tau = self.chain.inverse_dynamics(q, qd, qdd, None).map_err(ExportError::at_pose(label))?;
+        let h = self.chain.mass_matrix(q).map_err(ExportError::at_pose(label))?;
         Ok((tau, h))
     }
 
@@ -103,7 +110,7 @@ impl Arm {
     }
 
     /// The home pose (see the module doc).
-    pub fn home(&self) -> SVector<f64, 6> {
+    fn home(&self) -> SVector<f64, 6> {
         let inset = HOME_INSET_DEG.to_radians();
         let base = table2_base();
         SVector::from_fn(|k, _| base[k].clamp(self.limits[k].0 + inset, self.limits[k].1 - inset))
@@ -181,7 +188,7 @@ fn link_body(
 }
 
 /// The MJCF model of the arm.
-pub fn model(arm: &Arm) -> Result<Element, String> {
+fn model_of(arm: &Arm) -> Result<Element, ExportError> {
     let home = arm.home();
     let (j, post) = arm.joint_frames(&home);
     let wtb = world_t_base();
@@ -248,7 +255,7 @@ fn uniform(g: &mut kin_core::so3::SplitMix64, lo: f64, hi: f64) -> f64 {
 }
 
 /// One random state with our torques, mass matrix and DH frames.
-fn state(arm: &Arm, index: u64) -> Result<Value, String> {
+fn state(arm: &Arm, index: u64) -> Result<Value, ExportError> {
     let mut g = kin_core::so3::SplitMix64::for_index(SEED, index);
     let q = SVector::<f64, 6>::from_fn(|k, _| {
         let (lo, hi) = arm.limits[k];
@@ -256,7 +263,7 @@ fn state(arm: &Arm, index: u64) -> Result<Value, String> {
     });
     let qd = SVector::<f64, 6>::from_fn(|_, _| uniform(&mut g, -RATE_MAX, RATE_MAX));
     let qdd = SVector::<f64, 6>::from_fn(|_, _| uniform(&mut g, -RATE_MAX, RATE_MAX));
-    let (tau, h) = arm.dynamics(&q, &qd, &qdd)?;
+    let (tau, h) = arm.dynamics(&q, &qd, &qdd, &format!("state {index}"))?;
     let frames: Vec<Value> = arm
         .dh_frames(&q)
         .iter()
@@ -269,13 +276,24 @@ fn state(arm: &Arm, index: u64) -> Result<Value, String> {
     }))
 }
 
-/// `cargo xtask mjcf korayem`: the model and `poses` random states.
-pub fn export(design: Option<&DesignFile>, poses: usize) -> Result<Export, String> {
-    let d: KorayemDesign = design_or(design, KorayemDesign::default())?;
-    let arm = Arm::new(&d)?;
-    let mjcf = model(&arm)?.to_document();
+/// The MJCF model alone, as an element tree. A design with a general `chain` is refused (the
+/// model hangs de Leva's segments on Korayem's links).
+pub fn model(design: &KorayemDesign) -> Result<Element, ExportError> {
+    model_of(&Arm::new(design)?)
+}
+
+/// The model and `poses` random states (joint values, rates and accelerations uniform in the
+/// ranges and ±[`RATE_MAX`], with our RNEA torques, CRBA mass matrix and DH frames).
+///
+/// Errors: `poses` above [`workspace_sweep::export::MAX_POSES`], a design that does not
+/// build or gives a general chain, a state the dynamics refuses, a non-finite number in the
+/// output.
+pub fn export(design: &KorayemDesign, poses: usize) -> Result<Export, ExportError> {
+    check_poses(poses)?;
+    let arm = Arm::new(design)?;
+    let mjcf = model_of(&arm)?.to_document();
     if poses == 0 {
-        return Ok(Export { mjcf, reference: None });
+        return Export { mjcf, reference: None }.checked(NAME);
     }
     let states = (0..poses as u64).map(|i| state(&arm, i)).collect::<Result<Vec<_>, _>>()?;
     let w = world_t_base();
@@ -287,5 +305,8 @@ pub fn export(design: Option<&DesignFile>, poses: usize) -> Result<Export, Strin
         "joints": (1..=6).map(|k| format!("joint_{k}")).collect::<Vec<_>>(),
         "states": states,
     });
-    Ok(Export { mjcf, reference: Some(reference) })
+    Export { mjcf, reference: Some(reference) }.checked(NAME)
 }
+
+/// The model's name in errors.
+const NAME: &str = "serial-arm-dh";

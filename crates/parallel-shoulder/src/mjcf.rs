@@ -1,4 +1,5 @@
-//! Lenarčič et al.'s parallel shoulder as MJCF.
+//! Lenarčič et al.'s parallel shoulder as MuJoCo MJCF ([`export`], [`model`]) and its spanning
+//! tree as URDF ([`urdf`]), from the general pieces of `workspace_sweep::export`.
 //!
 //! **Structure** (names are the contract, README.md "Simulators"):
 //! * `base` (fixed): the base plate, the central leg's housing along z (Eq. 7: the central leg
@@ -7,7 +8,7 @@
 //!   * `platform` on the ball joint `platform_ball` at C = (0, 0, l0), with the sites
 //!     `platform_p1..platform_p3` at p_i (Eqs. 8-10, platform frame with origin C) and
 //!     `platform_centre` at G = C + R (0, 0, a);
-//! * `leg1..leg3`: telescopic legs ([`super::leg::Leg`]) with their ball joints `leg{i}_ball` at
+//! * `leg1..leg3`: telescopic legs ([`Leg`]) with their ball joints `leg{i}_ball` at
 //!   b_i and slides `leg{i}_slide` (value l_i of Eq. 12), tips tied to `platform_p{i}` by the
 //!   equality constraints `leg{i}_closure`;
 //! * position actuators `l0..l3` on the four slides: control = leg length.
@@ -22,22 +23,27 @@
 //! y under a z-up world ([`world_t_base`]), so the base's x is the world's z and the floor is
 //! level.
 //!
-//! Only this file calls `parallel_shoulder` (see [`Shoulder`]).
+//! The model is in metres: a design in units of h (`h = 1`, the default of design files and
+//! [`Design::default`]) is built at the physical model's size ([`physical`]).
+//!
+//! ```
+//! let e = parallel_shoulder::mjcf::export(&parallel_shoulder::design::Design::default(), 5).unwrap();
+//! assert!(e.mjcf.contains("<joint name=\"platform_ball\" type=\"ball\"/>"));
+//! assert_eq!(e.reference.unwrap()["static"].as_array().unwrap().len(), 5);
+//! ```
 
 use nalgebra::{Isometry3, Rotation3, Vector3};
-use parallel_shoulder::design::{Design, Mechanism, PHYSICAL_MODEL_H_M};
-use parallel_shoulder::inverse::PlatformAngles;
-use parallel_shoulder::workspace::{WorkspaceGrid, random_pose, tilt_to_angles};
 use serde_json::{Value, json};
-use workspace_sweep::figure::DesignFile;
-
-use super::leg::Leg;
-use super::scene::{self, Key};
-use super::xml::Element;
-use super::{
-    Export, GRAVITY, arr, capsule, closed_loop_option, cylinder_inertial, design_or, header, position, quat,
-    site,
+use workspace_sweep::export::leg::Leg;
+use workspace_sweep::export::mjcf::{
+    self as scene, Key, arr, capsule, closed_loop_option, cylinder_inertial, header, position, quat, site,
 };
+use workspace_sweep::export::xml::Element;
+use workspace_sweep::export::{Export, ExportError, GRAVITY, check_poses, commanded};
+
+use crate::design::{Design, Mechanism, PHYSICAL_MODEL_H_M};
+use crate::inverse::PlatformAngles;
+use crate::workspace::{WorkspaceGrid, random_pose, tilt_to_angles};
 
 /// Seeds of the reference poses (static and dynamic sets are disjoint streams).
 pub const STATIC_SEED: u64 = 14;
@@ -80,32 +86,31 @@ pub const LEG_RADIUS: f64 = 0.03;
 /// Density of every part (kg per length unit³): 1000, printed plastic or water, in metres.
 pub const DENSITY: f64 = 1000.0;
 
-/// The mechanism and what the model needs of it: the only place this module meets the
-/// `parallel_shoulder` API.
-pub struct Shoulder {
+/// The mechanism and what the model needs of it.
+struct Shoulder {
     m: Mechanism,
     /// The four legs' ranges for the actuators: l0 in [l0min, l0max] (Eqs. 5-6), l1..l3 the
     /// extremes over the workspace (`Mechanism::survey` on a 9 x 24 x 9 grid).
-    pub ranges: [(f64, f64); 4],
+    ranges: [(f64, f64); 4],
 }
 
 /// One pose of the model: the platform rotation, the central length, the outer leg vectors.
-pub struct PoseValues {
+struct PoseValues {
     /// The platform's angles (φ_F, φ_A, φ_R).
-    pub angles: [f64; 3],
+    angles: [f64; 3],
     /// The rotation `Rx Ry Rz` of Eq. (11).
-    pub rotation: Rotation3<f64>,
+    rotation: Rotation3<f64>,
     /// l0..l3.
-    pub lengths: [f64; 4],
+    lengths: [f64; 4],
     /// The outer legs' vectors b_i -> C + R p_i (Eq. 7).
-    pub vectors: [Vector3<f64>; 3],
+    vectors: [Vector3<f64>; 3],
 }
 
 impl Shoulder {
-    /// The design (default: the paper's at the physical model's size, metres).
-    pub fn new(design: &Design) -> Result<Self, String> {
-        let m = design.build().map_err(|e| e.to_string())?;
-        let grid = WorkspaceGrid::new(9, 24, 9).map_err(|e| e.to_string())?;
+    /// The mechanism of a design (at its own size).
+    fn new(design: &Design) -> Result<Self, ExportError> {
+        let m = design.build().map_err(ExportError::design)?;
+        let grid = WorkspaceGrid::new(9, 24, 9).map_err(ExportError::design)?;
         let s = m.survey(&grid);
         let ranges = [
             (m.l0_min(), m.l0_max()),
@@ -121,44 +126,54 @@ impl Shoulder {
         (self.m.h(), self.m.a(), *self.m.base_points(), *self.m.platform_points())
     }
 
-    /// The inverse kinematics (Eqs. 7-14) of a pose.
-    pub fn pose(&self, angles: [f64; 3]) -> Result<PoseValues, String> {
+    /// The inverse kinematics (Eqs. 7-14) of a pose (`label` names it in an error).
+    fn pose(&self, angles: [f64; 3], label: &str) -> Result<PoseValues, ExportError> {
         let legs = self
             .m
             .inverse(&PlatformAngles::new(angles[0], angles[1], angles[2]))
-            .map_err(|e| e.to_string())?;
+            .map_err(ExportError::at_pose(label))?;
         Ok(PoseValues { angles, rotation: legs.rotation, lengths: legs.actuators(), vectors: legs.vectors })
     }
 
     /// The neutral pose (0, 0, φ_R0).
-    pub fn neutral(&self) -> Result<PoseValues, String> {
-        self.pose([0.0, 0.0, self.m.phi_r0()])
+    fn neutral(&self) -> Result<PoseValues, ExportError> {
+        self.pose([0.0, 0.0, self.m.phi_r0()], "neutral")
     }
 
     /// Pose `index` of the random stream `seed` over the workspace.
-    pub fn random(&self, seed: u64, index: u64) -> Result<PoseValues, String> {
-        self.pose(random_pose(&self.m, seed, index).to_array())
+    fn random(&self, seed: u64, index: u64, label: &str) -> Result<PoseValues, ExportError> {
+        self.pose(random_pose(&self.m, seed, index).to_array(), label)
     }
 
     /// The keyframes' poses (see the module doc): `home` and the workspace's extremes.
-    pub fn key_poses(&self) -> Result<Vec<(String, PoseValues)>, String> {
+    fn key_poses(&self) -> Result<Vec<(String, PoseValues)>, ExportError> {
         let (phi, r0) = (self.m.workspace_inclination_max(), self.m.phi_r0());
         let (r_min, r_max) = self.m.workspace_rotation_range();
         let mut out = vec![("home".to_string(), self.neutral()?)];
         for az in [0, 90, 180, 270] {
-            let a = tilt_to_angles(phi, f64::from(az).to_radians(), r0).map_err(|e| e.to_string())?;
-            out.push((format!("tilt_az{az}"), self.pose(a.to_array())?));
+            let name = format!("tilt_az{az}");
+            let label = format!("keyframe {name}");
+            let a =
+                tilt_to_angles(phi, f64::from(az).to_radians(), r0).map_err(ExportError::at_pose(&label))?;
+            out.push((name, self.pose(a.to_array(), &label)?));
         }
-        out.push(("rotation_min".into(), self.pose([0.0, 0.0, r_min])?));
-        out.push(("rotation_max".into(), self.pose([0.0, 0.0, r_max])?));
+        out.push(("rotation_min".into(), self.pose([0.0, 0.0, r_min], "keyframe rotation_min")?));
+        out.push(("rotation_max".into(), self.pose([0.0, 0.0, r_max], "keyframe rotation_max")?));
         Ok(out)
     }
 
     /// The assembly our direct kinematics marks as the workspace one for the lengths
     /// `[l0, l1, l2, l3]`, and the number of real assemblies.
-    pub fn workspace_assembly(&self, lengths: [f64; 4]) -> Result<(Rotation3<f64>, usize), String> {
-        let dk = self.m.direct(lengths).map_err(|e| e.to_string())?;
-        let one = dk.unique_in_workspace().ok_or("the direct kinematics has no unique workspace assembly")?;
+    fn workspace_assembly(
+        &self,
+        lengths: [f64; 4],
+        label: &str,
+    ) -> Result<(Rotation3<f64>, usize), ExportError> {
+        let dk = self.m.direct(lengths).map_err(ExportError::at_pose(label))?;
+        let one = dk.unique_in_workspace().ok_or_else(|| ExportError::PoseNotFound {
+            pose: label.into(),
+            reason: "the direct kinematics has no unique workspace assembly",
+        })?;
         Ok((one.rotation, dk.len()))
     }
 }
@@ -254,7 +269,7 @@ pub fn world_t_base() -> Isometry3<f64> {
 }
 
 /// The fixed base: plate, the central leg's housing, the sites b_i, and every leg.
-fn base_body(s: &Shoulder, n: &PoseValues, legs: &[Leg]) -> Result<Element, String> {
+fn base_body(s: &Shoulder, n: &PoseValues, legs: &[Leg]) -> Result<Element, ExportError> {
     let (h, _, b, _) = s.geometry();
     let r_leg = LEG_RADIUS * h;
     let plate = PLATE * h;
@@ -284,7 +299,7 @@ fn base_body(s: &Shoulder, n: &PoseValues, legs: &[Leg]) -> Result<Element, Stri
 }
 
 /// The MJCF model of a shoulder.
-pub fn model(s: &Shoulder) -> Result<Element, String> {
+fn model_of(s: &Shoulder) -> Result<Element, ExportError> {
     let h = s.geometry().0;
     let n = s.neutral()?;
     let legs = outer_legs(s, &n);
@@ -328,7 +343,7 @@ pub fn model(s: &Shoulder) -> Result<Element, String> {
 }
 
 /// Every joint value of a pose, by joint name (ball joints as `[w, x, y, z]`).
-pub fn qpos(s: &Shoulder, pose: &PoseValues) -> Result<Value, String> {
+fn qpos(s: &Shoulder, pose: &PoseValues) -> Result<Value, ExportError> {
     let n = s.neutral()?;
     let mut q = serde_json::Map::new();
     q.insert("leg0_slide".into(), json!([pose.lengths[0]]));
@@ -345,42 +360,57 @@ fn ctrl(lengths: &[f64; 4]) -> Value {
     json!({ "l0": lengths[0], "l1": lengths[1], "l2": lengths[2], "l3": lengths[3] })
 }
 
-/// The design file's design (or the paper's physical model), at a physical size (see [`export`]).
-fn physical(design: Option<&DesignFile>) -> Result<Design, String> {
-    let d: Design = design_or(design, Design::physical_model())?;
-    // A simulator needs a physical size: a design in units of h (h = 1, the design files'
-    // default) is exported at the physical model's size.
-    Ok(if d.h == 1.0 { Design { h: PHYSICAL_MODEL_H_M, ..d } } else { d })
+/// The design at a physical size: a simulator needs one, so a design in units of h (`h = 1`,
+/// the design files' default and [`Design::default`]'s) becomes the physical model's size
+/// h = [`PHYSICAL_MODEL_H_M`] m; any other h is taken as metres.
+///
+/// ```
+/// use parallel_shoulder::design::{Design, PHYSICAL_MODEL_H_M};
+/// assert_eq!(parallel_shoulder::mjcf::physical(Design::default()), Design::physical_model());
+/// assert_eq!(parallel_shoulder::mjcf::physical(Design { h: 0.3, ..Design::default() }).h, 0.3);
+/// ```
+pub fn physical(d: Design) -> Design {
+    if d.h == 1.0 { Design { h: PHYSICAL_MODEL_H_M, ..d } } else { d }
 }
 
-/// The model alone, for `cargo xtask urdf lenarcic` (the same design rules as [`export`]).
-pub fn export_model(design: Option<&DesignFile>) -> Result<Element, String> {
-    model(&Shoulder::new(&physical(design)?)?)
+/// The MJCF model alone, as an element tree (the design at its [`physical`] size).
+pub fn model(design: &Design) -> Result<Element, ExportError> {
+    model_of(&Shoulder::new(&physical(*design))?)
 }
 
-/// `cargo xtask mjcf lenarcic`: the model, and `poses` static poses plus `poses / 5` commanded
-/// ones (at least one). The model is in metres: a design in units of h (`h = 1`, the default of
-/// design files) is built at the physical model's size h = 0.17 m; any other h is taken as
-/// metres. The masses, gains and armature are chosen for the physical model's size.
-pub fn export(design: Option<&DesignFile>, poses: usize) -> Result<Export, String> {
-    let d = physical(design)?;
+/// The URDF of the model's spanning tree, the cut joints as `loop_closure` elements
+/// (`workspace_sweep::export::urdf::urdf_of` of [`model`]).
+pub fn urdf(design: &Design) -> Result<String, ExportError> {
+    workspace_sweep::export::urdf::urdf_of(&model(design)?)
+}
+
+/// The model, and `poses` static poses plus `poses / 5` commanded ones (at least one). The
+/// model is in metres: the design is built at its [`physical`] size. The masses, gains and
+/// armature are chosen for the physical model's size.
+///
+/// Errors: `poses` above [`workspace_sweep::export::MAX_POSES`], a design that does not
+/// build, a pose the kinematics cannot solve, a non-finite number in the output.
+pub fn export(design: &Design, poses: usize) -> Result<Export, ExportError> {
+    check_poses(poses)?;
+    let d = physical(*design);
     let s = Shoulder::new(&d)?;
-    let mjcf = model(&s)?.to_document();
+    let mjcf = model_of(&s)?.to_document();
     if poses == 0 {
-        return Ok(Export { mjcf, reference: None });
+        return Export { mjcf, reference: None }.checked(NAME);
     }
     let mut statics = Vec::with_capacity(poses);
     for i in 0..poses as u64 {
-        let p = s.random(STATIC_SEED, i)?;
+        let p = s.random(STATIC_SEED, i, &format!("static {i}"))?;
         statics.push(json!({
             "angles": p.angles, "ctrl": ctrl(&p.lengths), "bodies": { "platform": quat(&p.rotation) },
             "qpos": qpos(&s, &p)?,
         }));
     }
     let mut dynamics = Vec::new();
-    for i in 0..super::commanded(poses) as u64 {
-        let p = s.random(DYNAMIC_SEED, i)?;
-        let (r, assemblies) = s.workspace_assembly(p.lengths)?;
+    for i in 0..commanded(poses) as u64 {
+        let label = format!("commanded {i}");
+        let p = s.random(DYNAMIC_SEED, i, &label)?;
+        let (r, assemblies) = s.workspace_assembly(p.lengths, &label)?;
         dynamics.push(json!({
             "angles": p.angles, "ctrl": ctrl(&p.lengths), "bodies": { "platform": quat(&r) },
             "assemblies": assemblies,
@@ -396,5 +426,8 @@ pub fn export(design: Option<&DesignFile>, poses: usize) -> Result<Export, Strin
         "static": statics,
         "dynamic": dynamics,
     });
-    Ok(Export { mjcf, reference: Some(reference) })
+    Export { mjcf, reference: Some(reference) }.checked(NAME)
 }
+
+/// The model's name in errors.
+const NAME: &str = "parallel-shoulder";
