@@ -341,3 +341,67 @@ pub fn urdf_of(model: &Element) -> Result<String> {
     }
     Ok(out)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::export::mjcf::{capsule, site};
+
+    fn model(body: Element) -> Element {
+        Element::new("mujoco").attr("model", "m").child(Element::new("worldbody").child(body)).child(
+            Element::new("equality")
+                .child(Element::new("connect").attr("name", "c").attr("site1", "tip").attr("site2", "tip")),
+        )
+    }
+
+    #[test]
+    fn a_ball_is_three_continuous_joints_and_a_connect_a_loop_closure() {
+        let body = Element::new("body")
+            .attr("name", "b")
+            .nums("pos", &[0.0, 0.0, 1.0])
+            .child(
+                Element::new("inertial")
+                    .nums("pos", &[0.0; 3])
+                    .num("mass", 2.0)
+                    .nums("diaginertia", &[1.0; 3]),
+            )
+            .child(Element::new("joint").attr("name", "j").attr("type", "ball"))
+            .child(capsule("g", [0.0; 3], [0.0, 0.0, 1.0], 0.1, "1 0 0 1"))
+            .child(site("tip", [0.0, 0.0, 1.0], 0.01));
+        let text = urdf_of(&model(body)).unwrap();
+        for want in [
+            "<joint name=\"j_x\" type=\"continuous\">",
+            "<joint name=\"j_y\" type=\"continuous\">",
+            "<joint name=\"j_z\" type=\"continuous\">",
+            "<joint name=\"tip_fixed\" type=\"fixed\">",
+            "<mass value=\"2\"/>",
+            "<cylinder radius=\"0.1\" length=\"1\"/>",
+            "<loop_closure name=\"c\" frame1=\"tip\" frame2=\"tip\" type=\"point\"/>",
+        ] {
+            assert!(text.contains(want), "{want} in {text}");
+        }
+        assert_eq!(text.matches("<sphere radius=\"0.1\"/>").count(), 4, "capsule ends, visual and collision");
+    }
+
+    #[test]
+    fn what_has_no_urdf_form_is_a_typed_error() {
+        let two = Element::new("body")
+            .attr("name", "b")
+            .child(Element::new("joint").attr("name", "j1"))
+            .child(Element::new("joint").attr("name", "j2"));
+        assert!(matches!(urdf_of(&model(two)), Err(ExportError::NoUrdfForm { .. })));
+        let free = Element::new("body")
+            .attr("name", "b")
+            .child(Element::new("joint").attr("name", "f").attr("type", "free"));
+        assert!(urdf_of(&model(free)).unwrap_err().to_string().contains("type free has no URDF form"));
+        let slide = Element::new("body")
+            .attr("name", "b")
+            .child(Element::new("joint").attr("name", "s").attr("type", "slide"));
+        assert!(matches!(urdf_of(&model(slide)), Err(ExportError::Missing { missing: "a range", .. })));
+        let bad = Element::new("body").attr("name", "b").attr("pos", "1 x 2");
+        assert!(matches!(urdf_of(&model(bad)), Err(ExportError::AttributeNumber { .. })));
+        let nan = Element::new("body").attr("name", "b").nums("pos", &[f64::NAN, 0.0, 0.0]);
+        assert!(matches!(urdf_of(&model(nan)), Err(ExportError::NonFinite { .. })));
+        assert!(matches!(urdf_of(&Element::new("mujoco")), Err(ExportError::Missing { .. })));
+    }
+}

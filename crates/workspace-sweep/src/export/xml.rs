@@ -66,13 +66,15 @@ pub fn escape(text: &str) -> String {
 }
 
 /// One XML element: a name, attributes in order, child elements and an optional comment
-/// written just before it.
+/// written just before it; written on lines of its own, indented by depth, or (marked
+/// [`Element::inline`]) on one line with all its descendants.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Element {
     name: String,
     attrs: Vec<(String, String)>,
     children: Vec<Element>,
     comment: Option<String>,
+    inline: bool,
 }
 
 impl Element {
@@ -126,6 +128,14 @@ impl Element {
         self
     }
 
+    /// Writes this element and its descendants on one line (`<a><b/><c/></a>`), as URDF's
+    /// short elements (`<visual>`, `<material>`) are usually written.
+    #[must_use]
+    pub fn inline(mut self) -> Self {
+        self.inline = true;
+        self
+    }
+
     /// The element's name.
     pub fn name(&self) -> &str {
         &self.name
@@ -155,10 +165,13 @@ impl Element {
         if let Some(c) = &self.comment {
             let _ = writeln!(out, "{pad}<!-- {} -->", escape_comment(c));
         }
-        let _ = write!(out, "{pad}<{}", self.name);
-        for (k, v) in &self.attrs {
-            let _ = write!(out, " {k}=\"{}\"", escape(v));
+        if self.inline {
+            out.push_str(&pad);
+            self.write_inline(out);
+            out.push('\n');
+            return;
         }
+        self.open_tag(out, &pad);
         if self.children.is_empty() {
             out.push_str("/>\n");
         } else {
@@ -170,9 +183,40 @@ impl Element {
         }
     }
 
-    /// The document: an XML declaration and this element, indented by two spaces.
+    fn open_tag(&self, out: &mut String, pad: &str) {
+        let _ = write!(out, "{pad}<{}", self.name);
+        for (k, v) in &self.attrs {
+            let _ = write!(out, " {k}=\"{}\"", escape(v));
+        }
+    }
+
+    fn write_inline(&self, out: &mut String) {
+        if let Some(c) = &self.comment {
+            let _ = write!(out, "<!-- {} -->", escape_comment(c));
+        }
+        self.open_tag(out, "");
+        if self.children.is_empty() {
+            out.push_str("/>");
+        } else {
+            out.push('>');
+            for c in &self.children {
+                c.write_inline(out);
+            }
+            let _ = write!(out, "</{}>", self.name);
+        }
+    }
+
+    /// The document: an XML declaration (`<?xml version="1.0" encoding="UTF-8"?>`) and this
+    /// element, indented by two spaces.
     pub fn to_document(&self) -> String {
-        let mut out = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+        self.to_document_with("<?xml version=\"1.0\" encoding=\"UTF-8\"?>")
+    }
+
+    /// The document with another `declaration` line (URDF files often write
+    /// `<?xml version="1.0"?>`).
+    pub fn to_document_with(&self, declaration: &str) -> String {
+        let mut out = String::from(declaration);
+        out.push('\n');
         self.write(&mut out, 0);
         out
     }
@@ -209,6 +253,25 @@ mod tests {
             doc,
             "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<mujoco model=\"a&amp;b\">\n  <!-- x - - y -->\n  \
              <worldbody>\n    <geom size=\"0.5 2\"/>\n  </worldbody>\n</mujoco>\n"
+        );
+    }
+
+    #[test]
+    fn inline_elements_take_one_line_with_their_descendants() {
+        let shape = Element::new("geometry").child(Element::new("sphere").attr("radius", "1"));
+        let doc = Element::new("robot")
+            .child(
+                Element::new("visual")
+                    .child(Element::new("origin").attr("xyz", "0 0 0"))
+                    .child(shape)
+                    .inline(),
+            )
+            .child(Element::new("link").attr("name", "a"))
+            .to_document_with("<?xml version=\"1.0\"?>");
+        assert_eq!(
+            doc,
+            "<?xml version=\"1.0\"?>\n<robot>\n  <visual><origin xyz=\"0 0 0\"/><geometry><sphere radius=\"1\"/></geometry></visual>\n  \
+             <link name=\"a\"/>\n</robot>\n"
         );
     }
 }
