@@ -67,10 +67,10 @@ pub const TIMESTEP: f64 = 0.0005;
 pub const ACTUATOR_KP: f64 = 5.0e5;
 /// Velocity gain of the leg actuators (force per unit of length rate).
 pub const ACTUATOR_KV: f64 = 2000.0;
-/// `solref` of the loop closures.
-pub const SOLREF: [f64; 2] = [0.002, 1.0];
-/// `solimp` of the loop closures.
-pub const SOLIMP: [f64; 5] = [0.9999, 0.9999, 0.001, 0.5, 2.0];
+/// `solref` of the loop closures ([`scene::CLOSURE_SOLREF`]).
+pub const SOLREF: [f64; 2] = scene::CLOSURE_SOLREF;
+/// `solimp` of the loop closures ([`scene::CLOSURE_SOLIMP`]).
+pub const SOLIMP: [f64; 5] = scene::CLOSURE_SOLIMP;
 
 /// The slides' armature (kg): the reflected inertia of a leg's drive (a ball screw and its
 /// motor); it keeps the stiff position loop stable at [`TIMESTEP`].

@@ -83,11 +83,10 @@ pub const SERVO_KP: f64 = 1.0e3;
 pub const SERVO_KV: f64 = 20.0;
 /// The servo's armature (kg m²).
 pub const SERVO_ARMATURE: f64 = 0.1;
-/// `solref` of the loop closures (as Lenarčič's model, `parallel_shoulder::mjcf::SOLREF`): a
-/// 2 ms time constant, critically damped.
-pub const SOLREF: [f64; 2] = [0.002, 1.0];
-/// `solimp` of the loop closures (as Lenarčič's model): impedance 0.9999.
-pub const SOLIMP: [f64; 5] = [0.9999, 0.9999, 0.001, 0.5, 2.0];
+/// `solref` of the loop closures (as Lenarčič's model): [`scene::CLOSURE_SOLREF`].
+pub const SOLREF: [f64; 2] = scene::CLOSURE_SOLREF;
+/// `solimp` of the loop closures (as Lenarčič's model): [`scene::CLOSURE_SOLIMP`].
+pub const SOLIMP: [f64; 5] = scene::CLOSURE_SOLIMP;
 /// The slides' joint range: the stroke times these factors (a limit engaging in simulation
 /// would fight the actuator); the control range is the stroke.
 pub const STROKE_SLACK: (f64, f64) = (0.95, 1.05);

@@ -283,6 +283,13 @@ pub fn position(name: &str, joint: &str, kp: f64, kv: f64, range: [f64; 2]) -> E
         .nums("ctrlrange", &range)
 }
 
+/// `solref` of a stiff loop closure (`equality connect`): a 2 ms time constant, critically
+/// damped, the smallest MuJoCo recommends at a 0.5 ms timestep (2 × 2 timesteps).
+pub const CLOSURE_SOLREF: [f64; 2] = [0.002, 1.0];
+/// `solimp` of a stiff loop closure: impedance 0.9999 (the constraint takes 99.99 % of the
+/// correction) over a width of 0.001.
+pub const CLOSURE_SOLIMP: [f64; 5] = [0.9999, 0.9999, 0.001, 0.5, 2.0];
+
 /// The solver options of a stiff closed-loop model: `implicitfast`, Newton with 100 iterations
 /// and tolerance 1e-12, `timestep`, gravity `g` (world frame).
 pub fn closed_loop_option(timestep: f64, g: &Vector3<f64>) -> Element {
