@@ -19,6 +19,7 @@
 //! | Sec. VI | inverse kinematics to actuator lengths | [`arm::Arm::inverse`] (closed form [`chain::EquivalentChain::inverse`]) |
 //! | Sec. III, Algorithm 1 | parts, dexterity rotations and elbow cloud for the 3D view | [`scene::scene`] |
 //! | Figs. 3, 5, 7, 10, 12 | figures | [`figures`] |
+//! | (simulators) | MuJoCo MJCF with reference poses, the spanning tree as URDF | [`mjcf::export`], [`mjcf::urdf`] |
 //!
 //! Units: millimetres and radians inside; degrees only in design files and tables (`_deg`).
 //! Interpretation decisions are in `docs/errata.md`.
@@ -64,6 +65,7 @@ pub mod figures;
 pub mod forward;
 pub mod max_tilt;
 pub mod metrics;
+pub mod mjcf;
 pub mod registration;
 pub mod revolute;
 pub mod scene;

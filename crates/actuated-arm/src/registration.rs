@@ -4,7 +4,7 @@
 
 use workspace_sweep::explore::metric::{DesignError, MetricGroup};
 use workspace_sweep::figure::FigureSpec;
-use workspace_sweep::mechanism::{Mechanism, Names, Registered, Registration, SceneFn};
+use workspace_sweep::mechanism::{Mechanism, MjcfFn, Names, Registered, Registration, SceneFn, UrdfFn};
 
 use crate::design::Design;
 
@@ -24,6 +24,8 @@ impl Registration for ActuatedArm {
     const DESIGN_TYPE: &'static str = "actuated_arm::design::Design";
     const GROUPS: &'static [MetricGroup<Design>] = crate::metrics::GROUPS;
     const SCENE: Option<SceneFn<Design>> = Some(crate::scene::scene);
+    const MJCF: Option<MjcfFn<Design>> = Some(crate::mjcf::export);
+    const URDF: Option<UrdfFn<Design>> = Some(crate::mjcf::urdf);
 
     fn paper_design() -> Design {
         Design::default()

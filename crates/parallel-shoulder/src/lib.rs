@@ -38,6 +38,7 @@
 //! | Figs. 4-5, Sec. 4-5 | parts, survey poses and workspace cloud for the 3D view | [`scene::scene`] |
 //! | Figs. 6-8 | registered figures | [`figures`] |
 //! | | exploration metrics, and the one registration every command uses | [`metrics`], [`registration::ParallelShoulder`] |
+//! | (simulators) | MuJoCo MJCF with reference poses, the spanning tree as URDF | [`mjcf::export`], [`mjcf::urdf`] |
 //!
 //! Lengths are in units of h (the default `Design::h = 1`) or metres ([`design::Design::physical_model`],
 //! h = 0.17 m); angles in radians. Interpretation decisions are in docs/errata.md.
@@ -57,6 +58,7 @@ pub mod interference;
 pub mod inverse;
 pub mod jacobian;
 pub mod metrics;
+pub mod mjcf;
 pub mod registration;
 pub mod scene;
 pub mod sensitivity;

@@ -4,7 +4,9 @@
 
 use workspace_sweep::explore::metric::{DesignError, MetricGroup};
 use workspace_sweep::figure::FigureSpec;
-use workspace_sweep::mechanism::{Mechanism as Registry, Names, Registered, Registration, SceneFn};
+use workspace_sweep::mechanism::{
+    Mechanism as Registry, MjcfFn, Names, Registered, Registration, SceneFn, UrdfFn,
+};
 
 use crate::design::{Design, Mechanism};
 
@@ -25,6 +27,8 @@ impl Registration for ParallelShoulder {
     const DESIGN_TYPE: &'static str = "parallel_shoulder::design::Design";
     const GROUPS: &'static [MetricGroup<Mechanism>] = crate::metrics::GROUPS;
     const SCENE: Option<SceneFn<Design>> = Some(crate::scene::scene);
+    const MJCF: Option<MjcfFn<Design>> = Some(crate::mjcf::export);
+    const URDF: Option<UrdfFn<Design>> = Some(crate::mjcf::urdf);
 
     fn paper_design() -> Design {
         Design::default()

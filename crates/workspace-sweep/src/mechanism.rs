@@ -3,7 +3,7 @@
 //!
 //! A mechanism crate implements [`Registration`] for a unit type of its own (its names, its one
 //! design type, the paper's design, how a design is validated and prepared, its figures and its
-//! metric groups, its 3D scene). The xtask and the Python package hold the one list of registrations, as
+//! metric groups, its 3D scene, its MJCF and URDF exports). The xtask and the Python package hold the one list of registrations, as
 //! `&'static dyn` [`Mechanism`]s made by [`Registered`]; every command (`figures`, `explore`,
 //! `urdf`, `mjcf`) finds a mechanism in it by [`Names::matches`], so each accepts the canonical
 //! names and the aliases. This crate knows no mechanism: it defines the seam.
@@ -50,6 +50,7 @@ use serde_json::Value;
 use thiserror::Error;
 
 use crate::explore::metric::{DesignError, MetricGroup, MetricResolution, MetricSpec};
+use crate::export::{Export, ExportError};
 use crate::figure::{DesignFile, FigureError, FigureSpec, Resolution};
 use crate::scene::{Scene, SceneError};
 
@@ -97,6 +98,15 @@ pub trait Registration: Send + Sync + 'static {
     /// Its 3D scene of a design at a resolution (parts, poses, clouds: what `cargo xtask view`
     /// draws); `None` (the default): no view.
     const SCENE: Option<SceneFn<Self::Design>> = None;
+    /// Its MuJoCo model of a design with `poses` reference poses (`cargo xtask mjcf`); `None`
+    /// (the default): no MJCF model.
+    const MJCF: Option<MjcfFn<Self::Design>> = None;
+    /// Its URDF of a design (a tree, or a closed loop's spanning tree with its cut joints;
+    /// `cargo xtask urdf`); `None` (the default): no URDF.
+    const URDF: Option<UrdfFn<Self::Design>> = None;
+    /// Whether [`Registration::paper_design`] is a paper's design; `false` (the general chain):
+    /// the exports need a design file.
+    const HAS_PAPER_DESIGN: bool = true;
     /// The paper's design.
     fn paper_design() -> Self::Design;
     /// Validates a design and prepares it; the error names the value and its valid range.
@@ -109,6 +119,12 @@ pub trait Registration: Send + Sync + 'static {
 
 /// A mechanism's scene function ([`Registration::SCENE`]).
 pub type SceneFn<D> = fn(&D, Resolution) -> Result<Scene, SceneError>;
+
+/// A mechanism's MJCF export ([`Registration::MJCF`]).
+pub type MjcfFn<D> = fn(&D, usize) -> Result<Export, ExportError>;
+
+/// A mechanism's URDF export ([`Registration::URDF`]).
+pub type UrdfFn<D> = fn(&D) -> Result<String, ExportError>;
 
 /// Why a mechanism's 3D scene could not be made.
 #[derive(Debug, Error)]
@@ -191,6 +207,16 @@ pub trait Mechanism: Send + Sync {
     ) -> Result<Vec<Vec<f64>>, EvaluationError>;
     /// The figures.
     fn figures(&self) -> Vec<FigureSpec>;
+    /// Whether its default design is a paper's ([`Registration::HAS_PAPER_DESIGN`]).
+    fn has_paper_design(&self) -> bool;
+    /// Whether it has an MJCF model ([`Mechanism::mjcf`]).
+    fn has_mjcf(&self) -> bool;
+    /// Whether it has a URDF ([`Mechanism::urdf`]).
+    fn has_urdf(&self) -> bool;
+    /// Its MJCF export of a design file's design (the paper's without one), or `None`: no model.
+    fn mjcf(&self, design: Option<&DesignFile>, poses: usize) -> Option<Result<Export, ExportError>>;
+    /// Its URDF export of a design file's design (the paper's without one), or `None`: no URDF.
+    fn urdf(&self, design: Option<&DesignFile>) -> Option<Result<String, ExportError>>;
     /// Whether it has a 3D view ([`Mechanism::scene`]).
     fn has_scene(&self) -> bool;
     /// The 3D scene of a design file's design (the paper's without one) at `res`.
@@ -245,6 +271,14 @@ impl<R> Registered<R> {
 impl<R> Default for Registered<R> {
     fn default() -> Self {
         Self::new()
+    }
+}
+
+/// A design file's design, or the paper's without one.
+fn design_of<R: Registration>(design: Option<&DesignFile>) -> Result<R::Design, FigureError> {
+    match design {
+        Some(f) => f.parse(),
+        None => Ok(R::paper_design()),
     }
 }
 
@@ -312,16 +346,35 @@ impl<R: Registration> Mechanism for Registered<R> {
         R::figures()
     }
 
+    fn has_paper_design(&self) -> bool {
+        R::HAS_PAPER_DESIGN
+    }
+
+    fn has_mjcf(&self) -> bool {
+        R::MJCF.is_some()
+    }
+
+    fn has_urdf(&self) -> bool {
+        R::URDF.is_some()
+    }
+
+    fn mjcf(&self, design: Option<&DesignFile>, poses: usize) -> Option<Result<Export, ExportError>> {
+        let export = R::MJCF?;
+        Some(design_of::<R>(design).map_err(ExportError::design).and_then(|d| export(&d, poses)))
+    }
+
+    fn urdf(&self, design: Option<&DesignFile>) -> Option<Result<String, ExportError>> {
+        let export = R::URDF?;
+        Some(design_of::<R>(design).map_err(ExportError::design).and_then(|d| export(&d)))
+    }
+
     fn has_scene(&self) -> bool {
         R::SCENE.is_some()
     }
 
     fn scene(&self, design: Option<&DesignFile>, res: Resolution) -> Result<Scene, ViewError> {
         let scene = R::SCENE.ok_or(ViewError::NoView(R::NAMES.canonical))?;
-        let d: R::Design = match design {
-            Some(f) => f.parse()?,
-            None => R::paper_design(),
-        };
-        scene(&d, res).map_err(|source| ViewError::Scene { mechanism: R::NAMES.canonical, source })
+        scene(&design_of::<R>(design)?, res)
+            .map_err(|source| ViewError::Scene { mechanism: R::NAMES.canonical, source })
     }
 }

@@ -4,8 +4,9 @@
 //! ([`crate::urdf::ChainDesign`]).
 
 use workspace_sweep::explore::metric::{DesignError, MetricGroup};
+use workspace_sweep::export::ExportError;
 use workspace_sweep::figure::FigureSpec;
-use workspace_sweep::mechanism::{Mechanism, Names, Registered, Registration, SceneFn};
+use workspace_sweep::mechanism::{Mechanism, MjcfFn, Names, Registered, Registration, SceneFn, UrdfFn};
 
 use super::design::{Design, NEEDS_KORAYEM_ARM};
 use crate::urdf::ChainDesign;
@@ -30,6 +31,8 @@ impl Registration for Korayem {
     const DESIGN_TYPE: &'static str = "serial_arm_dh::korayem::Design";
     const GROUPS: &'static [MetricGroup<Design>] = super::metrics::GROUPS;
     const SCENE: Option<SceneFn<Design>> = Some(super::scene::scene);
+    const MJCF: Option<MjcfFn<Design>> = Some(super::mjcf::export);
+    const URDF: Option<UrdfFn<Design>> = Some(|d| super::urdf::korayem_urdf(d).map_err(ExportError::design));
 
     fn paper_design() -> Design {
         Design::default()
@@ -62,6 +65,9 @@ impl Registration for Chain {
     type Built = ChainDesign;
     const NAMES: Names = Names { canonical: "chain", aliases: &[] };
     const DESIGN_TYPE: &'static str = "serial_arm_dh::urdf::ChainDesign";
+    const URDF: Option<UrdfFn<ChainDesign>> =
+        Some(|d| crate::urdf::chain_design_urdf(d).map_err(ExportError::design));
+    const HAS_PAPER_DESIGN: bool = false;
 
     /// A chain has no paper: its default design is Korayem's arm as a chain file (massless).
     fn paper_design() -> ChainDesign {
