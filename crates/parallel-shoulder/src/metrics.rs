@@ -1,4 +1,4 @@
-//! The metrics `cargo xtask explore` searches designs by, each a function of a [`Design`] at a
+//! The metrics `cargo xtask explore` searches designs by, each a function of a [`Design`](crate::design::Design) at a
 //! stated resolution, computed by this crate's own machinery (no second implementation):
 //!
 //! | group | metrics | machinery | resolution (test / default / full) |
@@ -8,7 +8,7 @@
 //! | `direct` | `dk_unique_fraction`: share of random workspace poses whose direct kinematics has exactly one assembly in the workspace | [`crate::direct::tally_workspace`] (seed 2026) | 200 / [`DEFAULT_DK_POSES`] / 20 000 poses |
 //! | `human` | `human_coverage` (the box of Tbs. 1-3), `human_coverage_frontal`, `_horizontal`, `_sagittal` | [`Mechanism::human_coverage`] (default mounting, platform-orientation mapping) | 5 / [`DEFAULT_HUMAN_STEPS`] / 121 steps per range (the box at n³) |
 //!
-//! Lengths are in units of h (divided by [`Design::h`]), as the figures report them. The test
+//! Lengths are in units of h (divided by [`Design::h`](crate::design::Design::h)), as the figures report them. The test
 //! level equals the figures' snapshot resolution, so a design's metrics can be compared with
 //! `cargo xtask figures --snapshot --design FILE` exactly; the default level lies within 1% of
 //! the full level on the paper's design (test `default_resolution_is_within_one_percent`).

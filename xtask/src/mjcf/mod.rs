@@ -10,7 +10,7 @@
 //! | Korayem's arm | `serial_arm_dh::korayem::mjcf` | 100 random states with our RNEA torques and CRBA mass matrix |
 //!
 //! The general pieces (element builder, keyframes, the telescopic leg, the MJCF tree as URDF,
-//! [`ExportError`]) are `workspace_sweep::export`. The body, joint, site and actuator names are a
+//! [`ExportError`](workspace_sweep::export::ExportError)) are `workspace_sweep::export`. The body, joint, site and actuator names are a
 //! contract, listed in README.md ("Simulators") and asserted by the tests.
 
 pub use workspace_sweep::export::{Export, MAX_POSES};
