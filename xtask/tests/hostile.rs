@@ -17,30 +17,10 @@ fn toml_num(x: f64) -> String {
     }
 }
 
-/// Every number of an export: the model's numeric tokens (`nan` parses as NaN) and the
-/// reference data's numbers (a JSON null counts as NaN).
-fn numbers(e: &xtask::mjcf::Export) -> Vec<f64> {
-    let mut out: Vec<f64> =
-        e.mjcf.split(|c: char| c == '"' || c.is_whitespace()).filter_map(|t| t.parse::<f64>().ok()).collect();
-    fn walk(v: &serde_json::Value, out: &mut Vec<f64>) {
-        match v {
-            serde_json::Value::Null => out.push(f64::NAN),
-            serde_json::Value::Number(n) => out.push(n.as_f64().unwrap_or(f64::NAN)),
-            serde_json::Value::Array(a) => a.iter().for_each(|x| walk(x, out)),
-            serde_json::Value::Object(o) => o.values().for_each(|x| walk(x, out)),
-            _ => {}
-        }
-    }
-    if let Some(r) = &e.reference {
-        walk(r, &mut out);
-    }
-    out
-}
-
 fn run(model: &str, toml: String, poses: usize) -> Outcome {
     let f = DesignFile { path: "hostile.toml".into(), text: toml };
     match xtask::mjcf::export(model, Some(&f), poses) {
-        Ok(e) => Outcome::Ok(numbers(&e)),
+        Ok(e) => Outcome::Ok(e.numbers()),
         Err(_) => Outcome::Err,
     }
 }
@@ -97,7 +77,7 @@ fn hostile_models_and_counts() {
     check("mjcf::export(model, poses)", s, |(model, poses)| {
         let poses = if poses == 3 { xtask::mjcf::MAX_POSES + 1 } else { poses };
         match xtask::mjcf::export(model, None, poses) {
-            Ok(e) => Outcome::Ok(numbers(&e)),
+            Ok(e) => Outcome::Ok(e.numbers()),
             Err(_) => Outcome::Err,
         }
     });

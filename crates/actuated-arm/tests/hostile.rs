@@ -371,3 +371,18 @@ fn dexterity_and_bodies() {
     });
     let _ = Vector3::<f64>::zeros();
 }
+
+/// The MJCF export and the spanning-tree URDF: an `Ok` holds only finite numbers.
+#[test]
+fn mjcf_exports() {
+    check("mjcf::export", (design(), 0usize..3), |(d, poses)| match actuated_arm::mjcf::export(&d, poses) {
+        Ok(e) => Outcome::Ok(e.numbers()),
+        Err(_) => Outcome::Err,
+    });
+    check("mjcf::urdf", design(), |d| match actuated_arm::mjcf::urdf(&d) {
+        Ok(text) => Outcome::Ok(
+            text.split(|c: char| c == '"' || c.is_whitespace()).filter_map(|t| t.parse().ok()).collect(),
+        ),
+        Err(_) => Outcome::Err,
+    });
+}

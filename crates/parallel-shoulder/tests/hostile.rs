@@ -259,3 +259,20 @@ fn human_shoulder() {
         )
     });
 }
+
+/// The MJCF export and the spanning-tree URDF: an `Ok` holds only finite numbers.
+#[test]
+fn mjcf_exports() {
+    check("mjcf::export", (design(), 0usize..3), |(d, poses)| {
+        match parallel_shoulder::mjcf::export(&d, poses) {
+            Ok(e) => Outcome::Ok(e.numbers()),
+            Err(_) => Outcome::Err,
+        }
+    });
+    check("mjcf::urdf", design(), |d| match parallel_shoulder::mjcf::urdf(&d) {
+        Ok(text) => Outcome::Ok(
+            text.split(|c: char| c == '"' || c.is_whitespace()).filter_map(|t| t.parse().ok()).collect(),
+        ),
+        Err(_) => Outcome::Err,
+    });
+}

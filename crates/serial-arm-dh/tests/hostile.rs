@@ -351,6 +351,13 @@ fn korayem_entry_points() {
     check("korayem_dynamic_chain_with", (geometry(), body()), |(g, b)| {
         Outcome::of(korayem_dynamic_chain_with(&g, &b).map(|c| c.total_mass()))
     });
+    check("korayem::mjcf::export", (geometry(), body(), 0usize..3), |(g, b, poses)| {
+        let d = korayem::Design { geometry: g, body: b, ..korayem::Design::default() };
+        match korayem::mjcf::export(&d, poses) {
+            Ok(e) => Outcome::Ok(e.numbers()),
+            Err(_) => Outcome::Err,
+        }
+    });
     check("SegmentParams::scaled + body", (body(), array::<3, _>(hostile_in(-1.0, 1.0))), |(b, d)| {
         match SegmentParams::scaled(Segment::Forearm, &b) {
             Ok(s) => Outcome::of(

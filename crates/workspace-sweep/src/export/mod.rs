@@ -217,6 +217,27 @@ impl Export {
         Ok(self)
     }
 
+    /// Every number the export holds: the MJCF's numeric tokens (attribute values split at
+    /// spaces; [`xml::NON_FINITE`] reads as NaN) and the reference data's numbers (a JSON null
+    /// as NaN), for checks that an `Ok` is finite.
+    pub fn numbers(&self) -> Vec<f64> {
+        fn walk(v: &serde_json::Value, out: &mut Vec<f64>) {
+            match v {
+                serde_json::Value::Null => out.push(f64::NAN),
+                serde_json::Value::Number(n) => out.push(n.as_f64().unwrap_or(f64::NAN)),
+                serde_json::Value::Array(a) => a.iter().for_each(|x| walk(x, out)),
+                serde_json::Value::Object(o) => o.values().for_each(|x| walk(x, out)),
+                _ => {}
+            }
+        }
+        let mut out: Vec<f64> =
+            self.mjcf.split(|c: char| c == '"' || c.is_whitespace()).filter_map(|t| t.parse().ok()).collect();
+        if let Some(r) = &self.reference {
+            walk(r, &mut out);
+        }
+        out
+    }
+
     /// The reference data as one line of JSON, if there is any.
     pub fn reference_json(&self) -> Result<Option<String>, ExportError> {
         self.reference
@@ -249,12 +270,14 @@ mod tests {
         ));
         assert!(check_poses(MAX_POSES).is_ok());
         let nan = Export { mjcf: "<a x=\"nan\"/>".into(), reference: None };
-        assert!(matches!(nan.checked("m"), Err(ExportError::NonFinite { .. })));
+        assert!(matches!(nan.clone().checked("m"), Err(ExportError::NonFinite { .. })));
         let null =
             Export { mjcf: "<a x=\"1\"/>".into(), reference: Some(serde_json::json!({ "q": [1.0, null] })) };
-        let err = null.checked("m").unwrap_err().to_string();
+        let err = null.clone().checked("m").unwrap_err().to_string();
         assert!(err.contains("the m reference data"), "{err}");
         let fine = Export { mjcf: "<a x=\"1\"/>".into(), reference: Some(serde_json::json!([0.5])) };
+        assert_eq!(fine.numbers(), [1.0, 0.5]);
+        assert!(null.numbers().iter().any(|x| x.is_nan()) && nan.numbers()[0].is_nan());
         assert_eq!(fine.checked("m").unwrap().reference_json().unwrap().as_deref(), Some("[0.5]"));
     }
 }
