@@ -380,9 +380,7 @@ fn mjcf_exports() {
         Err(_) => Outcome::Err,
     });
     check("mjcf::urdf", design(), |d| match actuated_arm::mjcf::urdf(&d) {
-        Ok(text) => Outcome::Ok(
-            text.split(|c: char| c == '"' || c.is_whitespace()).filter_map(|t| t.parse().ok()).collect(),
-        ),
+        Ok(text) => Outcome::Ok(workspace_sweep::export::xml::numbers(&text)),
         Err(_) => Outcome::Err,
     });
 }

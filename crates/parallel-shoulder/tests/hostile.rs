@@ -270,9 +270,7 @@ fn mjcf_exports() {
         }
     });
     check("mjcf::urdf", design(), |d| match parallel_shoulder::mjcf::urdf(&d) {
-        Ok(text) => Outcome::Ok(
-            text.split(|c: char| c == '"' || c.is_whitespace()).filter_map(|t| t.parse().ok()).collect(),
-        ),
+        Ok(text) => Outcome::Ok(workspace_sweep::export::xml::numbers(&text)),
         Err(_) => Outcome::Err,
     });
 }

@@ -217,8 +217,7 @@ impl Export {
         Ok(self)
     }
 
-    /// Every number the export holds: the MJCF's numeric tokens (attribute values split at
-    /// spaces; [`xml::NON_FINITE`] reads as NaN) and the reference data's numbers (a JSON null
+    /// Every number the export holds: the MJCF's numeric tokens ([`xml::numbers`]) and the reference data's numbers (a JSON null
     /// as NaN), for checks that an `Ok` is finite.
     pub fn numbers(&self) -> Vec<f64> {
         fn walk(v: &serde_json::Value, out: &mut Vec<f64>) {
@@ -230,8 +229,7 @@ impl Export {
                 _ => {}
             }
         }
-        let mut out: Vec<f64> =
-            self.mjcf.split(|c: char| c == '"' || c.is_whitespace()).filter_map(|t| t.parse().ok()).collect();
+        let mut out = xml::numbers(&self.mjcf);
         if let Some(r) = &self.reference {
             walk(r, &mut out);
         }

@@ -38,6 +38,12 @@ pub fn holds_non_finite(text: &str) -> bool {
     text.split(|c: char| c == '"' || c.is_whitespace()).any(|t| t == NON_FINITE)
 }
 
+/// Every numeric token of an XML text (attribute values split at spaces; [`NON_FINITE`] reads
+/// as NaN), for checks that a written model is finite.
+pub fn numbers(text: &str) -> Vec<f64> {
+    text.split(|c: char| c == '"' || c.is_whitespace()).filter_map(|t| t.parse().ok()).collect()
+}
+
 /// Several numbers separated by spaces.
 pub fn nums(xs: &[f64]) -> String {
     xs.iter().map(|&x| num(x)).collect::<Vec<_>>().join(" ")
