@@ -217,8 +217,8 @@ impl Export {
         Ok(self)
     }
 
-    /// Every number the export holds: the MJCF's numeric tokens ([`xml::numbers`]) and the reference data's numbers (a JSON null
-    /// as NaN), for checks that an `Ok` is finite.
+    /// Every number the export holds: the MJCF's numeric tokens ([`xml::numbers`]) and the
+    /// reference data's numbers (a JSON null as NaN), for checks that an `Ok` is finite.
     pub fn numbers(&self) -> Vec<f64> {
         fn walk(v: &serde_json::Value, out: &mut Vec<f64>) {
             match v {
