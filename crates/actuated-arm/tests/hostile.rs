@@ -371,3 +371,16 @@ fn dexterity_and_bodies() {
     });
     let _ = Vector3::<f64>::zeros();
 }
+
+/// The MJCF export and the spanning-tree URDF: an `Ok` holds only finite numbers.
+#[test]
+fn mjcf_exports() {
+    check("mjcf::export", (design(), 0usize..3), |(d, poses)| match actuated_arm::mjcf::export(&d, poses) {
+        Ok(e) => Outcome::Ok(e.numbers()),
+        Err(_) => Outcome::Err,
+    });
+    check("mjcf::urdf", design(), |d| match actuated_arm::mjcf::urdf(&d) {
+        Ok(text) => Outcome::Ok(workspace_sweep::export::xml::numbers(&text)),
+        Err(_) => Outcome::Err,
+    });
+}
