@@ -3,7 +3,10 @@
 # mechanisms on the papers' designs and one on a front design of the exploration
 # (docs/explore/lenarcic/designs/), opens each in the system's headless chromium (WebGL on
 # SwiftShader) and checks it (view/check_view.py: no console error, nothing loaded, canvas not
-# blank, the expected part count, the pose slider changes the picture, play and pause).
+# blank, the expected part count, the pose slider changes the picture, play and pause); then the
+# committed exploration report docs/explore/lenarcic/report.html (view/check_report.py: the front
+# points against summary.json, hover and click show a front design and its 3D view, an axis
+# dropdown redraws the plot, no console error, nothing loaded).
 # Screenshots go to target/view-screens/, the pages to target/view/.
 #   view/check.sh
 # Installs chromium and chromium-driver with apt when missing, and the pinned selenium of
@@ -50,3 +53,4 @@ export SE_OFFLINE=true SE_AVOID_STATS=true
 "$venv/bin/python" view/check_view.py "$target/view-screens" \
   "$pages/lenarcic.html:19" "$pages/suh.html:21" "$pages/korayem.html:15" \
   "$pages/lenarcic-$(basename "$front" .json).html:19"
+"$venv/bin/python" view/check_report.py "$target/view-screens" docs/explore/lenarcic/report.html

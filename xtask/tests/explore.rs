@@ -1,6 +1,7 @@
 //! `cargo xtask explore` end to end on small spaces at the test resolution: shards merge into
 //! the bytes of a single run, an interrupted run resumes to the same bytes, and the front's
-//! design files make `cargo xtask figures --design` reproduce their metrics.
+//! design files make `cargo xtask figures --design` reproduce their metrics, and the run's
+//! report.html is complete and within its size.
 
 use std::path::{Path, PathBuf};
 
@@ -76,7 +77,9 @@ fn shards_merge_and_resume_into_the_bytes_of_a_single_run() {
     std::fs::write(&space, SHOULDER).unwrap();
     explore(&space, &d.join("single"), Shard::ALL, false).unwrap();
     let single = files(&d.join("single"));
-    for name in ["designs.csv", "pareto.csv", "pareto.svg", "summary.json", "space.toml", RECORDS] {
+    for name in
+        ["designs.csv", "pareto.csv", "pareto.svg", "summary.json", "report.html", "space.toml", RECORDS]
+    {
         assert!(single.iter().any(|(n, _)| n == name), "{name} missing");
     }
     assert!(!staging(&d.join("single")).exists(), "the staging folder is renamed into place");
@@ -173,4 +176,68 @@ designs = 0
         "peak |outer-shoulder torque| (joints 3-5) with rim force, continuation branch from Table 2's base position",
     );
     assert_eq!(Some(fig), rec.metrics[0]);
+}
+
+/// The JSON of the script element `id` of a page.
+fn script_json(page: &str, id: &str) -> serde_json::Value {
+    let open = format!("<script id=\"{id}\" type=\"application/json\">");
+    let start = page.find(&open).unwrap() + open.len();
+    let end = start + page[start..].find("</script>").unwrap();
+    serde_json::from_str(&page[start..end]).unwrap()
+}
+
+#[test]
+fn a_run_writes_a_complete_report_with_every_front_design_and_its_scene() {
+    let d = dir("report");
+    let space = d.join("space.toml");
+    std::fs::write(&space, SHOULDER).unwrap();
+    let out = d.join("out");
+    explore(&space, &out, Shard::ALL, false).unwrap();
+    let page = std::fs::read_to_string(out.join("report.html")).unwrap();
+    assert!(page.starts_with("<!DOCTYPE html>") && page.trim_end().ends_with("</html>"));
+    assert!(page.len() < xtask::view::MAX_HTML_BYTES, "{} bytes", page.len());
+    for key in [
+        "{{TITLE}}",
+        "{{REPORT_JSON}}",
+        "{{THREE_JS}}",
+        "{{VIEWER_JS}}",
+        "{{VIEWER_CSS}}",
+        "{{VIEWER_PANELS}}",
+    ] {
+        assert!(!page.contains(key), "{key} is filled");
+    }
+    assert_eq!(page.matches(xtask::view::THREE_JS).count(), 1, "three.js once");
+    assert_eq!(page.matches(xtask::view::VIEWER_JS).count(), 1, "the viewer's script once");
+    assert!(!page.contains("src=\"http") && !page.contains("href=\"http"), "nothing to load");
+
+    let data = script_json(&page, "report-data");
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let designs = data["report"]["designs"].as_array().unwrap();
+    let of_set = |set: &str| designs.iter().filter(|d| d["set"] == set).collect::<Vec<_>>();
+    let front = of_set("front");
+    assert_eq!(front.len() as u64, summary["front_size"].as_u64().unwrap());
+    assert_eq!(of_set("paper").len(), 1);
+    assert_eq!(of_set("refined").len(), summary["refinements"].as_array().unwrap().len());
+    assert_eq!((of_set("feasible").len() + front.len()) as u64, summary["feasible"].as_u64().unwrap());
+    let columns = data["report"]["columns"].as_array().unwrap().len();
+    for d in front.iter().chain(&of_set("refined")) {
+        let label = d["label"].as_str().unwrap();
+        let scene = &data["scenes"][label];
+        assert!(scene["parts"].as_array().is_some_and(|p| !p.is_empty()), "{label}: a scene");
+        let file = d["file"].as_str().unwrap();
+        assert!(out.join(file).is_file(), "{label}: its design file {file} is written");
+        assert_eq!(d["values"].as_array().unwrap().len(), columns);
+    }
+    assert!(data["scenes"]["paper"]["parts"].is_array(), "the paper's design has a scene");
+    assert!(of_set("feasible").iter().all(|d| data["scenes"].get(d["label"].as_str().unwrap()).is_none()));
+    let clouds: usize = data["scenes"]
+        .as_object()
+        .unwrap()
+        .values()
+        .flat_map(|s| s["clouds"].as_array().unwrap())
+        .map(|c| c["points"].as_array().unwrap().len())
+        .max()
+        .unwrap_or(0);
+    assert!(clouds <= xtask::explore::report::REPORT_CLOUD_POINTS, "{clouds} points in a cloud");
 }

@@ -5,7 +5,8 @@
 //!   the designs (in parallel, in batches journalled to `DIR.partial/records.jsonl`, so an
 //!   interrupted run resumes from the designs already written), and, for a whole run, sorts out
 //!   the front, refines the best designs and writes `designs.csv`, `pareto.csv`, `pareto.svg`,
-//!   `summary.json`, `designs/*.json` (design files for `cargo xtask figures --design`), the
+//!   `summary.json`, `designs/*.json` (design files for `cargo xtask figures --design`),
+//!   `report.html` (the interactive report, [`report`]), the
 //!   space file and the records. A shard writes only its records.
 //! * `cargo xtask explore --merge DIR... [--out DIR]` merges the shards' records and writes
 //!   exactly what a single run writes.
@@ -16,6 +17,7 @@
 //! discards it and starts over.
 
 pub mod output;
+pub mod report;
 
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};

@@ -75,6 +75,7 @@ pub fn write_all(stage: &Path, space: &Space, name: &str, o: &Outcome) -> Result
     for (file, text) in design_files(space, o) {
         write(&designs.join(file), &text)?;
     }
+    write(&stage.join("report.html"), &super::report::report_html(space, name, o)?)?;
     plots(stage, space, o)
 }
 

@@ -28,8 +28,16 @@ use workspace_sweep::scene::Scene;
 
 use crate::error::{Result, XtaskError};
 
-/// The page template: `{{TITLE}}`, `{{THREE_VERSION}}`, `{{SCENE_JSON}}`, `{{THREE_JS}}`.
+/// The page template: `{{TITLE}}`, `{{THREE_VERSION}}`, `{{SCENE_JSON}}`, `{{THREE_JS}}` and the
+/// shared viewer's `{{VIEWER_CSS}}`, `{{VIEWER_PANELS}}`, `{{VIEWER_JS}}` ([`viewer_values`]).
 pub const TEMPLATE: &str = include_str!("template.html");
+/// The 3D viewer's script, one copy for every page that shows a scene (this page and the
+/// exploration's `report.html`): `window.mountScene(data, state)` draws a scene's JSON.
+pub const VIEWER_JS: &str = include_str!("viewer.js");
+/// The viewer's styles (its panels, positioned inside the element `#view3d`).
+pub const VIEWER_CSS: &str = include_str!("viewer.css");
+/// The viewer's elements (canvas host, legend, pose slider, cloud panel), placed in `#view3d`.
+pub const VIEWER_PANELS: &str = include_str!("viewer-panels.html");
 /// three.js and OrbitControls, one minified bundle exposing `THREE` (xtask/assets/three/README.md).
 pub const THREE_JS: &str = include_str!("../../assets/three/three-view.min.js");
 /// The vendored three.js release.
@@ -83,6 +91,25 @@ pub fn fill(template: &str, values: &[(&str, &str)]) -> Result<String> {
     Ok(out)
 }
 
+/// The placeholders of the shared viewer, with three.js: `THREE_VERSION`, `THREE_JS`,
+/// `VIEWER_CSS`, `VIEWER_PANELS`, `VIEWER_JS`.
+pub fn viewer_values() -> [(&'static str, &'static str); 5] {
+    [
+        ("THREE_VERSION", THREE_VERSION),
+        ("THREE_JS", THREE_JS),
+        ("VIEWER_CSS", VIEWER_CSS),
+        ("VIEWER_PANELS", VIEWER_PANELS),
+        ("VIEWER_JS", VIEWER_JS),
+    ]
+}
+
+/// A scene's JSON for a script element: its clouds thinned to `max_points` and every `<`
+/// written `\u003c`, so that no text in it can close the element.
+pub fn scene_json(scene: Scene, max_points: usize) -> Result<String> {
+    let scene = scene.with_clouds_within(max_points).map_err(view_err)?;
+    Ok(scene.to_json().replace('<', "\\u003c"))
+}
+
 /// `s` with `&`, `<`, `>`, `"` escaped for HTML text.
 pub fn escape_html(s: &str) -> String {
     s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
@@ -92,17 +119,11 @@ pub fn escape_html(s: &str) -> String {
 /// `\u003c`, so that no text in it can close the script element) and three.js in the template.
 /// Errors: a page above [`MAX_HTML_BYTES`].
 pub fn html(scene: Scene) -> Result<String> {
-    let scene = scene.with_clouds_within(MAX_VIEW_POINTS).map_err(view_err)?;
-    let json = scene.to_json().replace('<', "\\u003c");
-    let page = fill(
-        TEMPLATE,
-        &[
-            ("TITLE", &escape_html(scene.title())),
-            ("THREE_VERSION", THREE_VERSION),
-            ("SCENE_JSON", &json),
-            ("THREE_JS", THREE_JS),
-        ],
-    )?;
+    let title = escape_html(scene.title());
+    let json = scene_json(scene, MAX_VIEW_POINTS)?;
+    let mut values = vec![("TITLE", title.as_str()), ("SCENE_JSON", json.as_str())];
+    values.extend(viewer_values());
+    let page = fill(TEMPLATE, &values)?;
     if page.len() > MAX_HTML_BYTES {
         return Err(XtaskError::View(format!(
             "the page would be {} bytes, above the {MAX_HTML_BYTES} a view may have",
@@ -154,9 +175,21 @@ mod tests {
         let mut keys: Vec<&str> = TEMPLATE.split("{{").skip(1).map(|s| &s[..s.find("}}").unwrap()]).collect();
         keys.sort_unstable();
         keys.dedup();
-        assert_eq!(keys, ["SCENE_JSON", "THREE_JS", "THREE_VERSION", "TITLE"]);
+        assert_eq!(
+            keys,
+            ["SCENE_JSON", "THREE_JS", "THREE_VERSION", "TITLE", "VIEWER_CSS", "VIEWER_JS", "VIEWER_PANELS"]
+        );
         assert!(THREE_JS.contains("OrbitControls") && !THREE_JS.contains("</script"));
         assert!(!TEMPLATE.contains("http"), "the template loads nothing");
+        for (name, text) in
+            [("viewer.js", VIEWER_JS), ("viewer.css", VIEWER_CSS), ("viewer-panels.html", VIEWER_PANELS)]
+        {
+            assert!(
+                !text.contains("http") && !text.contains("</script"),
+                "{name} loads nothing, closes no script"
+            );
+            assert!(!text.contains("{{"), "{name}: no placeholder inside the shared parts");
+        }
     }
 
     #[test]
@@ -165,7 +198,7 @@ mod tests {
             let scene = scene_of(name, None, Resolution::Snapshot).unwrap();
             assert_eq!(scene.parts().len(), parts);
             let page = html(scene.clone()).unwrap();
-            let json = scene.with_clouds_within(MAX_VIEW_POINTS).unwrap().to_json().replace('<', "\\u003c");
+            let json = scene_json(scene.clone(), MAX_VIEW_POINTS).unwrap();
             assert!(page.contains(&json), "{name}: the page holds the scene's JSON");
             assert!(!page.contains("src=\"http") && !page.contains("href=\"http"), "{name}: nothing to load");
         }
