@@ -7,7 +7,7 @@ system's headless chromium (the flags and driver of check_view.py) and checked:
   * no console error and nothing loaded over the network;
   * the scatter holds as many front points as summary.json's front_size, and one point per
     feasible, refined and paper's design (window.reportState.counts against the drawn points);
-  * hovering a front point shows its tooltip with the design's label; clicking it shows that
+  * hovering a front point (mouse events dispatched on it) shows its tooltip with the design's label; clicking it shows that
     design (window.reportState.selected is its label, its design-file link is there) and its 3D
     view (the WebGL canvas is not blank, the scene is that design's: the view is mounted again);
   * changing the x-axis dropdown redraws the scatter (the points move).
@@ -19,9 +19,6 @@ import os
 import sys
 import tempfile
 import time
-
-from selenium.webdriver.common.action_chains import ActionChains
-from selenium.webdriver.common.by import By
 
 from check_view import PIXELS_JS, driver_for, wait_for
 
@@ -73,12 +70,15 @@ def check_report(page, screens, results):
 
             front = driver.execute_script(POINTS_JS, "front")
             label = front[len(front) // 2][0]
-            point = driver.find_element(By.CSS_SELECTOR, f'#plot .pt[data-set="front"][data-label="{label}"]')
-            ActionChains(driver).move_to_element(point).perform()
+            # Events dispatched on the point itself: a refined design may be drawn over it.
+            point = f'document.querySelector(\'#plot .pt[data-set="front"][data-label="{label}"]\')'
+            driver.execute_script(
+                f"const p = {point}, b = p.getBoundingClientRect();"
+                "p.dispatchEvent(new MouseEvent('mouseenter', { clientX: b.x + b.width / 2, clientY: b.y + b.height / 2 }));")
             tip = driver.execute_script("const t = document.getElementById('tip'); return t.hidden ? '' : t.textContent;")
             check("hovering a front point shows it", ("design " + label + " ") in tip,
                   tip[:80].replace("\n", " "))
-            point.click()
+            driver.execute_script(f"{point}.dispatchEvent(new MouseEvent('click', {{ bubbles: true }}));")
             shown = wait_for(driver, f"return window.reportState.selected === {json.dumps(label)}"
                              " && (!window.reportState.scenes || window.viewState.ready);", 10.0)
             link = driver.execute_script("const a = document.querySelector('#details a'); return a ? a.getAttribute('href') : null;")
