@@ -5,9 +5,12 @@
 
 use std::path::{Path, PathBuf};
 
+use workspace_sweep::explore::report::finish;
 use workspace_sweep::explore::shard::parse_journal;
 use workspace_sweep::explore::{Origin, Shard};
+use workspace_sweep::explore::{Record, Space};
 use workspace_sweep::figure::{DesignFile, FigureContext, Resolution};
+use xtask::explore::report::report_html_within;
 use xtask::explore::{RECORDS, explore, merge_dirs, staging};
 
 const SHOULDER: &str = r#"
@@ -240,4 +243,49 @@ fn a_run_writes_a_complete_report_with_every_front_design_and_its_scene() {
         .max()
         .unwrap_or(0);
     assert!(clouds <= xtask::explore::report::REPORT_CLOUD_POINTS, "{clouds} points in a cloud");
+}
+
+/// The number of scenes of a report and the most points of a cloud in them.
+fn scenes_and_cloud_points(page: &str) -> (usize, usize) {
+    let data = script_json(page, "report-data");
+    let scenes = data["scenes"].as_object().unwrap();
+    let points = scenes
+        .values()
+        .flat_map(|s| s["clouds"].as_array().unwrap())
+        .map(|c| c["points"].as_array().unwrap().len())
+        .max()
+        .unwrap_or(0);
+    (scenes.len(), points)
+}
+
+#[test]
+fn a_report_above_its_size_thins_its_clouds_then_leaves_out_scenes_then_refuses() {
+    let d = dir("report-cap");
+    let space_path = d.join("space.toml");
+    std::fs::write(&space_path, SHOULDER).unwrap();
+    let out = d.join("out");
+    explore(&space_path, &out, Shard::ALL, false).unwrap();
+    let journal = parse_journal("r", &std::fs::read_to_string(out.join(RECORDS)).unwrap()).unwrap();
+    let file = DesignFile { path: "space.toml".into(), text: SHOULDER.into() };
+    let space = Space::parse(&file, &xtask::registry::MECHANISMS).unwrap();
+    let (paper, records): (Vec<Record>, Vec<Record>) =
+        journal.records.into_iter().partition(|r| r.origin == Origin::Paper);
+    let o = finish(&space, paper.into_iter().next().unwrap(), records);
+    let full = report_html_within(&space, "space.toml", &o, usize::MAX).unwrap();
+    assert_eq!(full, std::fs::read_to_string(out.join("report.html")).unwrap(), "the run's page");
+    let (scenes, points) = scenes_and_cloud_points(&full);
+    let shown = 1 + o.front.len() + o.refinements.len();
+    assert_eq!(scenes, shown, "the paper's, the front's and the refined designs' scenes");
+    assert!(points > 1);
+
+    let thinned = report_html_within(&space, "space.toml", &o, full.len() - 1).unwrap();
+    assert!(thinned.len() < full.len());
+    assert_eq!(scenes_and_cloud_points(&thinned), (shown, 1), "every cloud down to one point");
+
+    let fewer = report_html_within(&space, "space.toml", &o, thinned.len() - 1).unwrap();
+    let (left, _) = scenes_and_cloud_points(&fewer);
+    assert!(left < shown && fewer.len() < thinned.len(), "{left} of {shown} scenes");
+
+    let e = report_html_within(&space, "space.toml", &o, 1000).unwrap_err().to_string();
+    assert!(e.contains("without any scene") && e.contains("1000"), "{e}");
 }

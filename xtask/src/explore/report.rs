@@ -86,10 +86,17 @@ fn columns(space: &Space) -> Vec<Value> {
     c
 }
 
-/// The page of an exploration (`name` its space file's name): every scene's clouds thinned to
-/// [`REPORT_CLOUD_POINTS`], or dropped to one point each, or the scenes left out from the last,
-/// until the page is within [`MAX_HTML_BYTES`].
+/// The page of an exploration (`name` its space file's name) within [`MAX_HTML_BYTES`]
+/// ([`report_html_within`]).
 pub fn report_html(space: &Space, name: &str, o: &Outcome) -> Result<String> {
+    report_html_within(space, name, o, MAX_HTML_BYTES)
+}
+
+/// The page of an exploration: every scene's clouds thinned to [`REPORT_CLOUD_POINTS`], or to
+/// one point each, or the scenes left out from the last (a left-out design says so when
+/// clicked), until the page is within `max_bytes`. Errors: a page above `max_bytes` without
+/// any scene.
+pub fn report_html_within(space: &Space, name: &str, o: &Outcome, max_bytes: usize) -> Result<String> {
     let designs = shown(o);
     let mechanism = space.mechanism;
     let has_scene = mechanism.has_scene();
@@ -146,16 +153,16 @@ pub fn report_html(space: &Space, name: &str, o: &Outcome) -> Result<String> {
         fill(REPORT_TEMPLATE, &refs)
     };
     let mut html = page(&scenes, REPORT_CLOUD_POINTS)?;
-    if html.len() > MAX_HTML_BYTES {
+    if html.len() > max_bytes {
         html = page(&scenes, 1)?;
     }
-    while html.len() > MAX_HTML_BYTES && !scenes.is_empty() {
+    while html.len() > max_bytes && !scenes.is_empty() {
         scenes.pop();
         html = page(&scenes, 1)?;
     }
-    if html.len() > MAX_HTML_BYTES {
+    if html.len() > max_bytes {
         return Err(XtaskError::View(format!(
-            "report.html would be {} bytes without any scene, above the {MAX_HTML_BYTES} a page may have",
+            "report.html would be {} bytes without any scene, above the {max_bytes} a page may have",
             html.len()
         )));
     }

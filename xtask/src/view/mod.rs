@@ -6,7 +6,9 @@
 //! or `serial_arm_dh::korayem::scene`) as JSON, filled into [`TEMPLATE`] (this folder's
 //! `template.html`) together with three.js [`THREE_VERSION`] and its OrbitControls addon,
 //! vendored as one minified bundle under `xtask/assets/three/` with its MIT licence. The page
-//! fetches nothing: it opens offline.
+//! fetches nothing: it opens offline. The drawing code is one copy, [`VIEWER_JS`]
+//! (`viewer.js`, with [`VIEWER_CSS`] and [`VIEWER_PANELS`]), which the exploration's
+//! `report.html` ([`crate::explore::report`]) fills in by the same [`fill`] ([`viewer_values`]).
 //!
 //! It shows the parts coloured by kind with a legend, a pose slider with the pose's numbers
 //! (play and pause for an animated scene, Korayem's push), colliding parts in red, the workspace
