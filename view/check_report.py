@@ -50,6 +50,8 @@ def check_report(page, screens, results):
                              " && (!window.reportState.scenes || (window.viewState && window.viewState.ready)));")
             elapsed = time.monotonic() - t0
             check("report drawn", ready, f"open and render {elapsed:.2f} s, {size / 1e6:.2f} MB")
+            in_page = driver.execute_script("return window.reportState && window.reportState.readyMs;") or 0
+            print(f"  measure {name}: bytes={size} open_render_s={elapsed:.3f} in_page_ready_ms={in_page:.0f}")
             if not ready:
                 for entry in driver.get_log("browser"):
                     print("    console:", entry.get("level"), entry.get("message"))
