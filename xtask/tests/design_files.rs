@@ -1,4 +1,5 @@
-//! Every committed design file runs through every figure and every export of its mechanism:
+//! Every committed design file runs through every figure, every export and the 3D view of its
+//! mechanism:
 //! the example designs of `docs/designs/` and the front and refined designs that
 //! `cargo xtask explore` wrote under `docs/explore/*/designs/`. A figure may report that it does
 //! not apply to a design (it is then skipped with its reason in `summary.json`); none may fail.
@@ -61,7 +62,7 @@ fn run(mut cmd: Command, what: &str) -> Result<String, String> {
 }
 
 /// One design through `figures --snapshot` (every figure of its mechanism, no `--only`) and
-/// through the MJCF export (and the URDF, for the tree); a chain file through the URDF export.
+/// through the MJCF and URDF exports and the 3D view; a chain file through the URDF export.
 fn check_design(file: &Path, scratch: &Path) -> Result<(), String> {
     let (mechanism, model) = mechanism_of(file).ok_or_else(|| format!("{}: no mechanism", file.display()))?;
     let stem = file.file_stem().unwrap().to_string_lossy().into_owned();
@@ -101,14 +102,16 @@ fn check_design(file: &Path, scratch: &Path) -> Result<(), String> {
     let mut mjcf = Command::new(env!("CARGO_BIN_EXE_xtask"));
     mjcf.args(["mjcf", model, "--design"]).arg(file).arg("--out").arg(scratch.join(format!("{tag}.xml")));
     run(mjcf, &format!("mjcf {model} --design {}", file.display()))?;
-    if model == "korayem" {
-        let mut urdf = Command::new(env!("CARGO_BIN_EXE_xtask"));
-        urdf.args(["urdf", "korayem", "--design"])
-            .arg(file)
-            .arg("--out")
-            .arg(scratch.join(format!("{tag}.urdf")));
-        run(urdf, &format!("urdf korayem --design {}", file.display()))?;
-    }
+    // The URDF (a tree, or a closed loop's spanning tree) and the 3D view.
+    let mut urdf = Command::new(env!("CARGO_BIN_EXE_xtask"));
+    urdf.args(["urdf", model, "--design"]).arg(file).arg("--out").arg(scratch.join(format!("{tag}.urdf")));
+    run(urdf, &format!("urdf {model} --design {}", file.display()))?;
+    let mut view = Command::new(env!("CARGO_BIN_EXE_xtask"));
+    view.args(["view", "--snapshot", "--mechanism", model, "--design"])
+        .arg(file)
+        .arg("--out")
+        .arg(scratch.join(format!("{tag}.html")));
+    run(view, &format!("view --mechanism {model} --design {}", file.display()))?;
     Ok(())
 }
 
