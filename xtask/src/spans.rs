@@ -71,27 +71,54 @@ pub fn rewrite(text: &str, summary: &serde_json::Value, file: &Path) -> Result<S
 
 /// Fails when a span of the docs differs from `summary`.
 pub fn check(root: &Path, summary: &serde_json::Value) -> Result<()> {
-    let mut details = Vec::new();
-    for f in files(root) {
-        let Ok(text) = std::fs::read_to_string(&f) else { continue };
-        if rewrite(&text, summary, &f)? != text {
-            details.push(format!("  {}: a generated number differs from summary.json", f.display()));
-        }
-    }
-    if details.is_empty() {
-        Ok(())
-    } else {
-        details.push("  run `cargo xtask figures --out docs/figures` to rewrite them".into());
-        Err(XtaskError::Check { check: "summary spans", details: details.join("\n") })
-    }
+    check_with(root, "summary spans", "cargo xtask figures --out docs/figures", |t, f| rewrite(t, summary, f))
 }
 
 /// Rewrites the spans of the docs from `summary`, each file atomically.
 pub fn update(root: &Path, summary: &serde_json::Value) -> Result<usize> {
+    update_with(root, |t, f| rewrite(t, summary, f))
+}
+
+/// Fails when an explore span of the docs differs from its committed `summary.json`.
+pub fn check_explore(root: &Path) -> Result<()> {
+    check_with(root, "explore spans", "cargo xtask explore --spans", |t, f| rewrite_explore(t, root, f))
+}
+
+/// Rewrites the explore spans of the docs, each file atomically; the count of files changed.
+pub fn update_explore(root: &Path) -> Result<usize> {
+    update_with(root, |t, f| rewrite_explore(t, root, f))
+}
+
+type Rewrite<'a> = dyn Fn(&str, &Path) -> Result<String> + 'a;
+
+/// Fails, naming the files, when `rewrite` would change a file of the docs.
+fn check_with(
+    root: &Path,
+    check: &'static str,
+    fix: &str,
+    rewrite: impl Fn(&str, &Path) -> Result<String>,
+) -> Result<()> {
+    let rewrite: &Rewrite<'_> = &rewrite;
+    let mut details = Vec::new();
+    for f in files(root) {
+        let Ok(text) = std::fs::read_to_string(&f) else { continue };
+        if rewrite(&text, &f)? != text {
+            details.push(format!("  {}: a generated number differs from its summary.json", f.display()));
+        }
+    }
+    if details.is_empty() {
+        return Ok(());
+    }
+    details.push(format!("  run `{fix}` to rewrite them"));
+    Err(XtaskError::Check { check, details: details.join("\n") })
+}
+
+/// Applies `rewrite` to every file of the docs, writing each changed file atomically.
+fn update_with(root: &Path, rewrite: impl Fn(&str, &Path) -> Result<String>) -> Result<usize> {
     let mut changed = 0;
     for f in files(root) {
         let Ok(text) = std::fs::read_to_string(&f) else { continue };
-        let new = rewrite(&text, summary, &f)?;
+        let new = rewrite(&text, &f)?;
         if new != text {
             crate::output::write_file_atomic(&f, new.as_bytes())?;
             changed += 1;
@@ -153,37 +180,6 @@ pub fn rewrite_explore(text: &str, root: &Path, file: &Path) -> Result<String> {
     }
     out.push_str(rest);
     Ok(out)
-}
-
-/// Fails when an explore span of the docs differs from its committed `summary.json`.
-pub fn check_explore(root: &Path) -> Result<()> {
-    let mut details = Vec::new();
-    for f in files(root) {
-        let Ok(text) = std::fs::read_to_string(&f) else { continue };
-        if rewrite_explore(&text, root, &f)? != text {
-            details.push(format!("  {}: an exploration number differs from its summary.json", f.display()));
-        }
-    }
-    if details.is_empty() {
-        Ok(())
-    } else {
-        details.push("  run `cargo xtask explore --spans` to rewrite them".into());
-        Err(XtaskError::Check { check: "explore spans", details: details.join("\n") })
-    }
-}
-
-/// Rewrites the explore spans of the docs, each file atomically; the count of files changed.
-pub fn update_explore(root: &Path) -> Result<usize> {
-    let mut changed = 0;
-    for f in files(root) {
-        let Ok(text) = std::fs::read_to_string(&f) else { continue };
-        let new = rewrite_explore(&text, root, &f)?;
-        if new != text {
-            crate::output::write_file_atomic(&f, new.as_bytes())?;
-            changed += 1;
-        }
-    }
-    Ok(changed)
 }
 
 #[cfg(test)]

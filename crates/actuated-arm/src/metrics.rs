@@ -34,15 +34,6 @@ pub fn default_scan() -> (usize, ScanResolution) {
     (24, ScanResolution { tilt_steps: 360, twist_steps: 24 })
 }
 
-const fn metric(
-    name: &'static str,
-    unit: &'static str,
-    better: Better,
-    description: &'static str,
-) -> MetricSpec {
-    MetricSpec::new(name, unit, better, description)
-}
-
 use Better::{Either, Higher, Lower};
 
 /// Per rotation: in stroke, clearance >= 0, clearance >= 5 mm, lengths, weight.
@@ -144,25 +135,25 @@ pub const GROUPS: &[MetricGroup<Design>] = &[
         name: "dexterity",
         resolution: "2 000 / 20 000 / 1 000 000 super-Fibonacci rotations",
         metrics: &[
-            metric(
+            MetricSpec::new(
                 "dexterity_fraction",
                 "1",
                 Higher,
                 "Haar fraction of SO(3) with every shoulder actuator in stroke (Algorithm 1)",
             ),
-            metric(
+            MetricSpec::new(
                 "collision_free_fraction",
                 "1",
                 Higher,
                 "Haar fraction in stroke and free of collisions (clearance >= 0)",
             ),
-            metric(
+            MetricSpec::new(
                 "collision_free_fraction_5mm",
                 "1",
                 Higher,
                 "Haar fraction in stroke with clearance >= 5 mm",
             ),
-            metric(
+            MetricSpec::new(
                 "shoulder_stroke_used",
                 "1",
                 Either,
@@ -175,13 +166,13 @@ pub const GROUPS: &[MetricGroup<Design>] = &[
         name: "cone",
         resolution: "24 x (60, 16) / 24 x (360, 24) / 120 x (360, 72) azimuths x (tilts, twists)",
         metrics: &[
-            metric(
+            MetricSpec::new(
                 "cone_half_angle",
                 "rad",
                 Higher,
                 "tilt reached in every direction with some twist, strokes only",
             ),
-            metric(
+            MetricSpec::new(
                 "cone_half_angle_free",
                 "rad",
                 Higher,
@@ -194,17 +185,22 @@ pub const GROUPS: &[MetricGroup<Design>] = &[
         name: "joints",
         resolution: "exact (closed-form stroke roots)",
         metrics: &[
-            metric(
+            MetricSpec::new(
                 "elbow_range_lo",
                 "rad",
                 Lower,
                 "lower end of the elbow's allowed range (L1, L2 in stroke)",
             ),
-            metric("elbow_range_hi", "rad", Higher, "upper end of the elbow's allowed range"),
-            metric("elbow_range", "rad", Higher, "width of the elbow's allowed range"),
-            metric("wrist_range_lo", "rad", Lower, "lower end of the wrist's allowed range (L3 in stroke)"),
-            metric("wrist_range_hi", "rad", Higher, "upper end of the wrist's allowed range"),
-            metric("wrist_range", "rad", Higher, "width of the wrist's allowed range"),
+            MetricSpec::new("elbow_range_hi", "rad", Higher, "upper end of the elbow's allowed range"),
+            MetricSpec::new("elbow_range", "rad", Higher, "width of the elbow's allowed range"),
+            MetricSpec::new(
+                "wrist_range_lo",
+                "rad",
+                Lower,
+                "lower end of the wrist's allowed range (L3 in stroke)",
+            ),
+            MetricSpec::new("wrist_range_hi", "rad", Higher, "upper end of the wrist's allowed range"),
+            MetricSpec::new("wrist_range", "rad", Higher, "width of the wrist's allowed range"),
         ],
         eval: joints,
     },

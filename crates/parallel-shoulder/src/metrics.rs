@@ -41,37 +41,43 @@ pub fn grid(res: MetricResolution) -> WorkspaceGrid {
     )
 }
 
-const fn metric(
-    name: &'static str,
-    unit: &'static str,
-    better: Better,
-    description: &'static str,
-) -> MetricSpec {
-    MetricSpec::new(name, unit, better, description)
-}
-
 use Better::{Either, Higher};
 
 const SURVEY: [MetricSpec; 14] = [
-    metric(
+    MetricSpec::new(
         "min_delta_f",
         "h/rad",
         Higher,
         "minimum over the workspace of delta_F (Eq. 20, l0 fixed as printed)",
     ),
-    metric("min_delta_a", "h/rad", Higher, "minimum over the workspace of delta_A (Eq. 21)"),
-    metric("min_delta_r", "h/rad", Higher, "minimum over the workspace of delta_R (Eq. 22)"),
-    metric("l0_min", "h", Either, "shortest central leg over the workspace (Eq. 12)"),
-    metric("l0_max", "h", Either, "longest central leg"),
-    metric("l1_min", "h", Either, "shortest leg 1 (Eq. 13)"),
-    metric("l1_max", "h", Either, "longest leg 1"),
-    metric("l2_min", "h", Either, "shortest leg 2"),
-    metric("l2_max", "h", Either, "longest leg 2"),
-    metric("l3_min", "h", Either, "shortest leg 3"),
-    metric("l3_max", "h", Either, "longest leg 3"),
-    metric("overlap_min", "h", Higher, "smallest overlap o_i = 2 l_imin - l_imax of the four legs (Eq. 23)"),
-    metric("min_leg_leg_distance", "h", Higher, "smallest distance between two outer legs (Eqs. 25-30)"),
-    metric("min_leg_central_distance", "h", Higher, "smallest distance of an outer leg to the central leg"),
+    MetricSpec::new("min_delta_a", "h/rad", Higher, "minimum over the workspace of delta_A (Eq. 21)"),
+    MetricSpec::new("min_delta_r", "h/rad", Higher, "minimum over the workspace of delta_R (Eq. 22)"),
+    MetricSpec::new("l0_min", "h", Either, "shortest central leg over the workspace (Eq. 12)"),
+    MetricSpec::new("l0_max", "h", Either, "longest central leg"),
+    MetricSpec::new("l1_min", "h", Either, "shortest leg 1 (Eq. 13)"),
+    MetricSpec::new("l1_max", "h", Either, "longest leg 1"),
+    MetricSpec::new("l2_min", "h", Either, "shortest leg 2"),
+    MetricSpec::new("l2_max", "h", Either, "longest leg 2"),
+    MetricSpec::new("l3_min", "h", Either, "shortest leg 3"),
+    MetricSpec::new("l3_max", "h", Either, "longest leg 3"),
+    MetricSpec::new(
+        "overlap_min",
+        "h",
+        Higher,
+        "smallest overlap o_i = 2 l_imin - l_imax of the four legs (Eq. 23)",
+    ),
+    MetricSpec::new(
+        "min_leg_leg_distance",
+        "h",
+        Higher,
+        "smallest distance between two outer legs (Eqs. 25-30)",
+    ),
+    MetricSpec::new(
+        "min_leg_central_distance",
+        "h",
+        Higher,
+        "smallest distance of an outer leg to the central leg",
+    ),
 ];
 
 /// The `survey` group: one [`Mechanism::survey`] over the grid.
@@ -131,7 +137,7 @@ pub const GROUPS: &[MetricGroup<Mechanism>] = &[
     MetricGroup {
         name: "conditioning",
         resolution: "workspace grid 6x12x6 / 13x24x9 / 25x64x64",
-        metrics: &[metric(
+        metrics: &[MetricSpec::new(
             "sigma_min",
             "h/rad",
             Higher,
@@ -142,7 +148,7 @@ pub const GROUPS: &[MetricGroup<Mechanism>] = &[
     MetricGroup {
         name: "direct",
         resolution: "200 / 64 / 20000 random workspace poses (seed 2026)",
-        metrics: &[metric(
+        metrics: &[MetricSpec::new(
             "dk_unique_fraction",
             "1",
             Higher,
@@ -154,15 +160,20 @@ pub const GROUPS: &[MetricGroup<Mechanism>] = &[
         name: "human",
         resolution: "5 / 41 / 121 steps per human range (the box at n^3)",
         metrics: &[
-            metric(
+            MetricSpec::new(
                 "human_coverage",
                 "1",
                 Higher,
                 "share of the box of the human ranges (Tbs. 1-3) in the workspace",
             ),
-            metric("human_coverage_frontal", "1", Higher, "share of the frontal range (Tb. 1)"),
-            metric("human_coverage_horizontal", "1", Higher, "share of the horizontal range (Tb. 2)"),
-            metric("human_coverage_sagittal", "1", Higher, "share of the sagittal range (Tb. 3)"),
+            MetricSpec::new("human_coverage_frontal", "1", Higher, "share of the frontal range (Tb. 1)"),
+            MetricSpec::new(
+                "human_coverage_horizontal",
+                "1",
+                Higher,
+                "share of the horizontal range (Tb. 2)",
+            ),
+            MetricSpec::new("human_coverage_sagittal", "1", Higher, "share of the sagittal range (Tb. 3)"),
         ],
         eval: human,
     },

@@ -62,15 +62,6 @@ pub fn max_reach_m() -> f64 {
 /// Time samples of the default torques.
 pub const DEFAULT_TIME_SAMPLES: usize = 101;
 
-const fn metric(
-    name: &'static str,
-    unit: &'static str,
-    better: Better,
-    description: &'static str,
-) -> MetricSpec {
-    MetricSpec::new(name, unit, better, description)
-}
-
 use Better::{Higher, Lower};
 
 /// The `workspace` group.
@@ -127,13 +118,13 @@ pub const GROUPS: &[MetricGroup<Design>] = &[
         name: "workspace",
         resolution: "(2 000, 4) / (5 000, 16) / (1 000 000, 32) (Halton joint samples, closure starts per voxel), 0.08 m voxels",
         metrics: &[
-            metric(
+            MetricSpec::new(
                 "workspace_volume",
                 "m^3",
                 Higher,
                 "wrist workspace volume at 0.08 m voxels (sampled, then closed), no torso",
             ),
-            metric(
+            MetricSpec::new(
                 "workspace_volume_torso",
                 "m^3",
                 Higher,
@@ -146,25 +137,25 @@ pub const GROUPS: &[MetricGroup<Design>] = &[
         name: "path",
         resolution: "11 / 101 / 1001 time samples of the push (the IK continuation is fixed: 16 steps per arc interval)",
         metrics: &[
-            metric(
+            MetricSpec::new(
                 "path_max_joint_step",
                 "rad",
                 Lower,
                 "largest joint change between consecutive digitised points of the arc",
             ),
-            metric(
+            MetricSpec::new(
                 "peak_shoulder_torque",
                 "N m",
                 Lower,
                 "peak |torque| of joints 3-5 along the push, with the rim force (Eq. 5-1)",
             ),
-            metric(
+            MetricSpec::new(
                 "rms_shoulder_torque",
                 "N m",
                 Lower,
                 "RMS over the push of the norm of the joint 3-5 torques, with the rim force",
             ),
-            metric(
+            MetricSpec::new(
                 "peak_elbow_torque",
                 "N m",
                 Lower,
