@@ -20,7 +20,7 @@ import sys
 import tempfile
 import time
 
-from check_view import PIXELS_JS, driver_for, wait_for
+from check_view import PIXELS_JS, check_self_contained, driver_for, wait_for
 
 # The centres of the drawn points of one set, in drawing order.
 POINTS_JS = """
@@ -108,10 +108,7 @@ def check_report(page, screens, results):
                   f"x column {x_before} -> {x_after}, {moved} of {len(after)} front points moved")
             driver.save_screenshot(os.path.join(screens, f"{name}-axis.png"))
 
-            loaded = driver.execute_script("return performance.getEntriesByType('resource').map(e => e.name);")
-            check("nothing loaded", loaded == [], ", ".join(loaded))
-            errors = [e for e in driver.get_log("browser") if e.get("level") == "SEVERE"]
-            check("no console error", not errors, "; ".join(e.get("message", "") for e in errors)[:500])
+            check_self_contained(driver, check)
         finally:
             driver.quit()
 

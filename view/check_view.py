@@ -73,6 +73,14 @@ def wait_for(driver, script, timeout=30.0):
     return False
 
 
+def check_self_contained(driver, check):
+    """The page fetched nothing and logged no error (both pages' last checks)."""
+    loaded = driver.execute_script("return performance.getEntriesByType('resource').map(e => e.name);")
+    check("nothing loaded", loaded == [], ", ".join(loaded))
+    errors = [e for e in driver.get_log("browser") if e.get("level") == "SEVERE"]
+    check("no console error", not errors, "; ".join(e.get("message", "") for e in errors)[:500])
+
+
 def check_page(page, parts, screens, results):
     name = os.path.splitext(os.path.basename(page))[0]
     size = os.path.getsize(page)
@@ -122,10 +130,7 @@ def check_page(page, parts, screens, results):
                 time.sleep(0.4)
                 still = driver.execute_script("return window.viewState.pose;") == at
                 check("play advances, pause stops", advanced and still, f"paused at pose {at}")
-            loaded = driver.execute_script("return performance.getEntriesByType('resource').map(e => e.name);")
-            check("nothing loaded", loaded == [], ", ".join(loaded))
-            errors = [e for e in driver.get_log("browser") if e.get("level") == "SEVERE"]
-            check("no console error", not errors, "; ".join(e.get("message", "") for e in errors)[:500])
+            check_self_contained(driver, check)
         finally:
             driver.quit()
 

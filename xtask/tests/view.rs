@@ -19,24 +19,11 @@ fn toml_num(x: f64) -> String {
     }
 }
 
-/// Every number of a scene's JSON (a null counts as NaN).
-fn numbers(v: &serde_json::Value, out: &mut Vec<f64>) {
-    match v {
-        serde_json::Value::Null => out.push(f64::NAN),
-        serde_json::Value::Number(n) => out.push(n.as_f64().unwrap_or(f64::NAN)),
-        serde_json::Value::Array(a) => a.iter().for_each(|x| numbers(x, out)),
-        serde_json::Value::Object(o) => o.values().for_each(|x| numbers(x, out)),
-        _ => {}
-    }
-}
-
 fn run(mechanism: &str, text: String) -> Outcome {
     let f = DesignFile { path: "hostile.toml".into(), text };
     match xtask::view::scene_of(mechanism, Some(&f), Resolution::Snapshot) {
         Ok(s) => {
-            let mut out = Vec::new();
-            numbers(&serde_json::from_str(&s.to_json()).unwrap(), &mut out);
-            Outcome::Ok(out)
+            Outcome::Ok(workspace_sweep::export::json_numbers(&serde_json::from_str(&s.to_json()).unwrap()))
         }
         Err(_) => Outcome::Err,
     }

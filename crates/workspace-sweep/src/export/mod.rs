@@ -211,7 +211,7 @@ impl Export {
         if xml::holds_non_finite(&self.mjcf) {
             return Err(ExportError::NonFinite { what: format!("the {what} model") });
         }
-        if self.reference.as_ref().is_some_and(|r| !finite_json(r)) {
+        if self.reference.as_ref().is_some_and(|r| !json_numbers(r).iter().all(|x| x.is_finite())) {
             return Err(ExportError::NonFinite { what: format!("the {what} reference data") });
         }
         Ok(self)
@@ -220,18 +220,9 @@ impl Export {
     /// Every number the export holds: the MJCF's numeric tokens ([`xml::numbers`]) and the
     /// reference data's numbers (a JSON null as NaN), for checks that an `Ok` is finite.
     pub fn numbers(&self) -> Vec<f64> {
-        fn walk(v: &serde_json::Value, out: &mut Vec<f64>) {
-            match v {
-                serde_json::Value::Null => out.push(f64::NAN),
-                serde_json::Value::Number(n) => out.push(n.as_f64().unwrap_or(f64::NAN)),
-                serde_json::Value::Array(a) => a.iter().for_each(|x| walk(x, out)),
-                serde_json::Value::Object(o) => o.values().for_each(|x| walk(x, out)),
-                _ => {}
-            }
-        }
         let mut out = xml::numbers(&self.mjcf);
         if let Some(r) = &self.reference {
-            walk(r, &mut out);
+            out.extend(json_numbers(r));
         }
         out
     }
@@ -246,14 +237,28 @@ impl Export {
     }
 }
 
-fn finite_json(v: &serde_json::Value) -> bool {
-    match v {
-        serde_json::Value::Null => false,
-        serde_json::Value::Number(n) => n.as_f64().is_some_and(f64::is_finite),
-        serde_json::Value::Array(a) => a.iter().all(finite_json),
-        serde_json::Value::Object(o) => o.values().all(finite_json),
-        _ => true,
+/// Every number of a JSON value, in document order, a `null` as NaN (what a non-finite number
+/// serialises to): for checks that a serialised output holds only finite numbers.
+///
+/// ```
+/// let v = serde_json::json!({"a": [1.0, null], "b": {"c": 2}, "d": "x"});
+/// let n = workspace_sweep::export::json_numbers(&v);
+/// assert_eq!(n.len(), 3);
+/// assert!(n[1].is_nan() && n[2] == 2.0);
+/// ```
+pub fn json_numbers(v: &serde_json::Value) -> Vec<f64> {
+    fn walk(v: &serde_json::Value, out: &mut Vec<f64>) {
+        match v {
+            serde_json::Value::Null => out.push(f64::NAN),
+            serde_json::Value::Number(n) => out.push(n.as_f64().unwrap_or(f64::NAN)),
+            serde_json::Value::Array(a) => a.iter().for_each(|x| walk(x, out)),
+            serde_json::Value::Object(o) => o.values().for_each(|x| walk(x, out)),
+            _ => {}
+        }
     }
+    let mut out = Vec::new();
+    walk(v, &mut out);
+    out
 }
 
 #[cfg(test)]

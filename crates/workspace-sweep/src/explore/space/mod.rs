@@ -37,7 +37,10 @@ use super::ExploreError;
 use super::field::{FieldPath, merge_overrides};
 use super::metric::MetricResolution;
 use crate::figure::DesignFile;
+
+mod keys;
 use crate::mechanism::Mechanism;
+pub use keys::{KeyDoc, keys};
 
 /// Most designs one space may sample: 2^20, a cluster run (through shards) of a million
 /// designs; the non-dominated sort is O(N log N) for two objectives (see [`super::pareto`]).
@@ -171,107 +174,6 @@ pub struct SpaceFile {
     /// Refinement.
     #[serde(default)]
     pub refine: RefineSpec,
-}
-
-/// One key of a space file, as the reference (`docs/explore/space-file.md`) lists it.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub struct KeyDoc {
-    /// The key, with its table (`[[parameter]] field`).
-    pub key: &'static str,
-    /// What it takes, with its limits.
-    pub takes: String,
-    /// Its default (`required` if none).
-    pub default: &'static str,
-    /// What it does.
-    pub meaning: &'static str,
-}
-
-/// Every key of [`SpaceFile`] and its tables, with the limits of this module: the one source of
-/// the space-file reference (a test holds it to the keys the parser takes).
-pub fn keys() -> Vec<KeyDoc> {
-    let k = |key, takes: String, default, meaning| KeyDoc { key, takes, default, meaning };
-    vec![
-        k(
-            "mechanism",
-            "a name".into(),
-            "required",
-            "the mechanism, by its canonical name or an alias (the tables below)",
-        ),
-        k(
-            "designs",
-            format!("integer, 1 to {MAX_DESIGNS}"),
-            "required",
-            "Sobol designs to sample and evaluate",
-        ),
-        k("seed", "integer, 0 to 4294967295".into(), "0", "scrambling seed of the Sobol sequence"),
-        k(
-            "resolution",
-            "`test`, `default` or `full`".into(),
-            "`default`",
-            "the metric resolution (what each level means: the group's resolution below)",
-        ),
-        k(
-            "report",
-            format!("list of metric names, at most {MAX_CONSTRAINTS}"),
-            "`[]`",
-            "further metrics to record in `designs.csv` beside the objectives and constraints",
-        ),
-        k(
-            "[design]",
-            "a table of the design type's fields".into(),
-            "none",
-            "overrides of the paper's design, nested as in a design file (integers and names too); an unknown field is an error",
-        ),
-        k(
-            "[[parameter]] field",
-            format!("a field path, at most {MAX_PARAMETERS} parameters"),
-            "required",
-            "a real number of the design to vary (the fields tables below), e.g. `shoulder.base_mm[0][2]`",
-        ),
-        k(
-            "[[parameter]] min, max",
-            "finite numbers, min < max".into(),
-            "required",
-            "the range; the design with either end (the others at the base design) must pass the validation",
-        ),
-        k(
-            "[[parameter]] linked",
-            "list of `{ field = PATH, scale = NUMBER }`".into(),
-            "`[]`",
-            "fields set to scale times the parameter's value (symmetric designs)",
-        ),
-        k(
-            "[[objective]] metric",
-            format!("a metric name, 1 to {MAX_OBJECTIVES} objectives"),
-            "required",
-            "a metric to optimise (the metrics tables below)",
-        ),
-        k("[[objective]] direction", "`minimize` or `maximize`".into(), "required", "which way is better"),
-        k(
-            "[[constraint]] metric",
-            format!("a metric name, at most {MAX_CONSTRAINTS} constraints"),
-            "required",
-            "a metric to bound; a design outside its bounds is infeasible and kept with the reason",
-        ),
-        k(
-            "[[constraint]] at_least, at_most",
-            "finite numbers, at_least <= at_most".into(),
-            "at least one of them",
-            "the bounds",
-        ),
-        k(
-            "[refine] designs",
-            format!("integer, 0 to {MAX_REFINE_DESIGNS}"),
-            "2",
-            "Nelder-Mead refinements, from the best feasible design of each objective in turn (0: none)",
-        ),
-        k(
-            "[refine] iterations",
-            format!("integer, 0 to {MAX_REFINE_ITERATIONS}"),
-            "40",
-            "Nelder-Mead iterations per refinement",
-        ),
-    ]
 }
 
 /// A validated parameter.
